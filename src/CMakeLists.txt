@@ -1,0 +1,33 @@
+# One library per module, linked in the one allowed direction:
+#   geometry <- accel <- scene <- render <- app, with image used by scene and render.
+# A dependency the wrong way fails to link.
+
+add_library(glint_base INTERFACE)
+target_include_directories(glint_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_base INTERFACE glm::glm)
+
+add_library(glint_geometry geometry/triangle.cpp)
+target_link_libraries(glint_geometry PUBLIC glint_base)
+
+add_library(glint_accel accel/bvh.cpp)
+target_link_libraries(glint_accel PUBLIC glint_geometry)
+
+add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)
+target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
+
+add_library(glint_scene
+  scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_accessors.cpp
+  scene/gltf_meshes.cpp scene/gltf_materials.cpp)
+target_link_libraries(glint_scene PUBLIC glint_geometry glint_image PRIVATE TinyGLTF::TinyGLTF)
+
+add_library(glint_render
+  render/camera.cpp render/surface.cpp render/material_eval.cpp render/tracer.cpp
+  render/punctual_light.cpp render/direct_integrator.cpp render/parallel.cpp render/renderer.cpp)
+target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
+
+add_library(glint_app app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp)
+target_link_libraries(glint_app PUBLIC glint_render PRIVATE CLI11::CLI11)
+
+add_executable(glint app/main.cpp)
+target_link_libraries(glint PRIVATE glint_app)
+set_target_properties(glint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

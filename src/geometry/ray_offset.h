@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <limits>
+
+namespace glint {
+
+/// gamma(n) = n u / (1 - n u), the rounding bound of n floating-point operations (Higham).
+constexpr float gamma_bound(int n) {
+    constexpr float u = std::numeric_limits<float>::epsilon() * 0.5f;
+    return (float(n) * u) / (1.0f - float(n) * u);
+}
+
+/// Bound on the rounding error of a point interpolated from triangle corners with barycentrics
+/// (b0, b1, b2), per component (pbrt-v4, "Robust Spawned Ray Origins").
+inline glm::vec3 barycentric_error(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2,
+                                   float b0, float b1, float b2) {
+    return gamma_bound(7) * (glm::abs(b0 * p0) + glm::abs(b1 * p1) + glm::abs(b2 * p2));
+}
+
+/// Moves a surface point off the surface, towards the side of direction w, by just more than
+/// its error bound, so that a ray leaving it cannot hit the surface it starts on. The offset is
+/// proportional to the coordinates' magnitude, so it works at every scene scale.
+inline glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& p_error, const glm::vec3& n,
+                                   const glm::vec3& w) {
+    const float side = glm::dot(w, n) < 0.0f ? -1.0f : 1.0f;
+    const glm::vec3 offset = (side * glm::dot(glm::abs(n), p_error)) * n;
+    glm::vec3 po = p + offset;
+    // Step one more float along the normal's side on every axis it has a component on: the
+    // error bound is exactly 0 for a plane through a coordinate origin (a floor at y = 0), and
+    // the origin must still end up strictly on the chosen side.
+    for (int i = 0; i < 3; ++i) {
+        const float dir = side * n[i];
+        if (dir > 0.0f)
+            po[i] = std::nextafter(po[i], std::numeric_limits<float>::infinity());
+        else if (dir < 0.0f)
+            po[i] = std::nextafter(po[i], -std::numeric_limits<float>::infinity());
+    }
+    return po;
+}
+
+}  // namespace glint

@@ -1,0 +1,114 @@
+#include "geometry/triangle.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+
+namespace glint {
+namespace {
+
+/// det[c0 c1 c2] = c0 . (c1 x c2), the scalar triple product, in any precision.
+template <typename V>
+auto det3(const V& c0, const V& c1, const V& c2) {
+    return glm::dot(c0, glm::cross(c1, c2));
+}
+
+}  // namespace
+
+std::optional<TriangleHit> intersect_reference(const Triangle& tri, const Ray& ray) {
+    using dvec3 = glm::dvec3;
+    const dvec3 S(ray.origin), Q(ray.dir);
+    const dvec3 P0(tri.p0), P1(tri.p1), P2(tri.p2);
+    const dvec3 A = -Q, B = P1 - P0, C = P2 - P0, D = S - P0;
+
+    // 1-2. D0; near zero means the ray is parallel to the triangle's plane.
+    const double d0 = det3(A, B, C);
+    const double scale = glm::length(Q) * glm::length(B) * glm::length(C);
+    if (!(std::abs(d0) > 1e-12 * scale)) return std::nullopt;
+    // 3-5. t* = Dt / D0, rejected outside the ray segment (the brief's t* < 0 generalised).
+    const double t = det3(D, B, C) / d0;
+    if (!(t >= ray.t_min && t <= ray.t_max)) return std::nullopt;
+    // 6-8. u* = Du / D0.
+    const double u = det3(A, D, C) / d0;
+    if (!(u >= 0.0 && u <= 1.0)) return std::nullopt;
+    // 9-11. v* = Dv / D0.
+    const double v = det3(A, B, D) / d0;
+    if (!(v >= 0.0 && v <= 1.0 - u)) return std::nullopt;
+    // 12. The hit, with barycentrics (1 - u - v, u, v).
+    return TriangleHit{float(t), float(u), float(v)};
+}
+
+PreparedTriangle prepare(const Triangle& tri) {
+    return {tri.p0, tri.p1, tri.p2, glm::cross(tri.p1 - tri.p0, tri.p2 - tri.p0)};
+}
+
+RayFrame make_ray_frame(const Ray& ray) {
+    RayFrame f;
+    f.origin = ray.origin;
+    f.dir = ray.dir;
+    const glm::vec3 a = glm::abs(ray.dir);
+    f.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    f.kx = (f.kz + 1) % 3;
+    f.ky = (f.kx + 1) % 3;
+    f.shear_x = -ray.dir[f.kx] / ray.dir[f.kz];
+    f.shear_y = -ray.dir[f.ky] / ray.dir[f.kz];
+    return f;
+}
+
+// Derivation. Cramer's determinants of INTERSECTOR.md (columns A = -Q, B = P1 - P0,
+// C = P2 - P0, D = S - P0) become, with the corners taken relative to the ray origin
+// (a = P0 - S, b = P1 - S, c = P2 - S) and by multilinearity,
+//     Du = -e1,   Dv = -e2,   D0 = -(e0 + e1 + e2),   with e0 = det[Q b c], e1 = det[Q c a],
+//     e2 = det[Q a b]
+// so u* = e1 / (e0 + e1 + e2) and v* = e2 / (e0 + e1 + e2): one triple product per edge, each
+// depending only on its edge's two corners and the ray. A determinant is unchanged by a shear
+// of determinant 1 up to a factor common to the whole ray, so each det[Q x y] is evaluated in
+// the ray's own basis (permuted so Q's largest component comes last, then sheared so that
+// Q = (0, 0, 1)), where it is the 2x2 determinant x'_x y'_y - x'_y y'_x of the sheared corners.
+// That keeps the operands small (distances from the ray, not from its origin), so precision
+// does not decay with the square of the viewing distance as the plain 3x3 form does.
+//
+// Watertightness: each corner is sheared once per ray, by the same operations in every
+// triangle, and swapping an edge's corners negates its 2x2 determinant exactly in IEEE
+// arithmetic (products commute, x - y = -(y - x); the build disables FMA contraction, which
+// would break that symmetry). Two triangles sharing an edge therefore see exactly opposite
+// values for it, and a ray through the edge enters one of them, or both when the value is 0.
+//
+// Choice 1, the determinant threshold: inside the triangle all three e have one sign, so
+// D0 = -(e0 + e1 + e2) cannot suffer cancellation there, and only D0 == 0 exactly (a ray in the
+// triangle's plane, or a degenerate triangle) is rejected. No epsilon, so no scale dependence.
+// Choice 2, edges are inclusive (e == 0 passes), so shared edges and vertices are closed.
+// Choice 3, t limits: t = Dt / D0 is computed as (a . N) / (Q . N) from the precomputed
+// normal (accurate to a few ulps whatever the distance), with the division deferred: the
+// numerator, with the denominator's sign folded in, is compared against t_min |Q . N| and
+// t_max |Q . N|. Every comparison is written so that NaN fails it: NaN rays miss.
+std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame& ray, float t_min,
+                                     float t_max) {
+    const glm::vec3 a = tri.p0 - ray.origin;
+    const glm::vec3 b = tri.p1 - ray.origin;
+    const glm::vec3 c = tri.p2 - ray.origin;
+    // Sheared 2D corners.
+    const float ax = a[ray.kx] + ray.shear_x * a[ray.kz], ay = a[ray.ky] + ray.shear_y * a[ray.kz];
+    const float bx = b[ray.kx] + ray.shear_x * b[ray.kz], by = b[ray.ky] + ray.shear_y * b[ray.kz];
+    const float cx = c[ray.kx] + ray.shear_x * c[ray.kz], cy = c[ray.ky] + ray.shear_y * c[ray.kz];
+    const float e0 = bx * cy - by * cx;
+    const float e1 = cx * ay - cy * ax;
+    const float e2 = ax * by - ay * bx;
+    const bool inside =
+        (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f) || (e0 <= 0.0f && e1 <= 0.0f && e2 <= 0.0f);
+    if (!inside) return std::nullopt;
+    const float sum = e0 + e1 + e2;
+    if (sum == 0.0f) return std::nullopt;
+
+    const float den = glm::dot(ray.dir, tri.n);
+    const float num = glm::dot(a, tri.n);
+    const float sign = std::copysign(1.0f, den);
+    const float abs_den = std::abs(den);
+    const float num_s = num * sign;
+    if (!(abs_den > 0.0f && num_s >= t_min * abs_den && num_s <= t_max * abs_den))
+        return std::nullopt;
+    const float inv = 1.0f / sum;
+    return TriangleHit{num / den, e1 * inv, e2 * inv};
+}
+
+}  // namespace glint

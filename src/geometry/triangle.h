@@ -1,0 +1,56 @@
+#pragma once
+
+#include <optional>
+
+#include "geometry/ray.h"
+
+namespace glint {
+
+/// A triangle by its three corners.
+struct Triangle {
+    glm::vec3 p0, p1, p2;
+};
+
+/// Where a ray meets a triangle: the distance t along the ray and the barycentrics (u, v) of
+/// p1 and p2 (p0's weight is 1 - u - v).
+struct TriangleHit {
+    float t, u, v;
+};
+
+/// The twelve steps of INTERSECTOR.md, literally and in double precision: the oracle for tests.
+/// Accepts t in [ray.t_min, ray.t_max]; edges are inclusive; "D0 ≈ 0" is judged relative to the
+/// size of the operands (|D0| <= 1e-12 |Q| |B| |C|), so the test does not depend on scene scale.
+std::optional<TriangleHit> intersect_reference(const Triangle& tri, const Ray& ray);
+
+/// A triangle prepared for the production intersector: corners plus the precomputed
+/// (unnormalised) normal N = (p1 - p0) x (p2 - p0), which gives t.
+struct PreparedTriangle {
+    glm::vec3 p0, p1, p2;
+    glm::vec3 n;
+};
+
+PreparedTriangle prepare(const Triangle& tri);
+
+/// Per-ray constants of the production intersector, computed once per ray and shared by every
+/// triangle test: the axis permutation that makes |dir| largest along the third axis, and the
+/// shear that maps dir to (0, 0, 1) in that basis.
+struct RayFrame {
+    glm::vec3 origin;
+    glm::vec3 dir;
+    int kx, ky, kz;
+    float shear_x, shear_y;
+};
+
+RayFrame make_ray_frame(const Ray& ray);
+
+/// The production intersector: Cramer's rule arranged per edge so that it is watertight, for
+/// t in [t_min, t_max]. See triangle.cpp for the derivation and the three documented choices.
+std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame& ray, float t_min,
+                                     float t_max);
+
+/// Convenience form for one-off tests; traversal code builds the RayFrame once per ray.
+inline std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const Ray& ray) {
+    return intersect(tri, make_ray_frame(ray), ray.t_min, ray.t_max);
+}
+
+}  // namespace glint
