@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include "geometry/ray.h"
+
+namespace glint {
+
+/// The nearest hit of a ray: distance, barycentrics of corners 1 and 2, and the index of the
+/// triangle in the array the accelerator was built from.
+struct Hit {
+    float t, u, v;
+    uint32_t prim;
+};
+
+/// What the renderer needs from a ray-tracing kernel. The BVH implements it; a faster kernel (or
+/// Embree, for comparison) can replace it without the renderer noticing.
+class Accelerator {
+  public:
+    virtual ~Accelerator() = default;
+    /// The nearest hit with t in [ray.t_min, ray.t_max], if any.
+    virtual std::optional<Hit> intersect(const Ray& ray) const = 0;
+    /// Whether anything is hit with t in [ray.t_min, ray.t_max]; stops at the first hit found.
+    virtual bool occluded(const Ray& ray) const = 0;
+    /// Bytes of memory held by the structure (nodes and triangle data).
+    virtual std::size_t memory_bytes() const = 0;
+};
+
+}  // namespace glint

@@ -1,0 +1,222 @@
+#include "accel/bvh.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace glint {
+namespace {
+
+// Deep enough for any tree the build makes: it turns a node into a leaf at this depth.
+constexpr int max_depth = 96;
+
+struct BuildPrim {
+    Aabb bounds;
+    glm::vec3 centre;
+};
+
+struct Bin {
+    Aabb bounds;
+    uint32_t count = 0;
+};
+
+struct Split {
+    int axis = -1;
+    int bin = 0;  ///< Primitives in bins [0, bin) go left.
+    float cost = std::numeric_limits<float>::infinity();
+};
+
+bool is_finite(const Triangle& t) {
+    auto finite = [](const glm::vec3& p) {
+        return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    };
+    return finite(t.p0) && finite(t.p1) && finite(t.p2);
+}
+
+int bin_of(float c, float lo, float scale, int bins) {
+    return std::clamp(int((c - lo) * scale), 0, bins - 1);
+}
+
+/// The binned SAH sweep of Wald (2007): bin centroids, then sweep left and right prefix areas.
+Split find_split(std::span<const BuildPrim> prims, std::span<const uint32_t> ids,
+                 const Aabb& centres, const BvhOptions& opt) {
+    Split best;
+    std::vector<Bin> bins(opt.bins);
+    std::vector<float> right_cost(opt.bins);
+    for (int axis = 0; axis < 3; ++axis) {
+        const float lo = centres.lo[axis], extent = centres.hi[axis] - lo;
+        if (!(extent > 0.0f)) continue;
+        const float scale = float(opt.bins) / extent;
+        std::fill(bins.begin(), bins.end(), Bin{});
+        for (uint32_t id : ids) {
+            Bin& bin = bins[bin_of(prims[id].centre[axis], lo, scale, opt.bins)];
+            bin.bounds.extend(prims[id].bounds);
+            ++bin.count;
+        }
+        // right_cost[i] = area x count of bins [i, bins).
+        Aabb acc;
+        uint32_t count = 0;
+        for (int i = opt.bins - 1; i > 0; --i) {
+            acc.extend(bins[i].bounds);
+            count += bins[i].count;
+            right_cost[i] = acc.half_area() * float(count);
+        }
+        acc = Aabb{};
+        count = 0;
+        for (int i = 1; i < opt.bins; ++i) {
+            acc.extend(bins[i - 1].bounds);
+            count += bins[i - 1].count;
+            const float cost = acc.half_area() * float(count) + right_cost[i];
+            if (count > 0 && count < ids.size() && cost < best.cost) best = {axis, i, cost};
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
+    std::vector<BuildPrim> prims(triangles.size());
+    std::vector<uint32_t> ids;
+    ids.reserve(triangles.size());
+    for (uint32_t i = 0; i < triangles.size(); ++i) {
+        const Triangle& t = triangles[i];
+        if (!is_finite(t)) continue;  // NaN/Inf corners can never be hit; keep them out.
+        prims[i].bounds.extend(t.p0);
+        prims[i].bounds.extend(t.p1);
+        prims[i].bounds.extend(t.p2);
+        prims[i].centre = prims[i].bounds.centre();
+        ids.push_back(i);
+    }
+
+    struct Task {
+        uint32_t node, begin, end;
+        int depth;
+    };
+    nodes_.reserve(2 * ids.size() / std::max(1, opt.max_leaf_size / 2) + 1);
+    nodes_.push_back({});
+    std::vector<Task> stack{{0, 0, uint32_t(ids.size()), 1}};
+    while (!stack.empty()) {
+        const Task task = stack.back();
+        stack.pop_back();
+        depth_ = std::max(depth_, task.depth);
+        Aabb bounds, centres;
+        for (uint32_t i = task.begin; i < task.end; ++i) {
+            bounds.extend(prims[ids[i]].bounds);
+            centres.extend(prims[ids[i]].centre);
+        }
+        const uint32_t count = task.end - task.begin;
+        nodes_[task.node] = {bounds, task.begin, count};
+        if (count <= 1 || task.depth >= max_depth) continue;
+
+        const std::span<const uint32_t> range(ids.data() + task.begin, count);
+        const Split split = find_split(prims, range, centres, opt);
+        const float leaf_cost = float(count);
+        const float split_cost = opt.traversal_cost + split.cost / bounds.half_area();
+        uint32_t mid;
+        if (split.axis >= 0 && (split_cost < leaf_cost || count > uint32_t(opt.max_leaf_size))) {
+            const int axis = split.axis;
+            const float lo = centres.lo[axis];
+            const float scale = float(opt.bins) / (centres.hi[axis] - lo);
+            auto first_right =
+                std::partition(ids.begin() + task.begin, ids.begin() + task.end, [&](uint32_t id) {
+                    return bin_of(prims[id].centre[axis], lo, scale, opt.bins) < split.bin;
+                });
+            mid = uint32_t(first_right - ids.begin());
+        } else if (count > uint32_t(opt.max_leaf_size)) {
+            // All centroids coincide: no plane separates them, so halve the list instead.
+            mid = task.begin + count / 2;
+        } else {
+            continue;  // Stays a leaf.
+        }
+        const uint32_t left = uint32_t(nodes_.size());
+        nodes_.push_back({});
+        nodes_.push_back({});
+        nodes_[task.node].first = left;
+        nodes_[task.node].count = 0;
+        stack.push_back({left, task.begin, mid, task.depth + 1});
+        stack.push_back({left + 1, mid, task.end, task.depth + 1});
+    }
+    if (ids.empty()) nodes_[0] = {Aabb{}, 0, 0};  // An empty root that every ray misses.
+
+    triangles_.reserve(ids.size());
+    for (uint32_t id : ids) triangles_.push_back(prepare(triangles[id]));
+    prim_ids_ = std::move(ids);
+}
+
+template <bool any_hit>
+std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
+    Ray ray = ray_in;
+    std::optional<Hit> best;
+    const glm::vec3 sum = ray.origin + ray.dir;  // NaN or inf in any component shows up here.
+    if (!std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max)) return best;
+    const glm::vec3 inv_dir = inverse_direction(ray.dir);
+    const RayFrame frame = make_ray_frame(ray);
+    if (slab_entry(nodes_[0].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max) ==
+        std::numeric_limits<float>::infinity())
+        return best;
+
+    struct Entry {
+        uint32_t node;
+        float t_enter;
+    };
+    std::array<Entry, max_depth + 1> stack;
+    int top = 0;
+    uint32_t current = 0;
+    for (;;) {
+        const Node& node = nodes_[current];
+        if (node.is_leaf()) {
+            for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+                if (auto h = glint::intersect(triangles_[i], frame, ray.t_min, ray.t_max)) {
+                    best = Hit{h->t, h->u, h->v, prim_ids_[i]};
+                    if constexpr (any_hit) return best;
+                    ray.t_max = h->t;
+                }
+            }
+        } else {
+            // Visit the nearer child first; push the farther one if the ray enters it at all.
+            const uint32_t l = node.first, r = node.first + 1;
+            float tl = slab_entry(nodes_[l].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max);
+            float tr = slab_entry(nodes_[r].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max);
+            constexpr float miss = std::numeric_limits<float>::infinity();
+            if (tl != miss && tr != miss) {
+                const bool left_first = tl <= tr;
+                stack[top++] = left_first ? Entry{r, tr} : Entry{l, tl};
+                current = left_first ? l : r;
+                continue;
+            }
+            if (tl != miss) {
+                current = l;
+                continue;
+            }
+            if (tr != miss) {
+                current = r;
+                continue;
+            }
+        }
+        // Pop until a node that the (possibly shortened) ray still reaches.
+        for (;;) {
+            if (top == 0) return best;
+            const Entry e = stack[--top];
+            if (e.t_enter <= ray.t_max) {
+                current = e.node;
+                break;
+            }
+        }
+    }
+}
+
+std::optional<Hit> Bvh::intersect(const Ray& ray) const {
+    return traverse<false>(ray);
+}
+
+bool Bvh::occluded(const Ray& ray) const {
+    return traverse<true>(ray).has_value();
+}
+
+std::size_t Bvh::memory_bytes() const {
+    return nodes_.capacity() * sizeof(Node) + triangles_.capacity() * sizeof(PreparedTriangle) +
+           prim_ids_.capacity() * sizeof(uint32_t);
+}
+
+}  // namespace glint

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "accel/accelerator.h"
+#include "geometry/aabb.h"
+#include "geometry/triangle.h"
+
+namespace glint {
+
+/// Build settings for the BVH.
+struct BvhOptions {
+    int bins = 16;             ///< SAH bins per axis.
+    int max_leaf_size = 8;     ///< A node with more triangles is always split, if it can be.
+    float traversal_cost = 1;  ///< Cost of visiting a node, relative to one triangle test.
+};
+
+/// A binary BVH over triangles, built with the binned surface-area heuristic, stored as a flat
+/// array of nodes (children adjacent, left first) with the triangles reordered into leaf order.
+class Bvh final : public Accelerator {
+  public:
+    explicit Bvh(std::span<const Triangle> triangles, const BvhOptions& options = {});
+
+    std::optional<Hit> intersect(const Ray& ray) const override;
+    bool occluded(const Ray& ray) const override;
+    std::size_t memory_bytes() const override;
+
+    /// Number of nodes and maximum depth, for `glint info` and tests.
+    std::size_t node_count() const { return nodes_.size(); }
+    int depth() const { return depth_; }
+
+  private:
+    struct Node {
+        Aabb bounds;
+        uint32_t first;  ///< Leaf: first triangle; inner node: index of the left child.
+        uint32_t count;  ///< Leaf: number of triangles; 0 for an inner node.
+        bool is_leaf() const { return count != 0; }
+    };
+
+    template <bool any_hit>
+    std::optional<Hit> traverse(const Ray& ray) const;
+
+    std::vector<Node> nodes_;
+    std::vector<PreparedTriangle> triangles_;  ///< In leaf order.
+    std::vector<uint32_t> prim_ids_;           ///< Leaf order -> caller's triangle index.
+    int depth_ = 0;
+};
+
+}  // namespace glint
