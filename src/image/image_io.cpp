@@ -1,0 +1,208 @@
+#include "image/image_io.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <system_error>
+
+#include "base/error.h"
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+using OIIO::ImageBuf;
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+
+/// The OpenImageIO format that reads these bytes, told by their magic number.
+std::string sniff_format(std::span<const unsigned char> b) {
+    auto starts = [&](std::initializer_list<unsigned char> magic) {
+        return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
+    };
+    if (starts({0x89, 'P', 'N', 'G'})) return "png";
+    if (starts({0xFF, 0xD8, 0xFF})) return "jpeg";
+    if (starts({'R', 'I', 'F', 'F'}) && b.size() >= 12 && std::memcmp(&b[8], "WEBP", 4) == 0)
+        return "webp";
+    if (starts({0x76, 0x2F, 0x31, 0x01})) return "openexr";
+    if (starts({'#', '?'})) return "hdr";
+    if (starts({'B', 'M'})) return "bmp";
+    if (starts({0xAB, 'K', 'T', 'X'}))
+        throw Error("KTX2 (KHR_texture_basisu) images are not supported");
+    throw Error("unrecognised image format");
+}
+
+/// Converts an ImageBuf of any channel count to RGBA float pixels.
+RgbaImage to_rgba(const ImageBuf& buf) {
+    const ImageSpec& spec = buf.spec();
+    RgbaImage out;
+    out.width = spec.width;
+    out.height = spec.height;
+    const int n = spec.nchannels;
+    std::vector<float> data(std::size_t(spec.width) * spec.height * n);
+    if (!buf.get_pixels(buf.roi(), TypeDesc::FLOAT, data.data()))
+        throw Error("cannot read pixels: " + buf.geterror());
+    out.pixels.resize(std::size_t(spec.width) * spec.height);
+    for (std::size_t i = 0; i < out.pixels.size(); ++i) {
+        const float* p = &data[i * n];
+        if (n == 1)
+            out.pixels[i] = {p[0], p[0], p[0], 1.0f};
+        else if (n == 2)
+            out.pixels[i] = {p[0], p[0], p[0], p[1]};
+        else if (n == 3)
+            out.pixels[i] = {p[0], p[1], p[2], 1.0f};
+        else
+            out.pixels[i] = {p[0], p[1], p[2], p[3]};
+    }
+    return out;
+}
+
+/// Refuses images whose decoded size would be absurd before any pixel memory is allocated.
+void check_size(const ImageSpec& spec) {
+    constexpr long long max_pixels = 1LL << 28;  // 268 M pixels, 4 GiB as float RGBA.
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
+        (long long)spec.width * spec.height > max_pixels)
+        throw Error("image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                    " is empty or too large");
+}
+
+/// A temporary name beside the target, keeping its extension so OIIO picks the same format.
+fs::path temp_path_for(const fs::path& path) {
+    fs::path tmp = path;
+    tmp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(getpid()) +
+                         path.extension().string());
+    return tmp;
+}
+
+/// Writes buf to path atomically through a temporary file.
+void write_atomically(const ImageBuf& buf, const fs::path& path, TypeDesc format) {
+    const fs::path tmp = temp_path_for(path);
+    if (!buf.write(tmp.string(), format)) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        std::string msg = buf.geterror();
+        if (msg.empty()) msg = "write failed";
+        throw Error(path.string() + ": cannot write image: " + msg.substr(0, msg.find('\n')));
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw Error(path.string() + ": cannot write image: " + ec.message());
+    }
+}
+
+bool is_linear_format(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
+}
+
+ImageBuf display_image(const Film& film, const DisplaySettings& display) {
+    ImageBuf linear(ImageSpec(film.width(), film.height(), 3, TypeDesc::FLOAT));
+    std::vector<float> rgb(std::size_t(film.width()) * film.height() * 3);
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+            const glm::vec3 c = tonemap(film.at(x, y).rgb, display.exposure_ev, display.tonemap);
+            float* p = &rgb[(std::size_t(y) * film.width() + x) * 3];
+            p[0] = c.r, p[1] = c.g, p[2] = c.b;
+        }
+    linear.set_pixels(linear.roi(), TypeDesc::FLOAT, rgb.data());
+    ImageBuf srgb;
+    if (!OIIO::ImageBufAlgo::colorconvert(srgb, linear, "linear", "sRGB", false))
+        throw Error("sRGB conversion failed: " + srgb.geterror());
+    return srgb;
+}
+
+ImageBuf linear_image(const Film& film) {
+    ImageSpec spec(film.width(), film.height(), 11, TypeDesc::FLOAT);
+    spec.channelnames = {"R",   "G",   "B",        "A",        "Z",       "N.X",
+                         "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"};
+    spec.alpha_channel = 3;
+    spec.z_channel = 4;
+    spec.attribute("compression", "zip");
+    ImageBuf buf(spec);
+    std::vector<float> data(std::size_t(film.width()) * film.height() * 11);
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+            const FilmPixel& px = film.at(x, y);
+            float* p = &data[(std::size_t(y) * film.width() + x) * 11];
+            const float values[11] = {px.rgb.r,    px.rgb.g,    px.rgb.b,    px.alpha,
+                                      px.depth,    px.normal.x, px.normal.y, px.normal.z,
+                                      px.albedo.r, px.albedo.g, px.albedo.b};
+            std::copy(values, values + 11, p);
+        }
+    buf.set_pixels(buf.roi(), TypeDesc::FLOAT, data.data());
+    return buf;
+}
+
+}  // namespace
+
+RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
+    const std::string format = sniff_format(bytes);
+    OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(bytes.data()), bytes.size());
+    // OIIO 2.4's ImageInput::open(name, config, proxy) ignores the proxy for some formats; the
+    // "oiio:ioproxy" configuration attribute is honoured by every reader that supports memory.
+    auto input = OIIO::ImageInput::create(format, false, nullptr, &reader);
+    ImageSpec config, opened;
+    void* proxy = &reader;
+    config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
+    if (!input || !input->open("memory." + format, opened, config)) {
+        std::string msg = input ? input->geterror() : OIIO::geterror();
+        if (msg.empty()) msg = "unreadable " + format + " data";
+        throw Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+    }
+    const ImageSpec spec = input->spec();
+    check_size(spec);
+    ImageBuf buf(ImageSpec(spec.width, spec.height, spec.nchannels, TypeDesc::FLOAT));
+    if (!input->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, buf.localpixels())) {
+        std::string msg = input->geterror();
+        throw Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+    }
+    if (srgb) {
+        // Only the colour channels are encoded; alpha is linear and not premultiplied in glTF.
+        const int colour = std::min(spec.nchannels, 3);
+        OIIO::ROI roi = buf.roi();
+        roi.chbegin = 0;
+        roi.chend = colour == 2 ? 1 : colour;
+        if (!OIIO::ImageBufAlgo::colorconvert(buf, buf, "sRGB", "linear", false, "", "", nullptr,
+                                              roi))
+            throw Error("sRGB decoding failed: " + buf.geterror());
+    }
+    return to_rgba(buf);
+}
+
+RgbaImage read_image(const fs::path& path) {
+    auto input = OIIO::ImageInput::open(path.string());
+    if (!input) {
+        std::string msg = OIIO::geterror();
+        throw Error(path.string() + ": cannot read image: " + msg.substr(0, msg.find('\n')));
+    }
+    check_size(input->spec());
+    input->close();
+    ImageBuf buf(path.string());
+    if (!buf.read(0, 0, true, TypeDesc::FLOAT))
+        throw Error(path.string() + ": cannot read image: " + buf.geterror());
+    return to_rgba(buf);
+}
+
+bool can_write_image(const fs::path& path) {
+    if (path.extension().empty()) return false;
+    auto out = OIIO::ImageOutput::create(path.string());
+    OIIO::geterror();  // Clear the "no plugin" message so it does not leak into later errors.
+    return out != nullptr;
+}
+
+void write_image(const Film& film, const fs::path& path, const DisplaySettings& display) {
+    if (is_linear_format(path))
+        write_atomically(linear_image(film), path, TypeDesc::FLOAT);
+    else
+        write_atomically(display_image(film, display), path, TypeDesc::UINT8);
+}
+
+}  // namespace glint

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <filesystem>
+#include <span>
+
+#include "image/film.h"
+#include "image/rgba_image.h"
+#include "image/tonemap.h"
+
+namespace glint {
+
+/// How a film becomes a display-referred (PNG) image; EXR output ignores it and stays linear.
+struct DisplaySettings {
+    float exposure_ev = 0.0f;
+    Tonemap tonemap = Tonemap::neutral;
+};
+
+/// Decodes an image file held in memory (PNG, JPEG, or anything else OpenImageIO reads) to
+/// linear RGBA; `srgb` says the colour channels are sRGB-encoded (glTF colour textures). Grey
+/// images are spread to RGB; alpha defaults to 1. Throws Error with a message naming the problem.
+RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb);
+
+/// Reads an image file as linear RGBA float, as stored (no colour conversion). Throws Error.
+RgbaImage read_image(const std::filesystem::path& path);
+
+/// True when OpenImageIO has a writer for the path's extension.
+bool can_write_image(const std::filesystem::path& path);
+
+/// Writes the film by the output's extension: 8-bit sRGB for PNG (and other display formats),
+/// scene-linear float RGBA plus the Z, N.XYZ and albedo.RGB AOV channels for EXR. The file
+/// appears atomically: it is written to a temporary beside it and renamed, so a failure leaves
+/// any previous file untouched. Throws Error.
+void write_image(const Film& film, const std::filesystem::path& path,
+                 const DisplaySettings& display);
+
+}  // namespace glint
