@@ -1,0 +1,22 @@
+#pragma once
+
+// Internal to the glTF loader: typed, bounds-checked reads of accessors.
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/gltf_context.h"
+
+namespace glint::gltf {
+
+/// Reads accessor `index` as `count x components` floats, honouring byteOffset, byteStride,
+/// normalised integers and sparse substitution. The accessor must have `components` components
+/// (or, when `alt_components` > 0, that many instead, e.g. VEC3 or VEC4 colours); returns the
+/// component count read through `components_read`. Throws on anything out of bounds.
+std::vector<float> read_floats(const Context& ctx, int index, int components,
+                               int alt_components = 0, int* components_read = nullptr);
+
+/// Reads an index accessor (unsigned byte, short or int scalars).
+std::vector<uint32_t> read_indices(const Context& ctx, int index);
+
+}  // namespace glint::gltf

@@ -1,0 +1,24 @@
+#pragma once
+
+// Internal to the glTF loader: the parsed model and where diagnostics go.
+
+#include <tiny_gltf.h>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+
+namespace glint::gltf {
+
+/// The parsed document plus the file name and warning list every diagnostic needs.
+struct Context {
+    const tinygltf::Model& model;
+    std::string file;
+    std::vector<std::string>& warnings;
+
+    /// Throws the one-line "<file>: <what>" error.
+    [[noreturn]] void fail(const std::string& what) const { throw Error(file + ": " + what); }
+    void warn(const std::string& what) const { warnings.push_back(file + ": " + what); }
+};
+
+}  // namespace glint::gltf

@@ -1,0 +1,163 @@
+#include "scene/gltf_meshes.h"
+
+#include <cmath>
+
+#include "scene/gltf_accessors.h"
+
+namespace glint::gltf {
+namespace {
+
+const char* mode_name(int mode) {
+    switch (mode) {
+        case TINYGLTF_MODE_POINTS:
+            return "POINTS";
+        case TINYGLTF_MODE_LINE:
+            return "LINES";
+        case TINYGLTF_MODE_LINE_LOOP:
+            return "LINE_LOOP";
+        case TINYGLTF_MODE_LINE_STRIP:
+            return "LINE_STRIP";
+        default:
+            return "an unknown mode";
+    }
+}
+
+/// Vertex indices of a primitive's triangles, for the three triangle topologies (glTF 3.7.2.1).
+std::vector<glm::uvec3> assemble(int mode, const std::vector<uint32_t>& v) {
+    std::vector<glm::uvec3> tris;
+    const std::size_t n = v.size();
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        for (std::size_t i = 0; i + 2 < n; i += 3) tris.push_back({v[i], v[i + 1], v[i + 2]});
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        // Every other triangle is flipped so that all keep the strip's winding.
+        for (std::size_t i = 0; i + 2 < n; ++i)
+            tris.push_back(i % 2 == 0 ? glm::uvec3{v[i], v[i + 1], v[i + 2]}
+                                      : glm::uvec3{v[i + 1], v[i], v[i + 2]});
+    } else {  // TRIANGLE_FAN
+        for (std::size_t i = 1; i + 1 < n; ++i) tris.push_back({v[i], v[i + 1], v[0]});
+    }
+    return tris;
+}
+
+template <typename Vec, int N>
+std::vector<Vec> to_vectors(const std::vector<float>& f, int stride = N) {
+    std::vector<Vec> out(f.size() / stride);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (int c = 0; c < N; ++c) out[i][c] = f[i * stride + c];
+    return out;
+}
+
+bool finite(const glm::vec3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+/// Keeps a vertex attribute only if it has one value per vertex.
+template <typename Vec>
+void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t vertices,
+                 const std::string& who, const char* name) {
+    if (!attr.empty() && attr.size() != vertices)
+        ctx.fail(who + ": " + name + " has " + std::to_string(attr.size()) +
+                 " values but POSITION has " + std::to_string(vertices));
+}
+
+/// Replaces the primitive by a triangle soup (three fresh vertices per triangle).
+void unweld(PrimitiveData& p) {
+    PrimitiveData soup;
+    soup.material = p.material;
+    auto copy = [](const auto& from, auto& to, uint32_t i) {
+        if (!from.empty()) to.push_back(from[i]);
+    };
+    for (const glm::uvec3& t : p.triangles) {
+        const uint32_t base = uint32_t(soup.positions.size());
+        for (int k = 0; k < 3; ++k) {
+            copy(p.positions, soup.positions, t[k]);
+            copy(p.texcoords0, soup.texcoords0, t[k]);
+            copy(p.texcoords1, soup.texcoords1, t[k]);
+            copy(p.colors, soup.colors, t[k]);
+        }
+        soup.triangles.push_back({base, base + 1, base + 2});
+    }
+    p = std::move(soup);
+}
+
+}  // namespace
+
+std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
+    const tinygltf::Mesh& mesh = ctx.model.meshes[index];
+    const std::string mesh_who =
+        "mesh " + std::to_string(index) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
+    std::vector<PrimitiveData> out;
+    for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+        const tinygltf::Primitive& prim = mesh.primitives[pi];
+        const std::string who = mesh_who + " primitive " + std::to_string(pi);
+        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+            prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            ctx.warn(who + ": mode " + mode_name(prim.mode) +
+                     " skipped (glint renders triangles only)");
+            continue;
+        }
+        auto attribute = [&](const char* name) {
+            auto it = prim.attributes.find(name);
+            return it == prim.attributes.end() ? -1 : it->second;
+        };
+        const int position = attribute("POSITION");
+        if (position < 0) {
+            ctx.warn(who + ": no POSITION attribute; skipped");
+            continue;
+        }
+        PrimitiveData p;
+        p.material = prim.material;
+        p.positions = to_vectors<glm::vec3, 3>(read_floats(ctx, position, 3));
+        const std::size_t vertices = p.positions.size();
+        if (int a = attribute("NORMAL"); a >= 0)
+            p.normals = to_vectors<glm::vec3, 3>(read_floats(ctx, a, 3));
+        if (int a = attribute("TEXCOORD_0"); a >= 0)
+            p.texcoords0 = to_vectors<glm::vec2, 2>(read_floats(ctx, a, 2));
+        if (int a = attribute("TEXCOORD_1"); a >= 0)
+            p.texcoords1 = to_vectors<glm::vec2, 2>(read_floats(ctx, a, 2));
+        if (int a = attribute("COLOR_0"); a >= 0) {
+            int comps = 4;
+            const std::vector<float> c = read_floats(ctx, a, 4, 3, &comps);
+            p.colors.resize(c.size() / comps);
+            for (std::size_t i = 0; i < p.colors.size(); ++i)
+                p.colors[i] = {c[i * comps], c[i * comps + 1], c[i * comps + 2],
+                               comps == 4 ? c[i * comps + 3] : 1.0f};
+        }
+        check_count(ctx, p.normals, vertices, who, "NORMAL");
+        check_count(ctx, p.texcoords0, vertices, who, "TEXCOORD_0");
+        check_count(ctx, p.texcoords1, vertices, who, "TEXCOORD_1");
+        check_count(ctx, p.colors, vertices, who, "COLOR_0");
+        p.has_normals = !p.normals.empty();
+
+        std::vector<uint32_t> indices;
+        if (prim.indices >= 0) {
+            indices = read_indices(ctx, prim.indices);
+            for (uint32_t i : indices)
+                if (i >= vertices)
+                    ctx.fail("accessor " + std::to_string(prim.indices) + ": index " +
+                             std::to_string(i) + " exceeds vertex count " +
+                             std::to_string(vertices) + " (" + who + ")");
+        } else {
+            indices.resize(vertices);
+            for (uint32_t i = 0; i < vertices; ++i) indices[i] = i;
+        }
+        p.triangles = assemble(prim.mode, indices);
+
+        // Triangles with a NaN or infinite corner cannot be rendered; drop them, say so once.
+        std::size_t dropped = 0;
+        std::erase_if(p.triangles, [&](const glm::uvec3& t) {
+            const bool bad =
+                !finite(p.positions[t.x]) || !finite(p.positions[t.y]) || !finite(p.positions[t.z]);
+            dropped += bad;
+            return bad;
+        });
+        if (dropped)
+            ctx.warn(who + ": " + std::to_string(dropped) +
+                     " triangles with NaN or infinite positions skipped");
+        if (!p.has_normals) unweld(p);
+        if (!p.triangles.empty()) out.push_back(std::move(p));
+    }
+    return out;
+}
+
+}  // namespace glint::gltf

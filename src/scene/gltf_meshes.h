@@ -1,0 +1,31 @@
+#pragma once
+
+// Internal to the glTF loader: a mesh's triangle primitives decoded into local space.
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "scene/gltf_context.h"
+
+namespace glint::gltf {
+
+/// One triangle primitive in the mesh's own space, as triangle list. When the file has no
+/// normals, has_normals is false and every triangle has its own three vertices, so that flat
+/// normals can be computed per face after the instance transform.
+struct PrimitiveData {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec2> texcoords0, texcoords1;
+    std::vector<glm::vec4> colors;
+    std::vector<glm::uvec3> triangles;
+    int material = -1;
+    bool has_normals = false;
+};
+
+/// Decodes every triangle primitive of mesh `index`; points and lines are skipped with a
+/// warning, as are triangles with non-finite corners. Throws on malformed data.
+std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index);
+
+}  // namespace glint::gltf

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <string>
+#include <vector>
+
+#include "geometry/aabb.h"
+#include "geometry/triangle.h"
+#include "image/rgba_image.h"
+#include "scene/texture.h"
+
+namespace glint {
+
+/// A material slot's texture: an index into Scene::textures (-1 = none) and its UV set.
+struct TextureRef {
+    int texture = -1;
+    int texcoord = 0;
+};
+
+enum class AlphaMode { opaque, mask, blend };
+
+/// A glTF metallic-roughness material; factors are linear, textures already decoded to linear.
+struct Material {
+    std::string name;
+    glm::vec4 base_color_factor{1.0f};
+    TextureRef base_color_texture;
+    float metallic_factor = 1.0f;
+    float roughness_factor = 1.0f;
+    glm::vec3 emissive_factor{0.0f};
+    TextureRef emissive_texture;
+    float emissive_strength = 1.0f;  ///< KHR_materials_emissive_strength.
+    AlphaMode alpha_mode = AlphaMode::opaque;
+    float alpha_cutoff = 0.5f;
+    bool double_sided = false;
+};
+
+enum class Projection { perspective, orthographic };
+
+/// A camera of the scene, placed in the world. to_world is rigid (the node's scale removed):
+/// the camera looks down its local -Z with +Y up.
+struct CameraSpec {
+    std::string name;
+    Projection projection = Projection::perspective;
+    float yfov = 0.8f;          ///< Perspective: vertical field of view, radians.
+    float aspect_ratio = 0.0f;  ///< Perspective: width / height if the file gives one, else 0.
+    float xmag = 1.0f;          ///< Orthographic: half-width of the view.
+    float ymag = 1.0f;          ///< Orthographic: half-height of the view.
+    glm::mat4 to_world{1.0f};
+};
+
+enum class LightType { point, spot, directional };
+
+/// A KHR_lights_punctual light in world space. intensity is candela (point, spot) or lux
+/// (directional), used as radiometric W/sr and W/m^2 as the glTF sample viewer does.
+struct Light {
+    std::string name;
+    LightType type = LightType::point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;  ///< 0 = infinite.
+    float inner_cone = 0.0f;
+    float outer_cone = 0.785398163f;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  ///< Where the light points (node's -Z).
+};
+
+/// What loading found, for `glint info`: counts and every part that was skipped, and why.
+struct SceneStats {
+    std::size_t nodes = 0;
+    std::size_t meshes = 0;
+    std::size_t primitives = 0;
+    std::size_t instances = 0;  ///< Mesh references by nodes.
+};
+
+/// A scene flattened to world space: one vertex array and one triangle array for all mesh
+/// instances, and everything else by integer index. No pointers, no ownership cycles.
+struct Scene {
+    std::string source;  ///< The file it came from, for messages.
+
+    // Per vertex, world space.
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  ///< Unit length.
+    std::vector<glm::vec2> texcoords0;
+    std::vector<glm::vec2> texcoords1;
+    std::vector<glm::vec4> colors;  ///< COLOR_0, linear RGBA; white when absent.
+
+    // Per triangle.
+    std::vector<glm::uvec3> triangles;  ///< Vertex indices, counter-clockwise = front.
+    std::vector<uint32_t> triangle_materials;
+
+    std::vector<Material> materials;  ///< The last one is the default material.
+    std::vector<Texture> textures;
+    std::vector<RgbaImage> images;
+    std::vector<CameraSpec> cameras;  ///< Depth-first order of the node graph.
+    std::vector<Light> lights;
+
+    Aabb bounds;
+    SceneStats stats;
+    std::vector<std::string> warnings;  ///< Everything skipped, one line each.
+
+    /// The corners of triangle i.
+    Triangle triangle(std::size_t i) const {
+        const glm::uvec3& t = triangles[i];
+        return {positions[t.x], positions[t.y], positions[t.z]};
+    }
+};
+
+/// All triangles of a scene as corner triples, the input of an accelerator.
+std::vector<Triangle> scene_triangles(const Scene& scene);
+
+}  // namespace glint
