@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+
+#include "geometry/ray.h"
+#include "render/rng.h"
+
+namespace glint {
+
+/// One camera sample's estimate and its first-hit AOVs.
+struct SampleResult {
+    glm::vec3 radiance{0.0f};
+    bool hit = false;
+    float depth = 0.0f;  ///< Distance to the first hit; +inf when the ray escapes.
+    glm::vec3 normal{0.0f};
+    glm::vec3 albedo{0.0f};
+    uint32_t rays = 0;  ///< Rays traced for this sample, for the Mrays/s figure.
+};
+
+/// A light-transport algorithm: turns a camera ray into a radiance estimate. The renderer calls
+/// it from many threads at once, so li() must not modify the integrator.
+class Integrator {
+  public:
+    virtual ~Integrator() = default;
+    virtual SampleResult li(const Ray& ray, Rng& rng) const = 0;
+};
+
+}  // namespace glint

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <functional>
+
+namespace glint {
+
+/// A rectangle of pixels [x0, x1) x [y0, y1).
+struct Tile {
+    int x0, y0, x1, y1;
+};
+
+/// Runs body(tile) for every tile of a width x height image on `threads` worker threads
+/// (threads <= 1 runs inline, for debugging). Tiles are handed out in a fixed order from a
+/// shared counter; each is processed by one thread, sequentially inside. The first exception a
+/// body throws is rethrown here after all workers have stopped; the rest of the tiles are
+/// skipped.
+void parallel_for_tiles(int width, int height, int tile_size, int threads,
+                        const std::function<void(const Tile&)>& body);
+
+/// The number of hardware threads (at least 1).
+int hardware_threads();
+
+}  // namespace glint

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace glint {
+
+constexpr float pi = 3.14159265358979323846f;
+
+/// Offset of sample i inside its pixel, in [0, 1)^2: the R2 low-discrepancy sequence (Roberts
+/// 2018) started at the centre, so sample 0 goes through the pixel centre and any prefix of
+/// samples is well stratified.
+inline glm::vec2 pixel_sample_offset(uint32_t i) {
+    constexpr double a1 = 0.7548776662466927, a2 = 0.5698402909980532;  // 1/phi2, 1/phi2^2.
+    const double x = 0.5 + a1 * double(i), y = 0.5 + a2 * double(i);
+    return {float(x - std::floor(x)), float(y - std::floor(y))};
+}
+
+/// An orthonormal basis with n as its third axis (Duff et al. 2017, branchless).
+struct Frame {
+    glm::vec3 t, b, n;
+
+    explicit Frame(const glm::vec3& normal) : n(normal) {
+        const float sign = std::copysign(1.0f, n.z);
+        const float a = -1.0f / (sign + n.z);
+        const float c = n.x * n.y * a;
+        t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
+        b = {c, sign + n.y * n.y * a, -n.y};
+    }
+    glm::vec3 to_world(const glm::vec3& v) const { return v.x * t + v.y * b + v.z * n; }
+};
+
+/// A cosine-distributed direction about +Z (Malley's method); its pdf is cos(theta) / pi.
+inline glm::vec3 sample_cosine_hemisphere(glm::vec2 u) {
+    const float r = std::sqrt(u.x);
+    const float phi = 2.0f * pi * u.y;
+    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u.x))};
+}
+
+}  // namespace glint

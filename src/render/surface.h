@@ -1,0 +1,27 @@
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "accel/accelerator.h"
+#include "scene/scene.h"
+
+namespace glint {
+
+/// Everything shading needs to know about a ray's hit point.
+struct SurfacePoint {
+    glm::vec3 position;
+    glm::vec3 position_error;    ///< Per-component bound on the rounding error of position.
+    glm::vec3 geometric_normal;  ///< Unit; the side the corners wind counter-clockwise around.
+    glm::vec3 shading_normal;    ///< Unit; interpolated vertex normal, on the geometric side.
+    glm::vec2 texcoords[2];
+    glm::vec4 color;  ///< Interpolated COLOR_0.
+    uint32_t material;
+    bool front_face;  ///< The ray arrived from the geometric normal's side.
+};
+
+/// Interpolates the hit's attributes. Degenerate vertex normals fall back to the face normal.
+SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit);
+
+}  // namespace glint
