@@ -1,0 +1,106 @@
+#include "app/cli.h"
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <iostream>
+
+#include "image/image_io.h"
+#include "image/tonemap.h"
+
+namespace glint {
+namespace {
+
+constexpr const char* version = "glint 0.1.0";
+constexpr int max_dimension = 32768;
+
+/// Parses "WxH" into positive sizes no larger than max_dimension.
+bool parse_resolution(const std::string& s, int& w, int& h) {
+    const auto x = s.find_first_of("xX");
+    if (x == std::string::npos) return false;
+    auto parse = [](const char* b, const char* e, int& v) {
+        auto [p, ec] = std::from_chars(b, e, v);
+        return ec == std::errc() && p == e && v > 0 && v <= max_dimension;
+    };
+    return parse(s.data(), s.data() + x, w) && parse(s.data() + x + 1, s.data() + s.size(), h);
+}
+
+/// Usage checks that need more than one argument or the file system.
+void check_render_args(const RenderArgs& a) {
+    namespace fs = std::filesystem;
+    if (!can_write_image(a.output))
+        throw CLI::ValidationError("-o", "cannot write images of type '" +
+                                             a.output.extension().string() +
+                                             "': " + a.output.string());
+    const fs::path folder = a.output.parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !fs::is_directory(folder, ec))
+        throw CLI::ValidationError("-o", "folder does not exist: " + folder.string());
+    if (fs::exists(a.output, ec) && fs::exists(a.scene, ec) &&
+        fs::equivalent(a.output, a.scene, ec))
+        throw CLI::ValidationError("-o",
+                                   "output would overwrite the input scene: " + a.output.string());
+}
+
+}  // namespace
+
+CommandLine parse_command_line(int argc, const char* const* argv) {
+    CLI::App app{"glint: a CPU ray tracer for glTF 2.0 scenes", "glint"};
+    app.set_version_flag("--version", version);
+    app.require_subcommand(1);
+
+    RenderArgs r;
+    std::string resolution;
+    CLI::App* render = app.add_subcommand("render", "Render a glTF scene to PNG or EXR");
+    render->add_option("scene", r.scene, "The .gltf or .glb file")->required();
+    render->add_option("-o,--output", r.output, "Output image; .png (sRGB) or .exr (linear + AOVs)")
+        ->required();
+    render
+        ->add_option("--res", resolution,
+                     "Output size WxH (default: 1280x720 or the camera's aspect)")
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                int w, h;
+                return parse_resolution(s, w, h)
+                           ? std::string()
+                           : "expected WxH with sizes 1 to 32768, got '" + s + "'";
+            },
+            "WxH"));
+    render->add_option("--spp", r.spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
+    render->add_option("--threads", r.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 4096));
+    render->add_option("--camera", r.camera,
+                       "Camera: index in depth-first node order, or node name");
+    render->add_option("--scene", r.scene_index, "glTF scene index (default: the file's default)")
+        ->check(CLI::NonNegativeNumber);
+    render->add_option("--seed", r.seed, "Random seed");
+    render->add_option("--exposure", r.exposure, "Exposure in stops, for PNG output")
+        ->check(CLI::Range(-64.0f, 64.0f));
+    render
+        ->add_option("--tonemap", r.tonemap,
+                     "PNG tone curve: neutral (Khronos PBR Neutral) or none")
+        ->check(CLI::IsMember({"neutral", "none"}));
+    render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
+
+    InfoArgs i;
+    CLI::App* info = app.add_subcommand("info", "Print what a glTF scene contains");
+    info->add_option("scene", i.scene, "The .gltf or .glb file")->required();
+    info->add_option("--scene", i.scene_index, "glTF scene index")->check(CLI::NonNegativeNumber);
+
+    CommandLine out;
+    try {
+        app.parse(argc, argv);
+        if (*render) {
+            if (!resolution.empty()) parse_resolution(resolution, r.width, r.height);
+            check_render_args(r);
+            out.render = r;
+        } else if (*info) {
+            out.info = i;
+        }
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        out.exit_code = code == 0 ? 0 : 2;
+    }
+    return out;
+}
+
+}  // namespace glint

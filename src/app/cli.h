@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace glint {
+
+/// `glint render` arguments.
+struct RenderArgs {
+    std::filesystem::path scene;
+    std::filesystem::path output;
+    int width = 0, height = 0;  ///< 0 = the camera's default resolution.
+    int spp = 16;
+    int threads = 0;
+    std::string camera = "0";
+    int scene_index = -1;
+    uint64_t seed = 0;
+    float exposure = 0.0f;
+    std::string tonemap = "neutral";
+    bool quiet = false;
+};
+
+/// `glint info` arguments.
+struct InfoArgs {
+    std::filesystem::path scene;
+    int scene_index = -1;
+};
+
+/// The parsed command line: exactly one of the commands, or an exit code when parsing already
+/// finished the job (--help, --version: 0; a usage error: 2, with the message printed).
+struct CommandLine {
+    std::optional<RenderArgs> render;
+    std::optional<InfoArgs> info;
+    std::optional<int> exit_code;
+};
+
+CommandLine parse_command_line(int argc, const char* const* argv);
+
+}  // namespace glint

@@ -1,0 +1,13 @@
+#pragma once
+
+#include "app/cli.h"
+
+namespace glint {
+
+/// `glint render`: load, build, render, write, report. Returns the exit code; throws Error.
+int run_render(const RenderArgs& args);
+
+/// `glint info`: load and describe the scene. Returns the exit code; throws Error.
+int run_info(const InfoArgs& args);
+
+}  // namespace glint
