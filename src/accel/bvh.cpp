@@ -137,7 +137,7 @@ Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
         stack.push_back({left, task.begin, mid, task.depth + 1});
         stack.push_back({left + 1, mid, task.end, task.depth + 1});
     }
-    if (ids.empty()) nodes_[0] = {Aabb{}, 0, 0};  // An empty root that every ray misses.
+    if (ids.empty()) nodes_.clear();  // Nothing to hit; traversal checks for this.
 
     triangles_.reserve(ids.size());
     for (uint32_t id : ids) triangles_.push_back(prepare(triangles[id]));
@@ -149,7 +149,8 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
     Ray ray = ray_in;
     std::optional<Hit> best;
     const glm::vec3 sum = ray.origin + ray.dir;  // NaN or inf in any component shows up here.
-    if (!std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max)) return best;
+    if (nodes_.empty() || !std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max))
+        return best;
     const glm::vec3 inv_dir = inverse_direction(ray.dir);
     const RayFrame frame = make_ray_frame(ray);
     if (slab_entry(nodes_[0].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max) ==

@@ -107,8 +107,12 @@ std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame
     const float num_s = num * sign;
     if (!(abs_den > 0.0f && num_s >= t_min * abs_den && num_s <= t_max * abs_den))
         return std::nullopt;
+    // The scaled test above and the division can round differently; checking the returned t
+    // too keeps callers that advance t_min past a hit (alpha masks) from seeing it again.
+    const float t = num / den;
+    if (!(t >= t_min && t <= t_max)) return std::nullopt;
     const float inv = 1.0f / sum;
-    return TriangleHit{num / den, e1 * inv, e2 * inv};
+    return TriangleHit{t, e1 * inv, e2 * inv};
 }
 
 }  // namespace glint
