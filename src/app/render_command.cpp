@@ -37,9 +37,8 @@ int run_render(const RenderArgs& args) {
 
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    Environment environment;
+    const Environment environment = default_environment(scene);
     if (scene.lights.empty()) {
-        environment.radiance = glm::vec3(1.0f);
         if (!args.quiet)
             std::cerr << "glint: " << scene.source
                       << " has no punctual lights; lighting it with a uniform white environment\n";

@@ -73,9 +73,13 @@ void check_size(const ImageSpec& spec) {
 
 /// A temporary name beside the target, keeping its extension so OIIO picks the same format.
 fs::path temp_path_for(const fs::path& path) {
+    std::string name = ".";
+    name += path.stem().string();
+    name += ".tmp";
+    name += std::to_string(getpid());
+    name += path.extension().string();
     fs::path tmp = path;
-    tmp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(getpid()) +
-                         path.extension().string());
+    tmp.replace_filename(name);
     return tmp;
 }
 
