@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# glint_test(NAME SOURCES... ) builds one GoogleTest executable and registers its tests.
+# Tests run with the repository's root as working directory, so paths like scenes/ resolve.
+function(glint_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE glint_app GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300)
+endfunction()
+
+glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp)
+glint_test(accel_test accel/bvh_test.cpp)
+glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp)
+glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp)
+glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp)
+glint_test(golden_test golden/golden_test.cpp)
+
+# The command line as a user meets it: exit codes, messages, untouched outputs.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:glint>
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/cli)
+set_tests_properties(cli PROPERTIES TIMEOUT 300)

@@ -1,0 +1,111 @@
+#include "accel/bvh.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <limits>
+#include <random>
+
+namespace glint {
+namespace {
+
+std::vector<Triangle> random_soup(int n, unsigned seed, float size = 0.1f) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::vector<Triangle> tris;
+    for (int i = 0; i < n; ++i) {
+        const glm::vec3 c{u(gen), u(gen), u(gen)};
+        tris.push_back({c + size * glm::vec3{u(gen), u(gen), u(gen)},
+                        c + size * glm::vec3{u(gen), u(gen), u(gen)},
+                        c + size * glm::vec3{u(gen), u(gen), u(gen)}});
+    }
+    return tris;
+}
+
+std::optional<Hit> brute_force(const std::vector<Triangle>& tris, Ray ray) {
+    std::optional<Hit> best;
+    for (uint32_t i = 0; i < tris.size(); ++i)
+        if (auto h = intersect(prepare(tris[i]), ray)) {
+            best = Hit{h->t, h->u, h->v, i};
+            ray.t_max = h->t;
+        }
+    return best;
+}
+
+Ray random_ray(std::mt19937& gen) {
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    Ray r{{2 * u(gen), 2 * u(gen), 2 * u(gen)}, glm::normalize(glm::vec3{u(gen), u(gen), u(gen)})};
+    return r;
+}
+
+TEST(Bvh, MatchesBruteForceOnRandomRays) {
+    const auto tris = random_soup(3000, 1);
+    const Bvh bvh(tris);
+    std::mt19937 gen(2);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        Ray ray = random_ray(gen);
+        if (i % 3 == 0) ray.t_max = 1.0f;
+        if (i % 5 == 0) ray.t_min = 0.5f;
+        const auto expected = brute_force(tris, ray);
+        const auto got = bvh.intersect(ray);
+        ASSERT_EQ(expected.has_value(), got.has_value()) << "ray " << i;
+        EXPECT_EQ(bvh.occluded(ray), expected.has_value()) << "ray " << i;
+        if (expected) {
+            ++hits;
+            EXPECT_EQ(got->t, expected->t) << "ray " << i;
+            // Equal t on two triangles is possible only where they touch; prims match otherwise.
+            if (got->prim != expected->prim) {
+                EXPECT_EQ(got->t, expected->t);
+            } else {
+                EXPECT_EQ(got->u, expected->u);
+                EXPECT_EQ(got->v, expected->v);
+            }
+        }
+    }
+    EXPECT_GT(hits, 2000);
+}
+
+TEST(Bvh, HandlesDegenerateInput) {
+    // Empty scene.
+    const Bvh empty(std::vector<Triangle>{});
+    EXPECT_FALSE(empty.intersect(Ray{{0, 0, 5}, {0, 0, -1}}));
+    EXPECT_FALSE(empty.occluded(Ray{{0, 0, 5}, {0, 0, -1}}));
+
+    // Many triangles with one and the same centroid, and NaN triangles mixed in.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<Triangle> tris;
+    for (int i = 0; i < 100; ++i) {
+        const float s = 1.0f + float(i);
+        tris.push_back({{-s, -s, float(i)}, {s, -s, float(i)}, {0, 2 * s, float(i)}});
+        tris.push_back({{nan, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    }
+    const Bvh bvh(tris);
+    const auto hit = bvh.intersect(Ray{{0, 0, 1000}, {0, 0, -1}});
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->prim, 198u);  // The triangle at z = 99 is the nearest.
+    EXPECT_FLOAT_EQ(hit->t, 901.0f);
+    EXPECT_GE(bvh.node_count(), 3u);  // Coincident centroids were still split.
+}
+
+TEST(Bvh, AnyHitRespectsTheSegment) {
+    const std::vector<Triangle> tris{{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}};
+    const Bvh bvh(tris);
+    Ray ray{{0, 0, 2}, {0, 0, -1}};
+    ray.t_max = 1.5f;
+    EXPECT_FALSE(bvh.occluded(ray));
+    ray.t_max = 2.5f;
+    EXPECT_TRUE(bvh.occluded(ray));
+    ray.t_min = 2.1f;
+    EXPECT_FALSE(bvh.occluded(ray));
+}
+
+TEST(Bvh, SahTreeIsShallowAndCompact) {
+    const auto tris = random_soup(100000, 3, 0.01f);
+    const Bvh bvh(tris);
+    EXPECT_LT(bvh.depth(), 40);
+    EXPECT_LT(bvh.memory_bytes(), tris.size() * 120);
+}
+
+}  // namespace
+}  // namespace glint

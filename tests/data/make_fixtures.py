@@ -1,0 +1,560 @@
+#!/usr/bin/env python3
+"""Writes the hand-made glTF fixtures of tests/scene/gltf_loader_test.cpp into tests/data/gltf/.
+
+Each fixture exercises one loader feature with a triangle or two whose values the test knows
+exactly. The output is checked in; run this script (Python 3, standard library only) only to
+regenerate it:
+
+    python3 tests/data/make_fixtures.py
+"""
+
+import base64
+import json
+import math
+import os
+import struct
+import zlib
+
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gltf")
+
+# glTF enums.
+BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT, UNSIGNED_INT, FLOAT = 5120, 5121, 5122, 5123, 5125, 5126
+POINTS, LINES, TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN = 0, 1, 4, 5, 6
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+NEAREST, LINEAR = 9728, 9729
+CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT = 33071, 33648, 10497
+
+FORMATS = {BYTE: "b", UNSIGNED_BYTE: "B", SHORT: "h", UNSIGNED_SHORT: "H", UNSIGNED_INT: "I",
+           FLOAT: "f"}
+COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+
+
+def pad4(data, fill=b"\0"):
+    return data + fill * (-len(data) % 4)
+
+
+def pack(ctype, values):
+    return struct.pack("<%d%s" % (len(values), FORMATS[ctype]), *values)
+
+
+def flat(rows):
+    return [c for row in rows for c in row]
+
+
+class Gltf:
+    """A glTF document under construction with one binary buffer."""
+
+    def __init__(self):
+        self.doc = {"asset": {"version": "2.0", "generator": "glint make_fixtures.py"}}
+        self.bin = b""
+
+    def add(self, key, item):
+        """Appends item to the top-level array `key`; returns its index."""
+        self.doc.setdefault(key, []).append(item)
+        return len(self.doc[key]) - 1
+
+    def view(self, data, stride=None, target=None):
+        """A bufferView over `data`, placed at the next 4-byte boundary of the buffer."""
+        self.bin = pad4(self.bin)
+        v = {"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(data)}
+        if stride is not None:
+            v["byteStride"] = stride
+        if target is not None:
+            v["target"] = target
+        self.bin += data
+        return self.add("bufferViews", v)
+
+    def accessor(self, view, ctype, count, type_, offset=0, normalized=False, bounds=None):
+        a = {"componentType": ctype, "count": count, "type": type_}
+        if view is not None:
+            a["bufferView"] = view
+        if offset:
+            a["byteOffset"] = offset
+        if normalized:
+            a["normalized"] = True
+        if bounds is not None:
+            rows = bounds
+            a["min"] = [min(r[i] for r in rows) for i in range(len(rows[0]))]
+            a["max"] = [max(r[i] for r in rows) for i in range(len(rows[0]))]
+        return self.add("accessors", a)
+
+    def data(self, ctype, type_, rows, target=ARRAY_BUFFER, normalized=False):
+        """A tightly packed accessor over its own bufferView; POSITION-like rows get min/max."""
+        comps = COMPONENTS[type_]
+        values = flat(rows) if comps > 1 else list(rows)
+        view = self.view(pack(ctype, values), target=target)
+        bounds = rows if (type_ == "VEC3" and ctype == FLOAT) else None
+        return self.accessor(view, ctype, len(values) // comps, type_, normalized=normalized,
+                             bounds=bounds)
+
+    def positions(self, rows):
+        return self.data(FLOAT, "VEC3", rows)
+
+    def indices(self, ctype, values):
+        return self.data(ctype, "SCALAR", values, target=ELEMENT_ARRAY_BUFFER)
+
+    def mesh(self, primitives, name=None):
+        m = {"primitives": primitives}
+        if name:
+            m["name"] = name
+        return self.add("meshes", m)
+
+    def node(self, **fields):
+        return self.add("nodes", fields)
+
+    def scene(self, nodes):
+        self.doc["scenes"] = [{"nodes": nodes}]
+        self.doc["scene"] = 0
+
+    def finish_buffer(self, uri):
+        self.bin = pad4(self.bin)
+        buf = {"byteLength": len(self.bin)}
+        if uri is not None:
+            buf["uri"] = uri
+        self.doc["buffers"] = [buf]
+
+    def write_datauri(self, name):
+        self.bin = pad4(self.bin)  # Before encoding, so that byteLength matches the data.
+        self.finish_buffer("data:application/octet-stream;base64," +
+                           base64.b64encode(self.bin).decode("ascii"))
+        write_json(name, self.doc)
+
+    def write_external(self, name):
+        bin_name = os.path.splitext(name)[0] + ".bin"
+        self.finish_buffer(bin_name)
+        write_json(name, self.doc)
+        with open(os.path.join(OUT, bin_name), "wb") as f:
+            f.write(self.bin)
+
+    def write_glb(self, name):
+        self.finish_buffer(None)
+        js = pad4(json.dumps(self.doc, separators=(",", ":")).encode("utf-8"), b" ")
+        bn = pad4(self.bin)
+        chunks = (struct.pack("<II", len(js), 0x4E4F534A) + js +
+                  struct.pack("<II", len(bn), 0x004E4942) + bn)
+        header = struct.pack("<4sII", b"glTF", 2, 12 + len(chunks))
+        with open(os.path.join(OUT, name), "wb") as f:
+            f.write(header + chunks)
+
+
+def to_json(value, depth=0):
+    """JSON with one key per line but arrays of numbers and strings kept on one line."""
+    pad, inner = "  " * depth, "  " * (depth + 1)
+    if isinstance(value, dict) and value:
+        items = [inner + json.dumps(k) + ": " + to_json(v, depth + 1) for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(value, list) and any(isinstance(v, (dict, list)) for v in value):
+        return "[\n" + ",\n".join(inner + to_json(v, depth + 1) for v in value) + "\n" + pad + "]"
+    if isinstance(value, list):
+        return "[" + ", ".join(json.dumps(v) for v in value) + "]"
+    return json.dumps(value)
+
+
+def write_json(name, doc):
+    with open(os.path.join(OUT, name), "w", encoding="utf-8") as f:
+        f.write(to_json(doc) + "\n")
+
+
+def write_text(name, text):
+    with open(os.path.join(OUT, name), "w", encoding="utf-8") as f:
+        f.write(text)
+
+
+def write_png(name, width, height, rgba_rows):
+    """An 8-bit RGBA PNG with no gAMA/sRGB chunks; rgba_rows[y][x] = (r, g, b, a), row 0 on top."""
+    raw = b"".join(b"\0" + bytes(flat(row)) for row in rgba_rows)
+
+    def chunk(kind, payload):
+        return (struct.pack(">I", len(payload)) + kind + payload +
+                struct.pack(">I", zlib.crc32(kind + payload) & 0xFFFFFFFF))
+
+    png = (b"\x89PNG\r\n\x1a\n" +
+           chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
+           chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+    with open(os.path.join(OUT, name), "wb") as f:
+        f.write(png)
+
+
+def quat(axis, degrees):
+    """glTF quaternion (x, y, z, w) for a rotation about a unit axis."""
+    h = math.radians(degrees) / 2
+    s = math.sin(h)
+    return [axis[0] * s, axis[1] * s, axis[2] * s, math.cos(h)]
+
+
+TRI = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+UP = [[0, 0, 1]] * 3
+
+
+def unit_triangle(g, with_normals=True):
+    """A primitive for the triangle (0,0,0) (1,0,0) (0,1,0), facing +Z."""
+    attrs = {"POSITION": g.positions(TRI)}
+    if with_normals:
+        attrs["NORMAL"] = g.data(FLOAT, "VEC3", UP)
+    return {"attributes": attrs}
+
+
+# --- Fixtures -----------------------------------------------------------------------------------
+
+
+def triangle_datauri():
+    g = Gltf()
+    prim = {"attributes": {"POSITION": g.positions(TRI), "NORMAL": g.data(FLOAT, "VEC3", UP)},
+            "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2])}
+    g.mesh([prim], "triangle")
+    g.scene([g.node(mesh=0, name="triangle")])
+    g.write_datauri("triangle_datauri.gltf")
+
+
+def external_buffer():
+    g = Gltf()
+    idx = g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])
+    pos = g.positions([[-1, -1, 0.5], [1, -1, 0.5], [1, 1, 0.5], [-1, 1, 0.5]])
+    nrm = g.data(FLOAT, "VEC3", [[0, 0, 1]] * 4)
+    g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm}, "indices": idx}], "quad")
+    g.scene([g.node(mesh=0)])
+    g.write_external("external_buffer.gltf")
+
+
+def no_indices():
+    g = Gltf()
+    rows = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 0, 0], [3, 0, 0], [2, 1, 0]]
+    g.mesh([{"attributes": {"POSITION": g.positions(rows),
+                            "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 6)},
+             "mode": TRIANGLES}])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("no_indices.gltf")
+
+
+QUAD = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+PERMUTED = [3, 0, 1, 1, 2, 3]  # Two CCW triangles of QUAD, not starting at 0.
+
+
+def indexed_quad(name, ctype):
+    g = Gltf()
+    prim = {"attributes": {"POSITION": g.positions(QUAD),
+                           "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 4)},
+            "indices": g.indices(ctype, PERMUTED)}
+    g.mesh([prim])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(name)
+
+
+def strip():
+    # Zig-zag along x, all CCW seen from +Z once the odd triangle is flipped as glTF 3.7.2.1 says.
+    g = Gltf()
+    rows = [[0, 1, 0], [0, 0, 0], [1, 1, 0], [1, 0, 0], [2, 1, 0]]
+    g.mesh([{"attributes": {"POSITION": g.positions(rows),
+                            "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 5)},
+             "mode": TRIANGLE_STRIP}])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("strip.gltf")
+
+
+def fan():
+    g = Gltf()
+    rows = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [-1, 1, 0]]
+    g.mesh([{"attributes": {"POSITION": g.positions(rows),
+                            "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 5)},
+             "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2, 3, 4]), "mode": TRIANGLE_FAN}])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("fan.gltf")
+
+
+def interleaved_stride():
+    # Indices first (so the interleaved view has a nonzero byteOffset), then one view of
+    # 16 junk bytes followed by 3 x (POSITION 12 + NORMAL 12 + TEXCOORD_0 8) = 32-byte records.
+    g = Gltf()
+    idx = g.indices(UNSIGNED_SHORT, [0, 1, 2])
+    pos = [[0, 0, 0], [2, 0, 0], [0, 2, 0]]
+    nrm = [[0.6, 0, 0.8], [0, 0.6, 0.8], [0, 0, 1]]
+    uv = [[0.25, 0.5], [0.75, 0.5], [0.25, 1.0]]
+    data = pack(FLOAT, [99.0, -99.0, 99.0, -99.0])
+    for p, n, t in zip(pos, nrm, uv):
+        data += pack(FLOAT, p + n + t)
+    view = g.view(data, stride=32, target=ARRAY_BUFFER)
+    attrs = {"POSITION": g.accessor(view, FLOAT, 3, "VEC3", offset=16, bounds=pos),
+             "NORMAL": g.accessor(view, FLOAT, 3, "VEC3", offset=28),
+             "TEXCOORD_0": g.accessor(view, FLOAT, 3, "VEC2", offset=40)}
+    g.mesh([{"attributes": attrs, "indices": idx}])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("interleaved_stride.gltf")
+
+
+def normalized_attrs():
+    g = Gltf()
+    # Primitive 0: TEXCOORD_0 as normalized u8 (padded to a 4-byte stride), COLOR_0 u8 VEC4.
+    uv8 = g.view(b"".join(bytes(t) + b"\0\0" for t in [[0, 255], [255, 0], [51, 102]]), stride=4,
+                 target=ARRAY_BUFFER)
+    p0 = {"attributes": {
+        "POSITION": g.positions(TRI),
+        "NORMAL": g.data(FLOAT, "VEC3", UP),
+        "TEXCOORD_0": g.accessor(uv8, UNSIGNED_BYTE, 3, "VEC2", normalized=True),
+        "COLOR_0": g.data(UNSIGNED_BYTE, "VEC4", [[255, 0, 0, 255], [0, 255, 0, 128],
+                                                  [0, 0, 255, 0]], normalized=True)}}
+    # Primitive 1: TEXCOORD_0 as normalized u16, COLOR_0 float VEC3 (alpha becomes 1).
+    p1 = {"attributes": {
+        "POSITION": g.positions([[2, 0, 0], [3, 0, 0], [2, 1, 0]]),
+        "NORMAL": g.data(FLOAT, "VEC3", UP),
+        "TEXCOORD_0": g.data(UNSIGNED_SHORT, "VEC2", [[0, 65535], [65535, 0], [13107, 32768]],
+                             normalized=True),
+        "COLOR_0": g.data(FLOAT, "VEC3", [[0.1, 0.2, 0.3], [0.4, 0.5, 0.6], [0.7, 0.8, 0.9]])}}
+    g.mesh([p0, p1])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("normalized_attrs.gltf")
+
+
+def sparse():
+    g = Gltf()
+    # Primitive 0: a base quad with vertices 1 and 3 replaced through u16 sparse indices.
+    base = g.view(pack(FLOAT, flat(QUAD)), target=ARRAY_BUFFER)
+    final0 = [[0, 0, 0], [2, 0, 0], [1, 1, 0], [0, 3, 0]]
+    a0 = g.accessor(base, FLOAT, 4, "VEC3", bounds=final0)
+    g.doc["accessors"][a0]["sparse"] = {
+        "count": 2,
+        "indices": {"bufferView": g.view(pack(UNSIGNED_SHORT, [1, 3])),
+                    "componentType": UNSIGNED_SHORT},
+        "values": {"bufferView": g.view(pack(FLOAT, [2, 0, 0, 0, 3, 0]))}}
+    p0 = {"attributes": {"POSITION": a0, "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 4)},
+          "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])}
+    # Primitive 1: no bufferView (all zeros) with vertices 1 and 2 set through u8 sparse indices.
+    final1 = [[0, 0, 0], [4, 0, 0], [0, 4, 0]]
+    a1 = g.accessor(None, FLOAT, 3, "VEC3", bounds=final1)
+    g.doc["accessors"][a1]["sparse"] = {
+        "count": 2,
+        "indices": {"bufferView": g.view(pack(UNSIGNED_BYTE, [1, 2])),
+                    "componentType": UNSIGNED_BYTE},
+        "values": {"bufferView": g.view(pack(FLOAT, [4, 0, 0, 0, 4, 0]))}}
+    p1 = {"attributes": {"POSITION": a1, "NORMAL": g.data(FLOAT, "VEC3", UP)}}
+    g.mesh([p0, p1])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("sparse.gltf")
+
+
+def matrix_vs_trs():
+    # Node 0 (matrix) and node 1 (TRS) both are T(1,2,3) * Rz(90) * S(2,3,1). Node 2 scales by 2
+    # and moves by (10,0,0); its child node 3 moves by (0,1,0) and turns 90 degrees about X.
+    g = Gltf()
+    g.mesh([unit_triangle(g)], "shared")
+    matrix = [0, 2, 0, 0, -3, 0, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]  # Column-major.
+    g.node(name="by_matrix", mesh=0, matrix=matrix)
+    g.node(name="by_trs", mesh=0, translation=[1, 2, 3], rotation=quat([0, 0, 1], 90),
+           scale=[2, 3, 1])
+    g.node(name="parent", children=[3], translation=[10, 0, 0], scale=[2, 2, 2])
+    g.node(name="child", mesh=0, translation=[0, 1, 0], rotation=quat([1, 0, 0], 90))
+    g.scene([0, 1, 2])
+    g.write_datauri("matrix_vs_trs.gltf")
+
+
+def mirrored():
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.node(name="mirror_x", mesh=0, scale=[-1, 1, 1])
+    g.node(name="mirror_z", mesh=0, scale=[1, 1, -1])
+    g.node(name="turned", mesh=0, scale=[-1, -1, 1])  # A half turn, not a mirror.
+    # A triangle in the plane x + z = 1 (normal (1,0,1)/sqrt 2), mirrored and stretched in x:
+    # only the inverse transpose keeps its normal perpendicular.
+    tilted = [[1, 0, 0], [1, 1, 0], [0, 0, 1]]
+    g.mesh([{"attributes": {"POSITION": g.positions(tilted),
+                            "NORMAL": g.data(FLOAT, "VEC3", [[0.5 ** 0.5, 0, 0.5 ** 0.5]] * 3)}}])
+    g.node(name="stretched_mirror", mesh=1, scale=[-2, 1, 1])
+    g.scene([0, 1, 2, 3])
+    g.write_datauri("mirrored.gltf")
+
+
+def no_normals():
+    # A non-planar quad (corner 3 lifted), scaled non-uniformly by its node so that the flat
+    # normals differ from those computed in the mesh's own space.
+    g = Gltf()
+    rows = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 1]]
+    uv = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    g.mesh([{"attributes": {"POSITION": g.positions(rows),
+                            "TEXCOORD_0": g.data(FLOAT, "VEC2", uv)},
+             "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])}])
+    g.scene([g.node(mesh=0, scale=[1, 1, 2])])
+    g.write_datauri("no_normals.gltf")
+
+
+def points_lines():
+    g = Gltf()
+    pos = g.positions(TRI)
+    g.mesh([{"attributes": {"POSITION": pos}, "mode": POINTS},
+            {"attributes": {"POSITION": pos}, "mode": LINES,
+             "indices": g.indices(UNSIGNED_SHORT, [0, 1, 1, 2])},
+            {"attributes": {"POSITION": pos}, "mode": TRIANGLES}], "mixed")
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("points_lines.gltf")
+
+
+def cameras():
+    # DFS order is ortho_cam (node 3, depth 2) before persp_cam (node 1, depth 1): node 0 lists
+    # its children as [2, 1]. Breadth-first order would differ.
+    g = Gltf()
+    g.doc["cameras"] = [
+        {"name": "persp", "type": "perspective",
+         "perspective": {"yfov": 0.7, "aspectRatio": 1.5, "znear": 0.1, "zfar": 100}},
+        {"name": "ortho", "type": "orthographic",
+         "orthographic": {"xmag": 2, "ymag": 1.5, "znear": 0.1, "zfar": 100}},
+        {"name": "noaspect", "type": "perspective", "perspective": {"yfov": 1.0, "znear": 0.1}}]
+    g.node(name="rig", children=[2, 1], translation=[0, 0, 5], scale=[2, 2, 2])
+    g.node(name="persp_cam", camera=0, translation=[1, 0, 0])
+    g.node(name="group", children=[3], translation=[0, 0, -1])
+    g.node(name="ortho_cam", camera=1, translation=[0, 1, 0], rotation=quat([0, 1, 0], 90))
+    g.node(camera=2, translation=[0, 0, 10])  # Unnamed: takes the camera's name.
+    g.scene([0, 4])
+    write_json("cameras.gltf", g.doc)
+
+
+def lights():
+    g = Gltf()
+    g.doc["extensionsUsed"] = ["KHR_lights_punctual"]
+    g.doc["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"name": "bulb", "type": "point", "color": [1, 0.5, 0.25], "intensity": 10, "range": 5},
+        {"name": "spot", "type": "spot", "intensity": 20,
+         "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}},
+        {"name": "sun", "type": "directional", "color": [0.9, 0.9, 1], "intensity": 3}]}}
+
+    def light(i):
+        return {"KHR_lights_punctual": {"light": i}}
+
+    g.node(name="bulb_node", translation=[1, 2, 3], extensions=light(0))
+    g.node(name="spot_parent", children=[2], translation=[0, 5, 0], scale=[3, 3, 3])
+    g.node(name="spot_node", translation=[1, 0, 0], rotation=quat([1, 0, 0], 90),
+           extensions=light(1))
+    g.node(name="sun_node", rotation=quat([1, 0, 0], -90), extensions=light(2))
+    g.scene([0, 1, 3])
+    write_json("lights.gltf", g.doc)
+
+
+def materials():
+    # 2x2 RGBA texture; colour channels are sRGB-encoded, alpha is linear.
+    write_png("materials_2x2.png", 2, 2,
+              [[(128, 0, 255, 255), (255, 128, 0, 255)], [(0, 0, 0, 128), (64, 191, 32, 255)]])
+    g = Gltf()
+    g.doc["extensionsUsed"] = ["KHR_materials_emissive_strength"]
+    g.doc["images"] = [{"uri": "materials_2x2.png"}]
+    g.doc["samplers"] = [{"wrapS": CLAMP_TO_EDGE, "wrapT": MIRRORED_REPEAT, "magFilter": NEAREST,
+                          "minFilter": LINEAR}]
+    g.doc["textures"] = [{"sampler": 0, "source": 0}]
+    g.doc["materials"] = [
+        {"name": "masked", "doubleSided": True, "alphaMode": "MASK", "alphaCutoff": 0.3,
+         "pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 0.75], "metallicFactor": 0.25,
+                                  "roughnessFactor": 0.625,
+                                  "baseColorTexture": {"index": 0, "texCoord": 1}}},
+        {"name": "glow", "alphaMode": "BLEND", "emissiveFactor": [1, 0.5, 0],
+         "emissiveTexture": {"index": 0},
+         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}}]
+    uv0 = g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])
+    uv1 = g.data(FLOAT, "VEC2", [[0.5, 0.5], [0.75, 0.5], [0.5, 0.75]])
+    p0 = {"attributes": {"POSITION": g.positions(TRI), "TEXCOORD_0": uv0, "TEXCOORD_1": uv1},
+          "material": 0}
+    p1 = {"attributes": {"POSITION": g.positions([[2, 0, 0], [3, 0, 0], [2, 1, 0]]),
+                         "TEXCOORD_0": uv0}, "material": 1}
+    p2 = {"attributes": {"POSITION": g.positions([[4, 0, 0], [5, 0, 0], [4, 1, 0]])}}
+    g.mesh([p0, p1, p2])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("materials.gltf")
+
+
+def scene_select():
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.node(name="in_scene_0", mesh=0)
+    g.node(name="in_scene_1_a", mesh=0, translation=[10, 0, 0])
+    g.node(name="in_scene_1_b", mesh=0, translation=[20, 0, 0])
+    g.doc["scenes"] = [{"name": "first", "nodes": [0]}, {"name": "second", "nodes": [1, 2]}]
+    g.doc["scene"] = 1
+    g.write_datauri("scene_select.gltf")
+
+
+def mesh_glb():
+    g = Gltf()
+    pos = g.positions([[0, 0, -1], [2, 0, -1], [2, 1, -1], [0, 1, -1]])
+    nrm = g.data(FLOAT, "VEC3", [[0, 0, 1]] * 4)
+    idx = g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])
+    g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm}, "indices": idx}], "glb_quad")
+    g.scene([g.node(mesh=0)])
+    g.write_glb("mesh.glb")
+
+
+# --- Broken files: each must make load_gltf throw glint::Error --------------------------------
+
+
+def errors():
+    write_text("bad_json.gltf", '{"asset": {"version": "2.0"}, "nodes": [\n')
+
+    # Index 3 into a 3-vertex triangle.
+    g = Gltf()
+    prim = unit_triangle(g)
+    prim["indices"] = g.indices(UNSIGNED_SHORT, [0, 1, 3])
+    g.mesh([prim])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("bad_index.gltf")
+
+    # POSITION claims 4 vertices in a bufferView holding 3.
+    g = Gltf()
+    prim = unit_triangle(g, with_normals=False)
+    g.doc["accessors"][prim["attributes"]["POSITION"]]["count"] = 4
+    g.mesh([prim])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("bad_accessor_range.gltf")
+
+    # An 8-byte stride under 12-byte VEC3 float positions.
+    g = Gltf()
+    view = g.view(pack(FLOAT, flat(TRI) + [0] * 3), stride=8, target=ARRAY_BUFFER)
+    g.mesh([{"attributes": {"POSITION": g.accessor(view, FLOAT, 3, "VEC3", bounds=TRI)}}])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("bad_stride.gltf")
+
+    # Node 0 -> node 1 -> node 0.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.node(name="a", mesh=0, children=[1])
+    g.node(name="b", children=[0])
+    g.scene([0])
+    g.write_datauri("bad_cycle.gltf")
+
+    # A required extension glint does not implement.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.scene([g.node(mesh=0)])
+    g.doc["extensionsUsed"] = ["EXT_meshopt_compression"]
+    g.doc["extensionsRequired"] = ["EXT_meshopt_compression"]
+    g.write_datauri("bad_extension.gltf")
+
+    # A perspective camera with a zero field of view.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0, "znear": 0.1}}]
+    g.node(mesh=0)
+    g.node(name="broken_cam", camera=0)
+    g.scene([0, 1])
+    g.write_datauri("bad_camera.gltf")
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    triangle_datauri()
+    external_buffer()
+    no_indices()
+    indexed_quad("u8_indices.gltf", UNSIGNED_BYTE)
+    indexed_quad("u32_indices.gltf", UNSIGNED_INT)
+    strip()
+    fan()
+    interleaved_stride()
+    normalized_attrs()
+    sparse()
+    matrix_vs_trs()
+    mirrored()
+    no_normals()
+    points_lines()
+    cameras()
+    lights()
+    materials()
+    scene_select()
+    mesh_glb()
+    errors()
+
+
+if __name__ == "__main__":
+    main()

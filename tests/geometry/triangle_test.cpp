@@ -1,0 +1,244 @@
+#include "geometry/triangle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <random>
+
+namespace glint {
+namespace {
+
+const Triangle unit{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+
+// Both intersectors, so every hand-made case checks the oracle and the production version.
+struct Both {
+    std::optional<TriangleHit> ref, fast;
+};
+Both both(const Triangle& tri, const Ray& ray) {
+    return {intersect_reference(tri, ray), intersect(prepare(tri), ray)};
+}
+
+TEST(Triangle, CentreHitGivesDistanceAndBarycentrics) {
+    const Ray ray{{0.25f, 0.25f, 2.0f}, {0, 0, -1}};
+    for (auto h : {both(unit, ray).ref, both(unit, ray).fast}) {
+        ASSERT_TRUE(h);
+        EXPECT_NEAR(h->t, 2.0f, 1e-6f);
+        EXPECT_NEAR(h->u, 0.25f, 1e-6f);
+        EXPECT_NEAR(h->v, 0.25f, 1e-6f);
+    }
+}
+
+TEST(Triangle, MissOutsideEachEdge) {
+    for (glm::vec3 target :
+         {glm::vec3(-0.1f, 0.5f, 0), glm::vec3(0.5f, -0.1f, 0), glm::vec3(0.6f, 0.6f, 0)}) {
+        const Ray ray{target + glm::vec3(0, 0, 1), {0, 0, -1}};
+        auto [ref, fast] = both(unit, ray);
+        EXPECT_FALSE(ref);
+        EXPECT_FALSE(fast);
+    }
+}
+
+TEST(Triangle, EdgesAndVerticesAreInclusive) {
+    for (glm::vec3 target : {glm::vec3(0.5f, 0, 0), glm::vec3(0, 0.5f, 0), glm::vec3(0.5f, 0.5f, 0),
+                             glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}) {
+        const Ray ray{target + glm::vec3(0, 0, 1), {0, 0, -1}};
+        auto [ref, fast] = both(unit, ray);
+        EXPECT_TRUE(ref) << target.x << "," << target.y;
+        EXPECT_TRUE(fast) << target.x << "," << target.y;
+    }
+}
+
+TEST(Triangle, RayInThePlaneIsAMiss) {
+    const Ray ray{{-1, 0.2f, 0}, {1, 0, 0}};
+    auto [ref, fast] = both(unit, ray);
+    EXPECT_FALSE(ref);
+    EXPECT_FALSE(fast);
+}
+
+TEST(Triangle, BackFaceIsHitWithTheSameBarycentrics) {
+    const Ray front{{0.2f, 0.3f, 1}, {0, 0, -1}};
+    const Ray back{{0.2f, 0.3f, -1}, {0, 0, 1}};
+    auto f = intersect(prepare(unit), front), b = intersect(prepare(unit), back);
+    ASSERT_TRUE(f);
+    ASSERT_TRUE(b);
+    EXPECT_NEAR(f->u, b->u, 1e-6f);
+    EXPECT_NEAR(f->v, b->v, 1e-6f);
+    EXPECT_NEAR(b->t, 1.0f, 1e-6f);
+}
+
+TEST(Triangle, SegmentLimitsAreRespected) {
+    Ray ray{{0.25f, 0.25f, 2.0f}, {0, 0, -1}};
+    ray.t_max = 1.999f;
+    EXPECT_FALSE(intersect(prepare(unit), ray));
+    EXPECT_FALSE(intersect_reference(unit, ray));
+    ray.t_max = 2.001f;
+    EXPECT_TRUE(intersect(prepare(unit), ray));
+    ray.t_min = 2.001f;
+    ray.t_max = 10.0f;
+    EXPECT_FALSE(intersect(prepare(unit), ray));
+    EXPECT_FALSE(intersect_reference(unit, ray));
+    // Behind the origin.
+    const Ray behind{{0.25f, 0.25f, -1.0f}, {0, 0, -1}};
+    EXPECT_FALSE(intersect(prepare(unit), behind));
+    EXPECT_FALSE(intersect_reference(unit, behind));
+}
+
+TEST(Triangle, DegenerateTrianglesAreMissed) {
+    const Triangle line{{0, 0, 0}, {1, 1, 0}, {2, 2, 0}};
+    const Triangle point{{1, 1, 0}, {1, 1, 0}, {1, 1, 0}};
+    for (const Triangle& t : {line, point}) {
+        const Ray ray{{1, 1, 1}, {0, 0, -1}};
+        auto [ref, fast] = both(t, ray);
+        EXPECT_FALSE(ref);
+        EXPECT_FALSE(fast);
+    }
+}
+
+TEST(Triangle, NanRaysAndTrianglesAreMissed) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const Ray nan_dir{{0.25f, 0.25f, 1}, {nan, 0, -1}};
+    const Ray nan_origin{{nan, 0.25f, 1}, {0, 0, -1}};
+    const Triangle nan_tri{{0, 0, 0}, {nan, 0, 0}, {0, 1, 0}};
+    EXPECT_FALSE(intersect(prepare(unit), nan_dir));
+    EXPECT_FALSE(intersect(prepare(unit), nan_origin));
+    EXPECT_FALSE(intersect(prepare(nan_tri), Ray{{0.1f, 0.1f, 1}, {0, 0, -1}}));
+    EXPECT_FALSE(intersect_reference(unit, nan_dir));
+    EXPECT_FALSE(intersect_reference(nan_tri, Ray{{0.1f, 0.1f, 1}, {0, 0, -1}}));
+}
+
+TEST(Triangle, ResultDoesNotDependOnSceneScale) {
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Triangle t{
+            {u(gen), u(gen), u(gen)}, {u(gen), u(gen), u(gen)}, {u(gen), u(gen), u(gen)}};
+        const glm::vec3 o{u(gen) * 3, u(gen) * 3, u(gen) * 3};
+        const glm::vec3 aim =
+            (t.p0 + t.p1 + t.p2) / 3.0f + 0.3f * glm::vec3{u(gen), u(gen), u(gen)};
+        const glm::vec3 d = glm::normalize(aim - o);
+        const auto base = intersect(prepare(t), Ray{o, d});
+        hits += base.has_value();
+        for (float s : {1e-4f, 1e4f}) {
+            const Triangle ts{t.p0 * s, t.p1 * s, t.p2 * s};
+            const auto scaled = intersect(prepare(ts), Ray{o * s, d});
+            ASSERT_EQ(base.has_value(), scaled.has_value()) << "case " << i << " scale " << s;
+            if (base) {
+                EXPECT_NEAR(scaled->t / s, base->t, 1e-4f * (1 + base->t));
+                EXPECT_NEAR(scaled->u, base->u, 1e-4f);
+                EXPECT_NEAR(scaled->v, base->v, 1e-4f);
+            }
+        }
+    }
+    EXPECT_GT(hits, 5000);  // The cases really exercise hits.
+}
+
+TEST(Triangle, SmallTriangleFarAwayKeepsItsPrecision) {
+    // A 1 cm triangle seen from 100 m: the plain 3x3 form loses (distance / size)^2 = 1e8 in
+    // relative precision here and misclassifies rays; the ray-sheared form loses only 1e4.
+    const Triangle tiny{{100.0f, 0, 0}, {100.01f, 0, 0}, {100.0f, 0.01f, 0}};
+    const glm::vec3 origin{0, 0, 100.0f};
+    for (float a : {0.2f, 0.33f, 0.5f}) {
+        const glm::vec3 target = tiny.p0 + a * (tiny.p1 - tiny.p0) + 0.3f * (tiny.p2 - tiny.p0);
+        const Ray ray{origin, glm::normalize(target - origin)};
+        const auto hit = intersect(prepare(tiny), ray);
+        ASSERT_TRUE(hit) << a;
+        EXPECT_NEAR(hit->u, a, 0.01f);
+        EXPECT_NEAR(hit->v, 0.3f, 0.01f);
+        EXPECT_NEAR(hit->t, glm::length(target - origin), 1e-3f);
+    }
+}
+
+/// Distance of barycentrics from the triangle's boundary.
+double boundary_distance(const TriangleHit& h) {
+    return std::min({double(h.u), double(h.v), 1.0 - double(h.u) - double(h.v)});
+}
+
+TEST(Triangle, ProductionAgreesWithReferenceOnAMillionRandomCases) {
+    std::mt19937 gen(12345);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int hits = 0, disagreements = 0;
+    constexpr int cases = 1'000'000;
+    for (int i = 0; i < cases; ++i) {
+        const Triangle t{
+            {u(gen), u(gen), u(gen)}, {u(gen), u(gen), u(gen)}, {u(gen), u(gen), u(gen)}};
+        // Aim near the triangle so about half of the rays hit.
+        const float a = 1.3f * (u(gen) + 1) * 0.5f - 0.15f, b = 1.3f * (u(gen) + 1) * 0.5f - 0.15f;
+        const glm::vec3 target = t.p0 + a * (t.p1 - t.p0) + b * (t.p2 - t.p0) * (1 - a);
+        const glm::vec3 origin{u(gen) * 4, u(gen) * 4, u(gen) * 4};
+        Ray ray{origin, glm::normalize(target - origin)};
+        ray.t_min = (i % 7 == 0) ? 0.5f : 0.0f;
+        ray.t_max = (i % 11 == 0) ? 3.0f : std::numeric_limits<float>::infinity();
+        const auto ref = intersect_reference(t, ray);
+        const auto fast = intersect(prepare(t), ray);
+        hits += ref.has_value();
+        // Float results are as good as the problem's conditioning allows: scale tolerances by
+        // kappa = |Q| |B| |C| / |D0|, large for rays grazing the plane or sliver triangles.
+        const glm::dvec3 B = glm::dvec3(t.p1 - t.p0), C = glm::dvec3(t.p2 - t.p0);
+        const glm::dvec3 Q(ray.dir);
+        const double kappa = glm::length(Q) * glm::length(B) * glm::length(C) /
+                             std::abs(glm::dot(Q, glm::cross(B, C)));
+        const float tol = float(1e-5 * std::max(1.0, kappa));
+        if (ref.has_value() != fast.has_value()) {
+            // Only cases within rounding of an edge or a t limit may differ.
+            const TriangleHit& h = ref ? *ref : *fast;
+            const bool near_edge = boundary_distance(h) < tol;
+            const bool near_limit =
+                std::abs(h.t - ray.t_min) < 1e-4f || std::abs(h.t - ray.t_max) < 1e-4f;
+            ASSERT_TRUE(near_edge || near_limit)
+                << "case " << i << ": reference " << (ref ? "hit" : "miss") << ", t " << h.t
+                << " u " << h.u << " v " << h.v << " kappa " << kappa;
+            ++disagreements;
+            continue;
+        }
+        if (ref) {
+            ASSERT_NEAR(fast->t, ref->t, tol * (4.0f + ref->t)) << "case " << i;
+            ASSERT_NEAR(fast->u, ref->u, tol) << "case " << i;
+            ASSERT_NEAR(fast->v, ref->v, tol) << "case " << i;
+        }
+    }
+    EXPECT_GT(hits, cases / 4);
+    EXPECT_LT(disagreements, cases / 10000);
+}
+
+TEST(Triangle, SharedEdgesAndVerticesAreWatertight) {
+    // A fan of triangles around a shared centre vertex, in a random plane: rays aimed exactly at
+    // points of the shared edges and at the centre must hit at least one triangle.
+    std::mt19937 gen(99);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int rays = 0;
+    for (int fan = 0; fan < 200; ++fan) {
+        const glm::vec3 centre{u(gen), u(gen), u(gen)};
+        const glm::vec3 axis_a = glm::normalize(glm::vec3{u(gen), u(gen), u(gen)});
+        const glm::vec3 axis_b =
+            glm::normalize(glm::cross(axis_a, glm::vec3{u(gen), u(gen), u(gen)}));
+        constexpr int spokes = 7;
+        std::vector<glm::vec3> rim;
+        for (int k = 0; k < spokes; ++k) {
+            const float angle = 2.0f * 3.14159265f * (k + 0.3f * u(gen)) / spokes;
+            rim.push_back(centre + (0.5f + 0.4f * u(gen)) *
+                                       (std::cos(angle) * axis_a + std::sin(angle) * axis_b));
+        }
+        std::vector<PreparedTriangle> tris;
+        for (int k = 0; k < spokes; ++k)
+            tris.push_back(prepare({centre, rim[k], rim[(k + 1) % spokes]}));
+        for (int r = 0; r < 500; ++r) {
+            const glm::vec3 origin{u(gen) * 5, u(gen) * 5, u(gen) * 5};
+            const int k = r % spokes;
+            // Exactly a float point on the spoke (centre, rim[k]), or the centre itself.
+            const float s = r % 5 == 0 ? 0.0f : 0.5f * (u(gen) + 1);
+            const glm::vec3 target = centre + s * (rim[k] - centre);
+            const Ray ray{origin, glm::normalize(target - origin)};
+            bool any = false;
+            for (const auto& t : tris) any = any || intersect(t, ray).has_value();
+            ASSERT_TRUE(any) << "fan " << fan << " ray " << r << " escaped";
+            ++rays;
+        }
+    }
+    EXPECT_EQ(rays, 100000);
+}
+
+}  // namespace
+}  // namespace glint

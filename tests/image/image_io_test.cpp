@@ -1,0 +1,119 @@
+#include "image/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "base/error.h"
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+    const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test_output" / "image_io";
+    fs::create_directories(dir);
+    return dir;
+}
+
+Film gradient_film() {
+    Film film(8, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x) {
+            FilmPixel& p = film.at(x, y);
+            p.rgb = {x / 8.0f, y / 4.0f, 0.5f};
+            p.alpha = x < 4 ? 1.0f : 0.0f;
+            p.depth = x < 4 ? float(x + 1) : std::numeric_limits<float>::infinity();
+            p.normal = {0, 0, 1};
+            p.albedo = {0.1f, 0.2f, 0.3f};
+        }
+    return film;
+}
+
+TEST(ImageIo, ExrHoldsLinearRgbaAndTheAovChannels) {
+    const fs::path out = temp_dir() / "aov.exr";
+    write_image(gradient_film(), out, {});
+    auto in = OIIO::ImageInput::open(out.string());
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
+    std::sort(names.begin(), names.end());
+    const std::vector<std::string> expected{"A", "B", "G",        "N.X",      "N.Y",     "N.Z",
+                                            "R", "Z", "albedo.B", "albedo.G", "albedo.R"};
+    EXPECT_EQ(names, expected);
+    std::vector<float> px(spec.width * spec.height * spec.nchannels);
+    ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+    auto channel = [&](const char* name, int x, int y) {
+        const int c = spec.channelindex(name);
+        return px[(y * spec.width + x) * spec.nchannels + c];
+    };
+    EXPECT_FLOAT_EQ(channel("R", 3, 1), 3 / 8.0f);  // Linear, unchanged by any tone curve.
+    EXPECT_FLOAT_EQ(channel("G", 3, 1), 0.25f);
+    EXPECT_FLOAT_EQ(channel("Z", 2, 0), 3.0f);
+    EXPECT_TRUE(std::isinf(channel("Z", 6, 0)));
+    EXPECT_FLOAT_EQ(channel("A", 6, 0), 0.0f);
+    EXPECT_FLOAT_EQ(channel("albedo.B", 0, 0), 0.3f);
+    EXPECT_FLOAT_EQ(channel("N.Z", 0, 0), 1.0f);
+}
+
+TEST(ImageIo, PngIsSrgbEncoded8Bit) {
+    const fs::path out = temp_dir() / "srgb.png";
+    Film film(2, 1);
+    film.at(0, 0).rgb = glm::vec3(0.2158605f);  // The sRGB decode of 128 / 255.
+    film.at(1, 0).rgb = glm::vec3(1.0f);
+    write_image(film, out, {0.0f, Tonemap::none});
+    auto in = OIIO::ImageInput::open(out.string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
+    unsigned char px[6];
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px));
+    EXPECT_EQ(px[0], 128);
+    EXPECT_EQ(px[3], 255);
+}
+
+TEST(ImageIo, FailedWriteLeavesTheOldFileAndNoTemporary) {
+    const fs::path dir = temp_dir() / "readonly";
+    fs::create_directories(dir);
+    const fs::path out = dir / "keep.png";
+    { std::ofstream(out) << "previous"; }
+    // A path inside a missing folder cannot be written; nothing may appear or change.
+    EXPECT_THROW(write_image(gradient_film(), dir / "missing" / "x.png", {}), Error);
+    EXPECT_FALSE(fs::exists(dir / "missing"));
+    std::ifstream in(out);
+    std::string content;
+    in >> content;
+    EXPECT_EQ(content, "previous");
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "keep.png");
+}
+
+TEST(ImageIo, DecodesSrgbTexturesToLinear) {
+    // Write an 8-bit PNG through the PNG path, read its bytes back as a texture.
+    const fs::path out = temp_dir() / "tex.png";
+    Film film(1, 1);
+    film.at(0, 0).rgb = glm::vec3(0.2158605f);
+    write_image(film, out, {0.0f, Tonemap::none});
+    std::ifstream f(out, std::ios::binary);
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), {});
+    const RgbaImage srgb = decode_image(bytes, true);
+    const RgbaImage raw = decode_image(bytes, false);
+    ASSERT_EQ(srgb.width, 1);
+    EXPECT_NEAR(raw.pixels[0].r, 128 / 255.0f, 1e-6f);
+    EXPECT_NEAR(srgb.pixels[0].r, 0.2158605f, 1e-4f);
+    EXPECT_EQ(srgb.pixels[0].a, 1.0f);
+    EXPECT_THROW(decode_image(std::vector<unsigned char>{1, 2, 3, 4, 5}, true), Error);
+}
+
+TEST(ImageIo, KnowsWhichFormatsItCanWrite) {
+    EXPECT_TRUE(can_write_image("a.png"));
+    EXPECT_TRUE(can_write_image("a.exr"));
+    EXPECT_FALSE(can_write_image("a.gltf"));
+    EXPECT_FALSE(can_write_image("noext"));
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,104 @@
+#include "render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+
+#include "accel/bvh.h"
+#include "render/direct_integrator.h"
+#include "scene/gltf_loader.h"
+
+namespace glint {
+namespace {
+
+/// A two-triangle floor, a triangle above it and a point light: enough for shadows.
+Scene small_scene() {
+    Scene s;
+    s.source = "test";
+    s.positions = {{-2, 0, -2},   {2, 0, -2},   {2, 0, 2},    {-2, 0, 2},
+                   {-0.5f, 1, 0}, {0.5f, 1, 0}, {0, 1, -0.7f}};
+    s.normals.assign(s.positions.size(), glm::vec3(0, 1, 0));
+    s.texcoords0.assign(s.positions.size(), glm::vec2(0));
+    s.texcoords1 = s.texcoords0;
+    s.colors.assign(s.positions.size(), glm::vec4(1));
+    s.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}};
+    s.triangle_materials = {0, 0, 0};
+    s.materials.resize(1);
+    Light l;
+    l.position = {0.3f, 3, 0.2f};
+    l.intensity = 10;
+    s.lights = {l};
+    return s;
+}
+
+Film render_with(const Scene& scene, int threads, int tile, uint64_t seed = 0) {
+    const Bvh bvh(scene_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    Environment env;
+    env.radiance = glm::vec3(0.2f);
+    const DirectIntegrator integrator(tracer, env);
+    CameraSpec spec;
+    spec.to_world[3] = glm::vec4(0, 1.5f, 5, 1);
+    RenderOptions opt;
+    opt.width = 61;
+    opt.height = 43;
+    opt.spp = 4;
+    opt.threads = threads;
+    opt.tile_size = tile;
+    opt.seed = seed;
+    return render(Camera(spec, opt.width, opt.height), integrator, opt);
+}
+
+bool identical(const Film& a, const Film& b) {
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            if (std::memcmp(&a.at(x, y), &b.at(x, y), sizeof(FilmPixel)) != 0) return false;
+    return true;
+}
+
+TEST(Renderer, SameBitsForAnyThreadCountAndTileSize) {
+    const Scene scene = small_scene();
+    const Film one = render_with(scene, 1, 32);
+    EXPECT_TRUE(identical(one, render_with(scene, 2, 32)));
+    EXPECT_TRUE(identical(one, render_with(scene, 5, 7)));
+    EXPECT_FALSE(identical(one, render_with(scene, 2, 32, 1)));  // The seed matters.
+}
+
+TEST(DirectIntegrator, LambertUnderAPointLightAndItsShadow) {
+    const Scene scene = small_scene();
+    const Bvh bvh(scene_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    const Environment black;
+    const DirectIntegrator integrator(tracer, black);
+    Rng rng(0, 0, 0, 0);
+
+    // Lit floor point: L = albedo / pi * I * cos(theta) / d^2.
+    const glm::vec3 p{1.5f, 0, 1.5f};
+    const glm::vec3 to_light = scene.lights[0].position - p;
+    const float d2 = glm::dot(to_light, to_light);
+    const float expected = 10.0f / 3.14159265f * (to_light.y / std::sqrt(d2)) / d2;
+    const SampleResult lit = integrator.li(Ray{p + glm::vec3(0, 5, 0), {0, -1, 0}}, rng);
+    ASSERT_TRUE(lit.hit);
+    EXPECT_NEAR(lit.radiance.r, expected, 1e-5f);
+    EXPECT_NEAR(lit.depth, 5.0f, 1e-5f);
+    EXPECT_NEAR(lit.normal.y, 1.0f, 1e-6f);
+
+    // The occluder's shadow: the light through the occluder's centroid meets the floor here.
+    const glm::vec3 centroid{0, 1, -0.7f / 3};
+    const glm::vec3 dir = centroid - scene.lights[0].position;
+    const glm::vec3 shadow = scene.lights[0].position + dir * (scene.lights[0].position.y / -dir.y);
+    const SampleResult dark =
+        integrator.li(Ray{shadow + glm::vec3(0.0f, 0.5f, 0.0f), {0, -1, 0}}, rng);
+    ASSERT_TRUE(dark.hit);
+    EXPECT_EQ(dark.radiance, glm::vec3(0.0f));
+
+    // A miss sees the environment, with infinite depth.
+    const SampleResult miss = integrator.li(Ray{{0, 5, 0}, {0, 1, 0}}, rng);
+    EXPECT_FALSE(miss.hit);
+    EXPECT_TRUE(std::isinf(miss.depth));
+}
+
+}  // namespace
+}  // namespace glint

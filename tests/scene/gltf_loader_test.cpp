@@ -1,0 +1,633 @@
+// Loader tests on the hand-written fixtures of tests/data/gltf/ (regenerate them with
+// tests/data/make_fixtures.py). Each fixture exercises one feature with values known exactly.
+
+#include "scene/gltf_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+
+namespace glm {
+// Lets GoogleTest print triangles in failure messages.
+inline void PrintTo(const uvec3& v, std::ostream* os) {
+    *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+}  // namespace glm
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr float eps = 1e-6f;
+
+fs::path fixture(const std::string& name) {
+    return fs::path(GLINT_SOURCE_DIR) / "tests" / "data" / "gltf" / name;
+}
+
+Scene load(const std::string& name, const LoadOptions& options = {}) {
+    return load_gltf(fixture(name), options);
+}
+
+/// Component-wise |a - b| <= tol for glm vectors, with both printed on failure.
+template <int N>
+::testing::AssertionResult near(const glm::vec<N, float>& actual,
+                                const glm::vec<N, float>& expected, float tol = eps) {
+    bool ok = true;
+    for (int i = 0; i < N; ++i) ok = ok && std::abs(actual[i] - expected[i]) <= tol;
+    if (ok) return ::testing::AssertionSuccess();
+    auto str = [](const glm::vec<N, float>& v) {
+        std::string s = "(";
+        for (int i = 0; i < N; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+        return s + ")";
+    };
+    return ::testing::AssertionFailure() << "actual " << str(actual) << " vs expected "
+                                         << str(expected) << " (tol " << tol << ")";
+}
+
+/// The same triangle with the same winding: equal up to a cyclic rotation of its corners.
+bool same_cycle(const glm::uvec3& a, const glm::uvec3& b) {
+    return a == b || a == glm::uvec3(b.y, b.z, b.x) || a == glm::uvec3(b.z, b.x, b.y);
+}
+
+/// The unit geometric normal cross(p1 - p0, p2 - p0) of triangle i.
+glm::vec3 geometric_normal(const Scene& s, std::size_t i) {
+    const Triangle t = s.triangle(i);
+    return glm::normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+    return haystack.find(needle) != std::string::npos;
+}
+
+/// Loading `name` must throw glint::Error naming the file and saying `phrase`.
+void expect_load_error(const std::string& name, const std::string& phrase,
+                       const LoadOptions& options = {}) {
+    SCOPED_TRACE(name);
+    try {
+        load(name, options);
+        ADD_FAILURE() << "no exception";
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        EXPECT_TRUE(contains(msg, name)) << msg;
+        EXPECT_TRUE(contains(msg, phrase)) << "expected '" << phrase << "' in: " << msg;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "threw something other than glint::Error: " << e.what();
+    }
+}
+
+/// Every array that is per vertex or per triangle has the right length.
+void expect_consistent(const Scene& s) {
+    const std::size_t n = s.positions.size();
+    EXPECT_EQ(s.normals.size(), n);
+    EXPECT_EQ(s.texcoords0.size(), n);
+    EXPECT_EQ(s.texcoords1.size(), n);
+    EXPECT_EQ(s.colors.size(), n);
+    EXPECT_EQ(s.triangle_materials.size(), s.triangles.size());
+    ASSERT_FALSE(s.materials.empty());
+    for (const glm::uvec3& t : s.triangles) {
+        EXPECT_LT(t.x, n);
+        EXPECT_LT(t.y, n);
+        EXPECT_LT(t.z, n);
+    }
+    for (uint32_t m : s.triangle_materials) EXPECT_LT(m, s.materials.size());
+}
+
+// --- Buffers, indices, topologies -------------------------------------------------------------
+
+TEST(GltfLoader, TriangleFromDataUri) {
+    const Scene s = load("triangle_datauri.gltf");
+    expect_consistent(s);
+    EXPECT_EQ(s.source, fixture("triangle_datauri.gltf").string());
+    ASSERT_EQ(s.positions.size(), 3u);
+    EXPECT_TRUE(near(s.positions[0], glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(s.positions[1], glm::vec3(1, 0, 0)));
+    EXPECT_TRUE(near(s.positions[2], glm::vec3(0, 1, 0)));
+    ASSERT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(near(s.normals[i], glm::vec3(0, 0, 1)));
+        EXPECT_TRUE(near(s.texcoords0[i], glm::vec2(0)));
+        EXPECT_TRUE(near(s.colors[i], glm::vec4(1)));  // No COLOR_0: white.
+    }
+    // Only the appended default material, used by the material-less primitive.
+    ASSERT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.materials[0].name, "(default)");
+    EXPECT_EQ(s.triangle_materials, std::vector<uint32_t>{0});
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(1, 1, 0)));
+    EXPECT_EQ(s.stats.nodes, 1u);
+    EXPECT_EQ(s.stats.meshes, 1u);
+    EXPECT_EQ(s.stats.primitives, 1u);
+    EXPECT_EQ(s.stats.instances, 1u);
+    EXPECT_TRUE(s.warnings.empty());
+    EXPECT_TRUE(s.cameras.empty());
+    EXPECT_TRUE(s.lights.empty());
+    EXPECT_TRUE(s.textures.empty());
+    EXPECT_TRUE(s.images.empty());
+}
+
+TEST(GltfLoader, ExternalBufferFile) {
+    const Scene s = load("external_buffer.gltf");
+    expect_consistent(s);
+    const std::vector<glm::vec3> expected = {
+        {-1, -1, 0.5f}, {1, -1, 0.5f}, {1, 1, 0.5f}, {-1, 1, 0.5f}};
+    ASSERT_EQ(s.positions.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_TRUE(near(s.positions[i], expected[i])) << i;
+        EXPECT_TRUE(near(s.normals[i], glm::vec3(0, 0, 1))) << i;
+    }
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(0, 2, 3));
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(-1, -1, 0.5f)));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(1, 1, 0.5f)));
+    EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST(GltfLoader, NonIndexedTriangles) {
+    const Scene s = load("no_indices.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 6u);
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(3, 4, 5));
+    EXPECT_TRUE(near(s.positions[3], glm::vec3(2, 0, 0)));
+    EXPECT_TRUE(near(s.positions[4], glm::vec3(3, 0, 0)));
+    EXPECT_TRUE(near(s.positions[5], glm::vec3(2, 1, 0)));
+}
+
+void expect_permuted_quad(const std::string& name) {
+    SCOPED_TRACE(name);
+    const Scene s = load(name);
+    expect_consistent(s);
+    const std::vector<glm::vec3> quad = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    ASSERT_EQ(s.positions.size(), quad.size());
+    for (std::size_t i = 0; i < quad.size(); ++i) EXPECT_TRUE(near(s.positions[i], quad[i])) << i;
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(3, 0, 1));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(1, 2, 3));
+    EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST(GltfLoader, UnsignedByteIndices) {
+    expect_permuted_quad("u8_indices.gltf");
+}
+
+TEST(GltfLoader, UnsignedIntIndices) {
+    expect_permuted_quad("u32_indices.gltf");
+}
+
+TEST(GltfLoader, TriangleStripKeepsWinding) {
+    const Scene s = load("strip.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 5u);
+    ASSERT_EQ(s.triangles.size(), 3u);
+    // glTF 3.7.2.1: triangle i is (v_i, v_{i+1+i%2}, v_{i+2-i%2}).
+    EXPECT_TRUE(same_cycle(s.triangles[0], {0, 1, 2})) << ::testing::PrintToString(s.triangles[0]);
+    EXPECT_TRUE(same_cycle(s.triangles[1], {1, 3, 2})) << ::testing::PrintToString(s.triangles[1]);
+    EXPECT_TRUE(same_cycle(s.triangles[2], {2, 3, 4})) << ::testing::PrintToString(s.triangles[2]);
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_TRUE(near(geometric_normal(s, i), glm::vec3(0, 0, 1))) << "triangle " << i;
+}
+
+TEST(GltfLoader, TriangleFan) {
+    const Scene s = load("fan.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 5u);
+    ASSERT_EQ(s.triangles.size(), 3u);
+    // glTF 3.7.2.1: triangle i is (v_{i+1}, v_{i+2}, v_0).
+    EXPECT_TRUE(same_cycle(s.triangles[0], {1, 2, 0})) << ::testing::PrintToString(s.triangles[0]);
+    EXPECT_TRUE(same_cycle(s.triangles[1], {2, 3, 0})) << ::testing::PrintToString(s.triangles[1]);
+    EXPECT_TRUE(same_cycle(s.triangles[2], {3, 4, 0})) << ::testing::PrintToString(s.triangles[2]);
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_TRUE(near(geometric_normal(s, i), glm::vec3(0, 0, 1))) << "triangle " << i;
+}
+
+// --- Accessor decoding ------------------------------------------------------------------------
+
+TEST(GltfLoader, InterleavedAttributesWithStrideAndOffset) {
+    const Scene s = load("interleaved_stride.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 3u);
+    EXPECT_TRUE(near(s.positions[0], glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(s.positions[1], glm::vec3(2, 0, 0)));
+    EXPECT_TRUE(near(s.positions[2], glm::vec3(0, 2, 0)));
+    EXPECT_TRUE(near(s.normals[0], glm::vec3(0.6f, 0, 0.8f)));
+    EXPECT_TRUE(near(s.normals[1], glm::vec3(0, 0.6f, 0.8f)));
+    EXPECT_TRUE(near(s.normals[2], glm::vec3(0, 0, 1)));
+    EXPECT_TRUE(near(s.texcoords0[0], glm::vec2(0.25f, 0.5f)));
+    EXPECT_TRUE(near(s.texcoords0[1], glm::vec2(0.75f, 0.5f)));
+    EXPECT_TRUE(near(s.texcoords0[2], glm::vec2(0.25f, 1.0f)));
+    ASSERT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(2, 2, 0)));  // The junk 99s are not vertices.
+}
+
+TEST(GltfLoader, NormalizedTexcoordsAndColours) {
+    const Scene s = load("normalized_attrs.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 6u);
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(3, 4, 5));
+    EXPECT_TRUE(near(s.positions[3], glm::vec3(2, 0, 0)));
+    // Primitive 0: u8 TEXCOORD_0 (x / 255) with a 4-byte stride, u8 VEC4 COLOR_0.
+    EXPECT_TRUE(near(s.texcoords0[0], glm::vec2(0, 1)));
+    EXPECT_TRUE(near(s.texcoords0[1], glm::vec2(1, 0)));
+    EXPECT_TRUE(near(s.texcoords0[2], glm::vec2(51 / 255.0f, 102 / 255.0f)));
+    EXPECT_TRUE(near(s.colors[0], glm::vec4(1, 0, 0, 1)));
+    EXPECT_TRUE(near(s.colors[1], glm::vec4(0, 1, 0, 128 / 255.0f)));
+    EXPECT_TRUE(near(s.colors[2], glm::vec4(0, 0, 1, 0)));
+    // Primitive 1: u16 TEXCOORD_0 (x / 65535), float VEC3 COLOR_0 with alpha 1.
+    EXPECT_TRUE(near(s.texcoords0[3], glm::vec2(0, 1)));
+    EXPECT_TRUE(near(s.texcoords0[4], glm::vec2(1, 0)));
+    EXPECT_TRUE(near(s.texcoords0[5], glm::vec2(13107 / 65535.0f, 32768 / 65535.0f)));
+    EXPECT_TRUE(near(s.colors[3], glm::vec4(0.1f, 0.2f, 0.3f, 1)));
+    EXPECT_TRUE(near(s.colors[4], glm::vec4(0.4f, 0.5f, 0.6f, 1)));
+    EXPECT_TRUE(near(s.colors[5], glm::vec4(0.7f, 0.8f, 0.9f, 1)));
+    EXPECT_EQ(s.stats.primitives, 2u);
+}
+
+TEST(GltfLoader, SparseAccessors) {
+    const Scene s = load("sparse.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 7u);
+    // Primitive 0: base quad, vertices 1 and 3 substituted.
+    EXPECT_TRUE(near(s.positions[0], glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(s.positions[1], glm::vec3(2, 0, 0)));
+    EXPECT_TRUE(near(s.positions[2], glm::vec3(1, 1, 0)));
+    EXPECT_TRUE(near(s.positions[3], glm::vec3(0, 3, 0)));
+    // Primitive 1: no bufferView, so zeros with vertices 1 and 2 substituted.
+    EXPECT_TRUE(near(s.positions[4], glm::vec3(0, 0, 0), 0.0f));  // Exactly zero.
+    EXPECT_TRUE(near(s.positions[5], glm::vec3(4, 0, 0)));
+    EXPECT_TRUE(near(s.positions[6], glm::vec3(0, 4, 0)));
+    ASSERT_EQ(s.triangles.size(), 3u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(0, 2, 3));
+    EXPECT_EQ(s.triangles[2], glm::uvec3(4, 5, 6));
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(4, 4, 0)));
+}
+
+TEST(GltfLoader, BinaryGlb) {
+    const Scene s = load("mesh.glb");
+    expect_consistent(s);
+    const std::vector<glm::vec3> expected = {{0, 0, -1}, {2, 0, -1}, {2, 1, -1}, {0, 1, -1}};
+    ASSERT_EQ(s.positions.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_TRUE(near(s.positions[i], expected[i])) << i;
+        EXPECT_TRUE(near(s.normals[i], glm::vec3(0, 0, 1))) << i;
+    }
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(0, 2, 3));
+    EXPECT_EQ(s.stats.instances, 1u);
+    EXPECT_TRUE(s.warnings.empty());
+}
+
+// --- Node transforms ----------------------------------------------------------------------------
+
+TEST(GltfLoader, MatrixEqualsTrsAndHierarchyComposes) {
+    const Scene s = load("matrix_vs_trs.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 9u);
+    ASSERT_EQ(s.triangles.size(), 3u);
+    // T(1,2,3) * Rz(90) * S(2,3,1) applied to (0,0,0), (1,0,0), (0,1,0).
+    const std::vector<glm::vec3> placed = {{1, 2, 3}, {1, 4, 3}, {-2, 2, 3}};
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(near(s.positions[i], placed[i])) << "matrix node, vertex " << i;
+        EXPECT_TRUE(near(s.positions[3 + i], placed[i])) << "TRS node, vertex " << i;
+        EXPECT_TRUE(near(s.normals[i], glm::vec3(0, 0, 1)));
+        EXPECT_TRUE(near(s.normals[3 + i], glm::vec3(0, 0, 1)));
+    }
+    // Parent T(10,0,0) * S(2) over child T(0,1,0) * Rx(90).
+    const std::vector<glm::vec3> child = {{10, 2, 0}, {12, 2, 0}, {10, 2, 2}};
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(near(s.positions[6 + i], child[i])) << "child node, vertex " << i;
+        EXPECT_TRUE(near(s.normals[6 + i], glm::vec3(0, -1, 0)));
+    }
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(3, 4, 5));
+    EXPECT_EQ(s.triangles[2], glm::uvec3(6, 7, 8));
+    // One mesh, decoded once, instanced three times.
+    EXPECT_EQ(s.stats.nodes, 4u);
+    EXPECT_EQ(s.stats.meshes, 1u);
+    EXPECT_EQ(s.stats.primitives, 1u);
+    EXPECT_EQ(s.stats.instances, 3u);
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(-2, 2, 0)));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(12, 4, 3)));
+}
+
+TEST(GltfLoader, MirroringTransformSwapsWinding) {
+    const Scene s = load("mirrored.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.positions.size(), 12u);
+    ASSERT_EQ(s.triangles.size(), 4u);
+    // scale (-1, 1, 1): positions mirrored in x, normal unchanged, winding swapped.
+    EXPECT_TRUE(near(s.positions[1], glm::vec3(-1, 0, 0)));
+    EXPECT_TRUE(near(s.normals[0], glm::vec3(0, 0, 1)));
+    EXPECT_TRUE(same_cycle(s.triangles[0], {0, 2, 1})) << ::testing::PrintToString(s.triangles[0]);
+    EXPECT_TRUE(near(geometric_normal(s, 0), glm::vec3(0, 0, 1)));
+    // scale (1, 1, -1): positions unchanged (z = 0), normal flipped, winding swapped.
+    EXPECT_TRUE(near(s.positions[4], glm::vec3(1, 0, 0)));
+    EXPECT_TRUE(near(s.normals[3], glm::vec3(0, 0, -1)));
+    EXPECT_TRUE(same_cycle(s.triangles[1], {3, 5, 4})) << ::testing::PrintToString(s.triangles[1]);
+    EXPECT_TRUE(near(geometric_normal(s, 1), glm::vec3(0, 0, -1)));
+    // scale (-1, -1, 1) is a half turn (determinant +1): winding kept.
+    EXPECT_TRUE(near(s.positions[7], glm::vec3(-1, 0, 0)));
+    EXPECT_TRUE(near(s.positions[8], glm::vec3(0, -1, 0)));
+    EXPECT_TRUE(near(s.normals[6], glm::vec3(0, 0, 1)));
+    EXPECT_EQ(s.triangles[2], glm::uvec3(6, 7, 8));
+    // scale (-2, 1, 1) on the plane x + z = 1: the normal (1,0,1)/sqrt(2) becomes (-1,0,2)/sqrt(5)
+    // through the inverse transpose (the plain matrix would give (-2,0,1)/sqrt(5)).
+    EXPECT_TRUE(near(s.positions[9], glm::vec3(-2, 0, 0)));
+    EXPECT_TRUE(near(s.positions[10], glm::vec3(-2, 1, 0)));
+    EXPECT_TRUE(near(s.positions[11], glm::vec3(0, 0, 1)));
+    for (int i = 9; i < 12; ++i)
+        EXPECT_TRUE(near(s.normals[i], glm::vec3(-1, 0, 2) / std::sqrt(5.0f))) << i;
+    EXPECT_TRUE(same_cycle(s.triangles[3], {9, 11, 10}))
+        << ::testing::PrintToString(s.triangles[3]);
+    // In every case the geometric normal agrees with the shading normals.
+    for (std::size_t i = 0; i < s.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(glm::dot(geometric_normal(s, i), s.normals[s.triangles[i][k]]), 1.0f, eps)
+                << "triangle " << i << " corner " << k;
+}
+
+TEST(GltfLoader, FlatNormalsWhenNormalsMissing) {
+    const Scene s = load("no_normals.gltf");
+    expect_consistent(s);
+    // Unwelded: three vertices per triangle, attributes copied along.
+    ASSERT_EQ(s.positions.size(), 6u);
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(3, 4, 5));
+    const std::vector<glm::vec3> pos = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0},
+                                        {0, 0, 0}, {1, 1, 0}, {0, 1, 2}};  // Node scales z by 2.
+    const std::vector<glm::vec2> uv = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_TRUE(near(s.positions[i], pos[i])) << i;
+        EXPECT_TRUE(near(s.texcoords0[i], uv[i])) << i;
+    }
+    // Face normals of the world-space triangles: (0,0,1), and (2,-2,1)/3 for the lifted one
+    // (computing it before the z scale would give (1,-1,1)/sqrt(3) instead).
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(near(s.normals[i], glm::vec3(0, 0, 1))) << i;
+        EXPECT_TRUE(near(s.normals[3 + i], glm::vec3(2, -2, 1) / 3.0f)) << 3 + i;
+    }
+}
+
+TEST(GltfLoader, PointsAndLinesSkippedWithWarnings) {
+    const Scene s = load("points_lines.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.positions.size(), 3u);
+    EXPECT_TRUE(near(geometric_normal(s, 0), glm::vec3(0, 0, 1)));
+    EXPECT_EQ(s.stats.primitives, 1u);
+    ASSERT_EQ(s.warnings.size(), 2u);
+    EXPECT_TRUE(contains(s.warnings[0], "points_lines.gltf")) << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[0], "primitive 0")) << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[0], "POINTS")) << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[1], "primitive 1")) << s.warnings[1];
+    EXPECT_TRUE(contains(s.warnings[1], "LINES")) << s.warnings[1];
+}
+
+// --- Cameras and lights -----------------------------------------------------------------------
+
+/// The camera's axes are orthonormal and right-handed, and the matrix is affine.
+void expect_rigid(const glm::mat4& m) {
+    const glm::vec3 x(m[0]), y(m[1]), z(m[2]);
+    EXPECT_NEAR(glm::length(x), 1.0f, eps);
+    EXPECT_NEAR(glm::length(y), 1.0f, eps);
+    EXPECT_NEAR(glm::length(z), 1.0f, eps);
+    EXPECT_NEAR(glm::dot(x, y), 0.0f, eps);
+    EXPECT_NEAR(glm::dot(y, z), 0.0f, eps);
+    EXPECT_NEAR(glm::dot(z, x), 0.0f, eps);
+    EXPECT_TRUE(near(glm::cross(x, y), z));
+    EXPECT_TRUE(near(glm::vec4(m[0][3], m[1][3], m[2][3], m[3][3]), glm::vec4(0, 0, 0, 1)));
+}
+
+TEST(GltfLoader, CamerasInDepthFirstOrder) {
+    const Scene s = load("cameras.gltf");
+    ASSERT_EQ(s.cameras.size(), 3u);
+    // Node 0 lists children [2, 1]: the orthographic camera (two levels down) comes first.
+    const CameraSpec& ortho = s.cameras[0];
+    EXPECT_EQ(ortho.name, "ortho_cam");
+    EXPECT_EQ(ortho.projection, Projection::orthographic);
+    EXPECT_FLOAT_EQ(ortho.xmag, 2.0f);
+    EXPECT_FLOAT_EQ(ortho.ymag, 1.5f);
+    // T(0,0,5) S(2) * T(0,0,-1) * T(0,1,0) Ry(90): at (0,2,3), looking down -X.
+    EXPECT_TRUE(near(glm::vec3(ortho.to_world[3]), glm::vec3(0, 2, 3)));
+    EXPECT_TRUE(near(glm::vec3(ortho.to_world[0]), glm::vec3(0, 0, -1)));
+    EXPECT_TRUE(near(glm::vec3(ortho.to_world[1]), glm::vec3(0, 1, 0)));
+    EXPECT_TRUE(near(glm::vec3(ortho.to_world[2]), glm::vec3(1, 0, 0)));
+    expect_rigid(ortho.to_world);
+
+    const CameraSpec& persp = s.cameras[1];
+    EXPECT_EQ(persp.name, "persp_cam");  // The node's name wins over the camera's.
+    EXPECT_EQ(persp.projection, Projection::perspective);
+    EXPECT_FLOAT_EQ(persp.yfov, 0.7f);
+    EXPECT_FLOAT_EQ(persp.aspect_ratio, 1.5f);
+    // T(0,0,5) S(2) * T(1,0,0): at (2,0,5), axes unscaled.
+    EXPECT_TRUE(near(glm::vec3(persp.to_world[3]), glm::vec3(2, 0, 5)));
+    EXPECT_TRUE(near(glm::vec3(persp.to_world[0]), glm::vec3(1, 0, 0)));
+    EXPECT_TRUE(near(glm::vec3(persp.to_world[1]), glm::vec3(0, 1, 0)));
+    EXPECT_TRUE(near(glm::vec3(persp.to_world[2]), glm::vec3(0, 0, 1)));
+    expect_rigid(persp.to_world);
+
+    const CameraSpec& plain = s.cameras[2];
+    EXPECT_EQ(plain.name, "noaspect");  // Unnamed node: the camera's own name.
+    EXPECT_EQ(plain.projection, Projection::perspective);
+    EXPECT_FLOAT_EQ(plain.yfov, 1.0f);
+    EXPECT_EQ(plain.aspect_ratio, 0.0f);  // Not given in the file.
+    EXPECT_TRUE(near(glm::vec3(plain.to_world[3]), glm::vec3(0, 0, 10)));
+    expect_rigid(plain.to_world);
+}
+
+TEST(GltfLoader, PunctualLights) {
+    const Scene s = load("lights.gltf");
+    ASSERT_EQ(s.lights.size(), 3u);
+    const Light& bulb = s.lights[0];
+    EXPECT_EQ(bulb.name, "bulb");
+    EXPECT_EQ(bulb.type, LightType::point);
+    EXPECT_TRUE(near(bulb.color, glm::vec3(1, 0.5f, 0.25f)));
+    EXPECT_FLOAT_EQ(bulb.intensity, 10.0f);
+    EXPECT_FLOAT_EQ(bulb.range, 5.0f);
+    EXPECT_TRUE(near(bulb.position, glm::vec3(1, 2, 3)));
+    EXPECT_TRUE(near(bulb.direction, glm::vec3(0, 0, -1)));
+
+    const Light& spot = s.lights[1];
+    EXPECT_EQ(spot.name, "spot");
+    EXPECT_EQ(spot.type, LightType::spot);
+    EXPECT_TRUE(near(spot.color, glm::vec3(1, 1, 1)));  // Default colour.
+    EXPECT_FLOAT_EQ(spot.intensity, 20.0f);
+    EXPECT_EQ(spot.range, 0.0f);  // Infinite.
+    EXPECT_FLOAT_EQ(spot.inner_cone, 0.2f);
+    EXPECT_FLOAT_EQ(spot.outer_cone, 0.6f);
+    // T(0,5,0) S(3) * T(1,0,0) Rx(90): at (3,5,0); -Z turns to +Y, unit despite the scale.
+    EXPECT_TRUE(near(spot.position, glm::vec3(3, 5, 0)));
+    EXPECT_TRUE(near(spot.direction, glm::vec3(0, 1, 0)));
+
+    const Light& sun = s.lights[2];
+    EXPECT_EQ(sun.name, "sun");
+    EXPECT_EQ(sun.type, LightType::directional);
+    EXPECT_TRUE(near(sun.color, glm::vec3(0.9f, 0.9f, 1)));
+    EXPECT_FLOAT_EQ(sun.intensity, 3.0f);
+    EXPECT_TRUE(near(sun.direction, glm::vec3(0, -1, 0)));  // Rx(-90) turns -Z to -Y.
+
+    // No geometry: the only warning says so.
+    EXPECT_TRUE(s.triangles.empty());
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_TRUE(contains(s.warnings[0], "no triangles")) << s.warnings[0];
+}
+
+// --- Materials and textures -------------------------------------------------------------------
+
+/// The sRGB transfer function's inverse (IEC 61966-2-1), in double for a reference value.
+float srgb_to_linear(int byte) {
+    const double c = byte / 255.0;
+    return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+TEST(GltfLoader, Materials) {
+    const Scene s = load("materials.gltf");
+    expect_consistent(s);
+    EXPECT_TRUE(s.warnings.empty());
+    ASSERT_EQ(s.materials.size(), 3u);
+    EXPECT_EQ(s.triangle_materials, (std::vector<uint32_t>{0, 1, 2}));
+
+    const Material& masked = s.materials[0];
+    EXPECT_EQ(masked.name, "masked");
+    EXPECT_TRUE(near(masked.base_color_factor, glm::vec4(1, 0.5f, 0.25f, 0.75f)));
+    EXPECT_FLOAT_EQ(masked.metallic_factor, 0.25f);
+    EXPECT_FLOAT_EQ(masked.roughness_factor, 0.625f);
+    EXPECT_EQ(masked.alpha_mode, AlphaMode::mask);
+    EXPECT_FLOAT_EQ(masked.alpha_cutoff, 0.3f);
+    EXPECT_TRUE(masked.double_sided);
+    EXPECT_EQ(masked.base_color_texture.texture, 0);
+    EXPECT_EQ(masked.base_color_texture.texcoord, 1);
+    EXPECT_EQ(masked.emissive_texture.texture, -1);
+    EXPECT_TRUE(near(masked.emissive_factor, glm::vec3(0)));
+    EXPECT_FLOAT_EQ(masked.emissive_strength, 1.0f);
+
+    const Material& glow = s.materials[1];
+    EXPECT_EQ(glow.name, "glow");
+    EXPECT_TRUE(near(glow.emissive_factor, glm::vec3(1, 0.5f, 0)));
+    EXPECT_FLOAT_EQ(glow.emissive_strength, 4.0f);
+    EXPECT_EQ(glow.alpha_mode, AlphaMode::blend);
+    EXPECT_FLOAT_EQ(glow.alpha_cutoff, 0.5f);
+    EXPECT_FALSE(glow.double_sided);
+    EXPECT_EQ(glow.base_color_texture.texture, -1);
+    EXPECT_EQ(glow.emissive_texture.texture, 0);  // Same glTF texture, same colour space: shared.
+    EXPECT_EQ(glow.emissive_texture.texcoord, 0);
+    EXPECT_TRUE(near(glow.base_color_factor, glm::vec4(1)));
+    EXPECT_FLOAT_EQ(glow.metallic_factor, 1.0f);
+    EXPECT_FLOAT_EQ(glow.roughness_factor, 1.0f);
+
+    const Material& fallback = s.materials[2];
+    EXPECT_EQ(fallback.name, "(default)");
+    EXPECT_TRUE(near(fallback.base_color_factor, glm::vec4(1)));
+    EXPECT_EQ(fallback.alpha_mode, AlphaMode::opaque);
+    EXPECT_EQ(fallback.base_color_texture.texture, -1);
+
+    ASSERT_EQ(s.textures.size(), 1u);
+    const Texture& tex = s.textures[0];
+    EXPECT_EQ(tex.image, 0u);
+    EXPECT_EQ(tex.sampler.wrap_s, Wrap::clamp_to_edge);
+    EXPECT_EQ(tex.sampler.wrap_t, Wrap::mirrored_repeat);
+    EXPECT_EQ(tex.sampler.mag_filter, Filter::nearest);
+    EXPECT_EQ(tex.sampler.min_filter, Filter::linear);
+
+    // The 2x2 PNG, decoded from sRGB to linear; alpha stays linear.
+    ASSERT_EQ(s.images.size(), 1u);
+    const RgbaImage& img = s.images[0];
+    ASSERT_EQ(img.width, 2);
+    ASSERT_EQ(img.height, 2);
+    ASSERT_EQ(img.pixels.size(), 4u);
+    const float s128 = srgb_to_linear(128);
+    EXPECT_NEAR(s128, 0.2158605f, 1e-6f);
+    constexpr float tol = 1e-5f;  // OpenImageIO converts with a fast pow, good to ~1e-6.
+    EXPECT_TRUE(near(img.at(0, 0), glm::vec4(s128, 0, 1, 1), tol));
+    EXPECT_TRUE(near(img.at(1, 0), glm::vec4(1, s128, 0, 1), tol));
+    EXPECT_TRUE(near(img.at(0, 1), glm::vec4(0, 0, 0, 128 / 255.0f), tol));
+    EXPECT_TRUE(near(img.at(1, 1),
+                     glm::vec4(srgb_to_linear(64), srgb_to_linear(191), srgb_to_linear(32), 1),
+                     tol));
+
+    // TEXCOORD_1 of the first primitive, which the base colour texture reads.
+    EXPECT_TRUE(near(s.texcoords1[0], glm::vec2(0.5f, 0.5f)));
+    EXPECT_TRUE(near(s.texcoords1[1], glm::vec2(0.75f, 0.5f)));
+    EXPECT_TRUE(near(s.texcoords1[2], glm::vec2(0.5f, 0.75f)));
+    EXPECT_TRUE(near(s.texcoords0[1], glm::vec2(1, 0)));
+    EXPECT_TRUE(near(s.texcoords0[2], glm::vec2(0, 1)));
+}
+
+// --- Scene selection --------------------------------------------------------------------------
+
+TEST(GltfLoader, DefaultSceneAndExplicitScene) {
+    const Scene by_default = load("scene_select.gltf");  // "scene": 1
+    ASSERT_EQ(by_default.triangles.size(), 2u);
+    EXPECT_EQ(by_default.stats.nodes, 2u);
+    EXPECT_TRUE(near(by_default.positions[0], glm::vec3(10, 0, 0)));
+    EXPECT_TRUE(near(by_default.positions[3], glm::vec3(20, 0, 0)));
+
+    const Scene first = load("scene_select.gltf", LoadOptions{0});
+    ASSERT_EQ(first.triangles.size(), 1u);
+    EXPECT_EQ(first.stats.nodes, 1u);
+    EXPECT_TRUE(near(first.positions[0], glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(first.positions[1], glm::vec3(1, 0, 0)));
+
+    const Scene second = load("scene_select.gltf", LoadOptions{1});
+    ASSERT_EQ(second.positions.size(), by_default.positions.size());
+    for (std::size_t i = 0; i < second.positions.size(); ++i)
+        EXPECT_TRUE(near(second.positions[i], by_default.positions[i])) << i;
+}
+
+TEST(GltfLoader, SceneIndexOutOfRangeThrows) {
+    expect_load_error("scene_select.gltf", "scene 2 does not exist", LoadOptions{2});
+}
+
+// --- Broken files -----------------------------------------------------------------------------
+
+TEST(GltfLoaderErrors, MissingFile) {
+    expect_load_error("does_not_exist.gltf", "no such file");
+}
+
+TEST(GltfLoaderErrors, InvalidJson) {
+    expect_load_error("bad_json.gltf", "parse error");
+}
+
+TEST(GltfLoaderErrors, IndexPastVertexCount) {
+    expect_load_error("bad_index.gltf", "index 3 exceeds vertex count 3");
+}
+
+TEST(GltfLoaderErrors, AccessorPastEndOfBufferView) {
+    expect_load_error("bad_accessor_range.gltf", "bytes 0 to 48 of bufferView 0, which has 36");
+}
+
+TEST(GltfLoaderErrors, StrideSmallerThanElement) {
+    expect_load_error("bad_stride.gltf", "byteStride 8 is smaller than its element size 12");
+}
+
+TEST(GltfLoaderErrors, NodeCycle) {
+    expect_load_error("bad_cycle.gltf", "cycle");
+}
+
+TEST(GltfLoaderErrors, UnsupportedRequiredExtension) {
+    expect_load_error("bad_extension.gltf",
+                      "required extension EXT_meshopt_compression is not supported");
+}
+
+TEST(GltfLoaderErrors, PerspectiveCameraWithZeroFov) {
+    expect_load_error("bad_camera.gltf", "yfov");
+}
+
+}  // namespace
+}  // namespace glint
