@@ -32,7 +32,7 @@ SampleResult DirectIntegrator::li(const Ray& ray, Rng& rng) const {
     const glm::vec3 ng = s.front_face ? s.geometric_normal : -s.geometric_normal;
     const glm::vec3 ns = s.front_face ? s.shading_normal : -s.shading_normal;
     out.normal = ns;
-    const glm::vec3 origin = offset_ray_origin(s.position, s.position_error, ng, ng);
+    const glm::vec3 origin = offset_ray_origin(s.shading_position, s.position_error, ng, ng);
     const glm::vec3 diffuse = albedo / pi;
 
     for (const Light& light : scene.lights) {

@@ -1,5 +1,6 @@
 #include "render/surface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -33,6 +34,19 @@ SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit) {
     s.color = b0 * scene.colors[t.x] + b1 * scene.colors[t.y] + b2 * scene.colors[t.z];
     s.material = scene.triangle_materials[hit.prim];
     s.front_face = glm::dot(ray.dir, ng) < 0.0f;
+    // Lift the point above every corner's tangent plane it lies below, weighted by barycentrics.
+    // Only on the front: the vertex normals describe the front side's curvature.
+    s.shading_position = s.position;
+    if (s.front_face) {
+        const glm::vec3* corners[3] = {&p0, &p1, &p2};
+        const float weights[3] = {b0, b1, b2};
+        const uint32_t ids[3] = {t.x, t.y, t.z};
+        for (int i = 0; i < 3; ++i) {
+            const glm::vec3& n = scene.normals[ids[i]];
+            const float below = std::min(0.0f, glm::dot(s.position - *corners[i], n));
+            s.shading_position -= weights[i] * below * n;
+        }
+    }
     return s;
 }
 

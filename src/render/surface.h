@@ -12,7 +12,11 @@ namespace glint {
 /// Everything shading needs to know about a ray's hit point.
 struct SurfacePoint {
     glm::vec3 position;
-    glm::vec3 position_error;    ///< Per-component bound on the rounding error of position.
+    glm::vec3 position_error;  ///< Per-component bound on the rounding error of position.
+    /// Where rays towards lights start from: position lifted onto the vertices' tangent planes
+    /// (Hanika 2021, "Hacking the shadow terminator"), so that coarse smooth-shaded meshes do not
+    /// shadow their own lit side in facet-shaped steps. Equal to position on flat triangles.
+    glm::vec3 shading_position;
     glm::vec3 geometric_normal;  ///< Unit; the side the corners wind counter-clockwise around.
     glm::vec3 shading_normal;    ///< Unit; interpolated vertex normal, on the geometric side.
     glm::vec2 texcoords[2];
