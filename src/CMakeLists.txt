@@ -25,7 +25,9 @@ add_library(glint_render
   render/punctual_light.cpp render/direct_integrator.cpp render/parallel.cpp render/renderer.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
-add_library(glint_app app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp)
+add_library(glint_app
+  app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
+  app/interrupt_watcher.cpp app/resources.cpp)
 target_link_libraries(glint_app PUBLIC glint_render PRIVATE CLI11::CLI11)
 
 add_executable(glint app/main.cpp)

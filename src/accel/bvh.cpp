@@ -207,6 +207,13 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
     }
 }
 
+std::size_t Bvh::estimated_build_bytes(std::size_t n) {
+    // Build temporaries (boxes, centroids, ids) plus the result: prepared triangles, ids, and at
+    // most 2n nodes.
+    return n * (sizeof(BuildPrim) + sizeof(uint32_t) + sizeof(PreparedTriangle) + sizeof(uint32_t) +
+                2 * sizeof(Node));
+}
+
 std::optional<Hit> Bvh::intersect(const Ray& ray) const {
     return traverse<false>(ray);
 }

@@ -22,6 +22,10 @@ class Bvh final : public Accelerator {
   public:
     explicit Bvh(std::span<const Triangle> triangles, const BvhOptions& options = {});
 
+    /// An upper estimate of the memory a build over n triangles needs at its peak, so that
+    /// callers can refuse a scene before the kernel kills the process.
+    static std::size_t estimated_build_bytes(std::size_t n);
+
     std::optional<Hit> intersect(const Ray& ray) const override;
     bool occluded(const Ray& ray) const override;
     std::size_t memory_bytes() const override;

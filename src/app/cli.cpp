@@ -80,6 +80,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
                      "PNG tone curve: neutral (Khronos PBR Neutral) or none")
         ->check(CLI::IsMember({"neutral", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
+    render->add_flag("--save-partial", r.save_partial,
+                     "When interrupted, write the tiles rendered so far (others black)");
 
     InfoArgs i;
     CLI::App* info = app.add_subcommand("info", "Print what a glTF scene contains");

@@ -20,6 +20,7 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string tonemap = "neutral";
     bool quiet = false;
+    bool save_partial = false;  ///< On SIGINT/SIGTERM, write what was rendered so far.
 };
 
 /// `glint info` arguments.

@@ -14,7 +14,7 @@ int hardware_threads() {
 }
 
 void parallel_for_tiles(int width, int height, int tile_size, int threads,
-                        const std::function<void(const Tile&)>& body) {
+                        const std::function<void(const Tile&)>& body, std::stop_token stop) {
     const int tiles_x = (width + tile_size - 1) / tile_size;
     const int tiles_y = (height + tile_size - 1) / tile_size;
     const int count = tiles_x * tiles_y;
@@ -23,7 +23,7 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads,
         return Tile{x0, y0, std::min(x0 + tile_size, width), std::min(y0 + tile_size, height)};
     };
     if (threads <= 1) {
-        for (int i = 0; i < count; ++i) body(tile_at(i));
+        for (int i = 0; i < count && !stop.stop_requested(); ++i) body(tile_at(i));
         return;
     }
 
@@ -32,7 +32,8 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads,
     std::exception_ptr error;
     std::mutex error_mutex;
     auto worker = [&] {
-        for (int i; !failed.load(std::memory_order_relaxed) && (i = next.fetch_add(1)) < count;) {
+        for (int i; !failed.load(std::memory_order_relaxed) && !stop.stop_requested() &&
+                    (i = next.fetch_add(1)) < count;) {
             try {
                 body(tile_at(i));
             } catch (...) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <stop_token>
 
 namespace glint {
 
@@ -13,9 +14,9 @@ struct Tile {
 /// (threads <= 1 runs inline, for debugging). Tiles are handed out in a fixed order from a
 /// shared counter; each is processed by one thread, sequentially inside. The first exception a
 /// body throws is rethrown here after all workers have stopped; the rest of the tiles are
-/// skipped.
+/// skipped. A stop request skips the remaining tiles too; tiles already started finish.
 void parallel_for_tiles(int width, int height, int tile_size, int threads,
-                        const std::function<void(const Tile&)>& body);
+                        const std::function<void(const Tile&)>& body, std::stop_token stop = {});
 
 /// The number of hardware threads (at least 1).
 int hardware_threads();

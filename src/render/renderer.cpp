@@ -53,7 +53,7 @@ void render_pixel(const Camera& camera, const Integrator& integrator, const Rend
 }  // namespace
 
 Film render(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
-            RenderStats* stats, const ProgressCallback& progress) {
+            RenderStats* stats, const ProgressCallback& progress, std::stop_token stop) {
     const auto start = std::chrono::steady_clock::now();
     Film film(options.width, options.height);
     const int threads = options.threads > 0 ? options.threads : hardware_threads();
@@ -63,9 +63,13 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
     std::mutex totals_mutex;
 
     parallel_for_tiles(
-        options.width, options.height, options.tile_size, threads, [&](const Tile& t) {
+        options.width, options.height, options.tile_size, threads,
+        [&](const Tile& t) {
             Counters local;
-            for (int y = t.y0; y < t.y1; ++y)
+            int rows = 0;
+            // Polled per row, so that a stop request is honoured within a fraction of a second
+            // even at thousands of samples per pixel.
+            for (int y = t.y0; y < t.y1 && !stop.stop_requested(); ++y, ++rows)
                 for (int x = t.x0; x < t.x1; ++x)
                     render_pixel(camera, integrator, options, x, y, film.at(x, y), local);
             {
@@ -74,9 +78,10 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
                 totals.samples += local.samples;
                 totals.dropped += local.dropped;
             }
-            const uint64_t done = pixels_done += uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0);
+            const uint64_t done = pixels_done += uint64_t(t.x1 - t.x0) * uint64_t(rows);
             if (progress) progress(double(done) / total_pixels);
-        });
+        },
+        stop);
 
     if (stats) {
         stats->seconds =
@@ -84,6 +89,7 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
         stats->rays = totals.rays;
         stats->samples = totals.samples;
         stats->dropped_samples = totals.dropped;
+        stats->complete = double(pixels_done.load()) == total_pixels;
     }
     return film;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stop_token>
 
 #include "image/film.h"
 #include "render/camera.h"
@@ -25,6 +26,7 @@ struct RenderStats {
     uint64_t rays = 0;
     uint64_t samples = 0;
     uint64_t dropped_samples = 0;  ///< Samples whose radiance was NaN or infinite.
+    bool complete = true;          ///< False when a stop request left tiles unrendered (black).
 };
 
 /// Called after each finished tile with the fraction done (0..1], from any worker thread.
@@ -34,6 +36,7 @@ using ProgressCallback = std::function<void(double fraction)>;
 /// own random stream seeded by (seed, x, y, sample index), so the result is bit-identical for
 /// any thread count and tile order.
 Film render(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
-            RenderStats* stats = nullptr, const ProgressCallback& progress = {});
+            RenderStats* stats = nullptr, const ProgressCallback& progress = {},
+            std::stop_token stop = {});
 
 }  // namespace glint

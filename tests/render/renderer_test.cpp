@@ -66,6 +66,35 @@ TEST(Renderer, SameBitsForAnyThreadCountAndTileSize) {
     EXPECT_FALSE(identical(one, render_with(scene, 2, 32, 1)));  // The seed matters.
 }
 
+TEST(Renderer, StopRequestLeavesTheFilmIncomplete) {
+    const Scene scene = small_scene();
+    const Bvh bvh(scene_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    const DirectIntegrator integrator(tracer, Environment{glm::vec3(1.0f)});
+    RenderOptions opt;
+    opt.width = 64;
+    opt.height = 64;
+    opt.spp = 1;
+    std::stop_source stop;
+    int tiles = 0;
+    RenderStats stats;
+    // Stop after the first finished tile; the rest of the image stays black.
+    const Film film = render(
+        Camera(CameraSpec{}, 64, 64), integrator, opt, &stats,
+        [&](double) {
+            if (++tiles == 1) stop.request_stop();
+        },
+        stop.get_token());
+    EXPECT_FALSE(stats.complete);
+    EXPECT_LT(stats.samples, uint64_t(64 * 64));
+    EXPECT_EQ(film.at(63, 63).rgb, glm::vec3(0.0f));
+
+    RenderStats full;
+    render(Camera(CameraSpec{}, 64, 64), integrator, opt, &full);
+    EXPECT_TRUE(full.complete);
+    EXPECT_EQ(full.samples, uint64_t(64 * 64));
+}
+
 TEST(DirectIntegrator, LambertUnderAPointLightAndItsShadow) {
     const Scene scene = small_scene();
     const Bvh bvh(scene_triangles(scene));
