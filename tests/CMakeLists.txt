@@ -25,6 +25,6 @@ glint_test(golden_test golden/golden_test.cpp)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:glint>
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/cli)
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
-add_test(NAME interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/interrupt_test.sh
-         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/interrupt)
-set_tests_properties(interrupt PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/faults_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/faults)
+set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# SIGINT / SIGTERM during a render: glint stops promptly, exits 128 + signal, and writes the
-# tiles done so far only with --save-partial. Also: a render too large for memory is refused.
-# Usage: interrupt_test.sh GLINT SOURCE_DIR WORK_DIR
+# Faults while running. SIGINT / SIGTERM during a render: glint stops promptly, exits
+# 128 + signal, and writes the tiles done so far only with --save-partial. A render too large for
+# memory is refused up front. A failed write (the disk full) leaves no partial file and keeps the
+# previous image.
+# Usage: faults_test.sh GLINT SOURCE_DIR WORK_DIR
 set -uo pipefail
 glint=$1
 src=$2
@@ -45,6 +47,14 @@ msg=$("$glint" render "$src/scenes/default.gltf" -o big.png --res 32768x32768 2>
 check "[ $? -eq 1 ]" "huge render did not exit 1"
 check "grep -qE 'needs about [0-9.]+ GiB but only' <<<\"\$msg\"" "huge render message: $msg"
 check "[ ! -e big.png ]" "huge render wrote an image"
+
+# Disk full, simulated with a file-size limit (SIGXFSZ ignored, so write() fails with EFBIG).
+echo previous > full.exr
+msg=$(trap '' XFSZ; ulimit -f 8; "$glint" render "$src/scenes/default.gltf" -o full.exr --res 256x256 --spp 1 -q 2>&1)
+check "[ $? -eq 1 ]" "failed write did not exit 1"
+check "grep -q 'full.exr: cannot write image' <<<\"\$msg\"" "failed write message: $msg"
+check "[ \"\$(cat full.exr)\" = previous ]" "failed write clobbered the previous file"
+check "[ -z \"\$(ls -A | grep tmp)\" ]" "failed write left a temporary: $(ls -A)"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
