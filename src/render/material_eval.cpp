@@ -10,7 +10,7 @@ glm::vec4 lookup(const Scene& scene, const TextureRef& ref, const SurfacePoint& 
                  glm::vec4 fallback) {
     if (ref.texture < 0) return fallback;
     const Texture& tex = scene.textures[ref.texture];
-    const glm::vec2 uv = s.texcoords[ref.texcoord == 1 ? 1 : 0];
+    const glm::vec2 uv = ref.transform(s.texcoords[ref.texcoord == 1 ? 1 : 0]);
     return sample_texture(scene.images[tex.image], tex.sampler, uv);
 }
 

@@ -24,7 +24,7 @@ using gltf::Context;
 /// KHR_materials_specular is accepted because the direct shader is purely diffuse anyway.
 const std::set<std::string> supported_extensions = {
     "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_specular",
-    "KHR_mesh_quantization"};
+    "KHR_mesh_quantization", "KHR_texture_transform"};
 
 /// tinygltf image callback: keep the encoded bytes, so that decoding happens in image_io with
 /// OpenImageIO (one library for every image) and only for images a material really uses.

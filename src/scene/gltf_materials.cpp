@@ -1,5 +1,6 @@
 #include "scene/gltf_materials.h"
 
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -104,6 +105,33 @@ class TextureTable {
     std::map<std::pair<int, bool>, int> images_;
 };
 
+/// A slot's texture reference with its KHR_texture_transform, which may also override texCoord.
+/// The matrix is translation x rotation x scale, as the extension defines it.
+TextureRef texture_ref(TextureTable& textures, const tinygltf::TextureInfo& info, bool srgb,
+                       const std::string& who) {
+    TextureRef ref{textures.get(info.index, srgb, who), info.texCoord};
+    auto it = info.extensions.find("KHR_texture_transform");
+    if (it == info.extensions.end()) return ref;
+    const tinygltf::Value& t = it->second;
+    auto number = [&](const tinygltf::Value& v, float fallback) {
+        return v.IsNumber() ? float(v.GetNumberAsDouble()) : fallback;
+    };
+    auto pair = [&](const char* key, glm::vec2 fallback) {
+        if (!t.Has(key) || !t.Get(key).IsArray() || t.Get(key).ArrayLen() != 2) return fallback;
+        return glm::vec2(number(t.Get(key).Get(0), fallback.x),
+                         number(t.Get(key).Get(1), fallback.y));
+    };
+    const glm::vec2 offset = pair("offset", glm::vec2(0.0f));
+    const glm::vec2 scale = pair("scale", glm::vec2(1.0f));
+    const float rotation = t.Has("rotation") ? number(t.Get("rotation"), 0.0f) : 0.0f;
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    ref.uv_row0 = {c * scale.x, s * scale.y, offset.x};
+    ref.uv_row1 = {-s * scale.x, c * scale.y, offset.y};
+    if (t.Has("texCoord") && t.Get("texCoord").IsInt())
+        ref.texcoord = t.Get("texCoord").GetNumberAsInt();
+    return ref;
+}
+
 glm::vec3 vec3_or(const std::vector<double>& v, glm::vec3 fallback) {
     return v.size() == 3 ? glm::vec3(v[0], v[1], v[2]) : fallback;
 }
@@ -122,13 +150,11 @@ void load_materials(const Context& ctx, Scene& scene) {
         if (pbr.baseColorFactor.size() == 4)
             out.base_color_factor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1],
                                      pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
-        out.base_color_texture = {textures.get(pbr.baseColorTexture.index, true, who),
-                                  pbr.baseColorTexture.texCoord};
+        out.base_color_texture = texture_ref(textures, pbr.baseColorTexture, true, who);
         out.metallic_factor = float(pbr.metallicFactor);
         out.roughness_factor = float(pbr.roughnessFactor);
         out.emissive_factor = vec3_or(m.emissiveFactor, glm::vec3(0.0f));
-        out.emissive_texture = {textures.get(m.emissiveTexture.index, true, who),
-                                m.emissiveTexture.texCoord};
+        out.emissive_texture = texture_ref(textures, m.emissiveTexture, true, who);
         if (auto it = m.extensions.find("KHR_materials_emissive_strength");
             it != m.extensions.end() && it->second.Has("emissiveStrength"))
             out.emissive_strength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());

@@ -15,10 +15,20 @@
 
 namespace glint {
 
-/// A material slot's texture: an index into Scene::textures (-1 = none) and its UV set.
+/// A material slot's texture: an index into Scene::textures (-1 = none), its UV set, and the
+/// KHR_texture_transform affine map applied to the UVs (rows of a 2x3 matrix; identity when
+/// the extension is absent).
 struct TextureRef {
     int texture = -1;
     int texcoord = 0;
+    glm::vec3 uv_row0{1.0f, 0.0f, 0.0f};
+    glm::vec3 uv_row1{0.0f, 1.0f, 0.0f};
+
+    glm::vec2 transform(glm::vec2 uv) const {
+        const glm::vec3 h(uv, 1.0f);
+        return {uv_row0.x * h.x + uv_row0.y * h.y + uv_row0.z,
+                uv_row1.x * h.x + uv_row1.y * h.y + uv_row1.z};
+    }
 };
 
 enum class AlphaMode { opaque, mask, blend };

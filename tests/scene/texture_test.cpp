@@ -2,6 +2,7 @@
 // corner of the first row; texel centres sit at half-integers of uv * size).
 
 #include "scene/texture.h"
+#include "scene/scene.h"
 
 #include <gtest/gtest.h>
 
@@ -187,6 +188,27 @@ TEST(Texture, DegenerateInputs) {
                 EXPECT_GE(c.x, 0.0f);
                 EXPECT_LE(c.x, 1.0f);
             }
+}
+
+TEST(TextureTransform, IdentityByDefault) {
+    const TextureRef ref;
+    EXPECT_EQ(ref.transform({0.3f, 0.7f}), glm::vec2(0.3f, 0.7f));
+}
+
+TEST(TextureTransform, TranslationTimesRotationTimesScale) {
+    // KHR_texture_transform: uv' = T(offset) R(rotation) S(scale) uv, with
+    // R = [cos sin; -sin cos]. A quarter turn maps (1, 0) to (0, -1).
+    TextureRef ref;
+    const float c = std::cos(1.5707963f), s = std::sin(1.5707963f);
+    const glm::vec2 scale{2.0f, 3.0f}, offset{0.5f, 0.25f};
+    ref.uv_row0 = {c * scale.x, s * scale.y, offset.x};
+    ref.uv_row1 = {-s * scale.x, c * scale.y, offset.y};
+    const glm::vec2 a = ref.transform({1.0f, 0.0f});
+    EXPECT_NEAR(a.x, 0.5f, 1e-6f);
+    EXPECT_NEAR(a.y, 0.25f - 2.0f, 1e-6f);
+    const glm::vec2 b = ref.transform({0.0f, 1.0f});
+    EXPECT_NEAR(b.x, 0.5f + 3.0f, 1e-6f);
+    EXPECT_NEAR(b.y, 0.25f, 1e-6f);
 }
 
 }  // namespace
