@@ -20,6 +20,11 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+# Embree is optional: with it, `glint bench` measures glint's BVH side by side with Embree's.
+find_package(embree 3 QUIET)
+set(GLINT_HAS_EMBREE ${embree_FOUND})
+message(STATUS "Embree 3 for glint bench: ${GLINT_HAS_EMBREE}")
 find_package(Threads REQUIRED)
 
 add_subdirectory(src)

@@ -25,10 +25,19 @@ add_library(glint_render
   render/punctual_light.cpp render/direct_integrator.cpp render/parallel.cpp render/renderer.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
+add_library(glint_bench bench/ray_sets.cpp bench/bench_runner.cpp)
+target_link_libraries(glint_bench PUBLIC glint_render)
+if(GLINT_HAS_EMBREE)
+  target_sources(glint_accel PRIVATE accel/embree_accelerator.cpp)
+  target_link_libraries(glint_accel PRIVATE embree)
+  target_compile_definitions(glint_bench PRIVATE GLINT_HAS_EMBREE)
+endif()
+
 add_library(glint_app
   app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
-  app/interrupt_watcher.cpp app/resources.cpp)
-target_link_libraries(glint_app PUBLIC glint_render PRIVATE CLI11::CLI11)
+  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp)
+target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 
 add_executable(glint app/main.cpp)
 target_link_libraries(glint PRIVATE glint_app)

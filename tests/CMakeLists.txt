@@ -28,3 +28,4 @@ set_tests_properties(cli PROPERTIES TIMEOUT 300)
 add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/faults_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/faults)
 set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+glint_test(bench_test bench/bench_test.cpp)

@@ -24,6 +24,17 @@ bool parse_resolution(const std::string& s, int& w, int& h) {
     return parse(s.data(), s.data() + x, w) && parse(s.data() + x + 1, s.data() + s.size(), h);
 }
 
+CLI::Validator resolution_validator() {
+    return CLI::Validator(
+        [](std::string& s) {
+            int w, h;
+            return parse_resolution(s, w, h)
+                       ? std::string()
+                       : "expected WxH with sizes 1 to 32768, got '" + s + "'";
+        },
+        "WxH");
+}
+
 /// Usage checks that need more than one argument or the file system.
 void check_render_args(const RenderArgs& a) {
     namespace fs = std::filesystem;
@@ -57,14 +68,7 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     render
         ->add_option("--res", resolution,
                      "Output size WxH (default: 1280x720 or the camera's aspect)")
-        ->check(CLI::Validator(
-            [](std::string& s) {
-                int w, h;
-                return parse_resolution(s, w, h)
-                           ? std::string()
-                           : "expected WxH with sizes 1 to 32768, got '" + s + "'";
-            },
-            "WxH"));
+        ->check(resolution_validator());
     render->add_option("--spp", r.spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
     render->add_option("--threads", r.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(1, 4096));
@@ -88,6 +92,20 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     info->add_option("scene", i.scene, "The .gltf or .glb file")->required();
     info->add_option("--scene", i.scene_index, "glTF scene index")->check(CLI::NonNegativeNumber);
 
+    BenchArgs b;
+    std::string bench_resolution;
+    CLI::App* bench =
+        app.add_subcommand("bench", "Measure ray throughput (side by side with Embree)");
+    bench->add_option("scene", b.scene, "The .gltf or .glb file")->required();
+    bench->add_option("--res", bench_resolution, "Ray sets for a WxH view (default 512x512)")
+        ->check(resolution_validator());
+    bench->add_option("--threads", b.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 4096));
+    bench->add_option("--camera", b.camera, "Camera: index or node name");
+    bench->add_option("--repeat", b.repeat, "Timed repeats after a warm-up; medians are reported")
+        ->check(CLI::Range(1, 1000));
+    bench->add_flag("--json", b.json, "One JSON object on stdout instead of the table");
+
     CommandLine out;
     try {
         app.parse(argc, argv);
@@ -97,6 +115,9 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             out.render = r;
         } else if (*info) {
             out.info = i;
+        } else if (*bench) {
+            if (!bench_resolution.empty()) parse_resolution(bench_resolution, b.width, b.height);
+            out.bench = b;
         }
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);

@@ -29,11 +29,22 @@ struct InfoArgs {
     int scene_index = -1;
 };
 
+/// `glint bench` arguments.
+struct BenchArgs {
+    std::filesystem::path scene;
+    int width = 512, height = 512;
+    int threads = 0;
+    std::string camera = "0";
+    int repeat = 5;
+    bool json = false;
+};
+
 /// The parsed command line: exactly one of the commands, or an exit code when parsing already
 /// finished the job (--help, --version: 0; a usage error: 2, with the message printed).
 struct CommandLine {
     std::optional<RenderArgs> render;
     std::optional<InfoArgs> info;
+    std::optional<BenchArgs> bench;
     std::optional<int> exit_code;
 };
 

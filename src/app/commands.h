@@ -10,4 +10,8 @@ int run_render(const RenderArgs& args);
 /// `glint info`: load and describe the scene. Returns the exit code; throws Error.
 int run_info(const InfoArgs& args);
 
+/// `glint bench`: trace fixed ray sets with glint's BVH (and Embree, when built with it) and
+/// report medians and ratios. Returns the exit code; throws Error.
+int run_bench(const BenchArgs& args);
+
 }  // namespace glint

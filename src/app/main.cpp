@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     try {
         if (cmd.render) return glint::run_render(*cmd.render);
         if (cmd.info) return glint::run_info(*cmd.info);
+        if (cmd.bench) return glint::run_bench(*cmd.bench);
         return 2;
     } catch (const glint::Error& e) {
         std::cerr << "glint: error: " << e.what() << '\n';

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <span>
+
+#include "accel/accelerator.h"
+#include "geometry/triangle.h"
+
+namespace glint {
+
+/// Intel Embree 3 behind the Accelerator interface: the yardstick for glint's own BVH in
+/// `glint bench`. Built only when Embree is installed (GLINT_HAS_EMBREE). Embree is used as its
+/// documentation recommends for a static scene: default device, default build quality.
+class EmbreeAccelerator final : public Accelerator {
+  public:
+    explicit EmbreeAccelerator(std::span<const Triangle> triangles);
+    ~EmbreeAccelerator() override;
+    EmbreeAccelerator(const EmbreeAccelerator&) = delete;
+    EmbreeAccelerator& operator=(const EmbreeAccelerator&) = delete;
+
+    std::optional<Hit> intersect(const Ray& ray) const override;
+    /// As intersect(), with Embree's hint that neighbouring calls trace coherent rays.
+    std::optional<Hit> intersect_coherent(const Ray& ray) const;
+    bool occluded(const Ray& ray) const override;
+    /// Bytes Embree allocated for the scene, as reported by its memory monitor.
+    std::size_t memory_bytes() const override;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glint

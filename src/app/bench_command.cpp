@@ -1,0 +1,98 @@
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "base/error.h"
+#include "bench/bench_runner.h"
+#include "scene/gltf_loader.h"
+
+namespace glint {
+namespace {
+
+nlohmann::json to_json(const KernelFigures& f) {
+    return {{"build_ms", f.build_ms},
+            {"bytes_per_triangle", f.bytes_per_triangle},
+            {"primary_mrays", f.primary_mrays},
+            {"diffuse_mrays", f.diffuse_mrays},
+            {"shadow_mrays", f.shadow_mrays},
+            {"render_msamples", f.render_msamples},
+            {"hits", {f.primary_hits, f.diffuse_hits, f.shadow_hits}}};
+}
+
+/// glint / Embree for throughput and Embree / glint for build time: above 1, glint is ahead.
+nlohmann::json ratios(const KernelFigures& g, const KernelFigures& e) {
+    auto r = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    return {{"build", r(e.build_ms, g.build_ms)},
+            {"primary", r(g.primary_mrays, e.primary_mrays)},
+            {"diffuse", r(g.diffuse_mrays, e.diffuse_mrays)},
+            {"shadow", r(g.shadow_mrays, e.shadow_mrays)},
+            {"render", r(g.render_msamples, e.render_msamples)}};
+}
+
+void print_table(const BenchReport& r) {
+    std::printf("%s: %zu triangles, %dx%d, %d threads, median of %d\n", r.scene.c_str(),
+                r.triangles, r.width, r.height, r.threads, r.repeat);
+    std::printf("rays: %zu primary, %zu diffuse, %zu shadow\n", r.primary_rays, r.diffuse_rays,
+                r.shadow_rays);
+    const KernelFigures* e = r.embree ? &*r.embree : nullptr;
+    std::printf("%-20s %12s %12s %14s\n", "", "glint", e ? "embree" : "(no embree)",
+                e ? "ahead by" : "");
+    auto row = [&](const char* name, double g, double em, bool lower_is_better) {
+        if (!e) return (void)std::printf("%-20s %12.2f\n", name, g);
+        const double ratio = lower_is_better ? (g > 0 ? em / g : 0) : (em > 0 ? g / em : 0);
+        std::printf("%-20s %12.2f %12.2f %13.2fx\n", name, g, em, ratio);
+    };
+    const KernelFigures& g = r.glint;
+    const KernelFigures none;
+    const KernelFigures& em = e ? *e : none;
+    row("build ms", g.build_ms, em.build_ms, true);
+    row("bytes / triangle", g.bytes_per_triangle, em.bytes_per_triangle, true);
+    row("primary Mrays/s", g.primary_mrays, em.primary_mrays, false);
+    row("diffuse Mrays/s", g.diffuse_mrays, em.diffuse_mrays, false);
+    row("shadow Mrays/s", g.shadow_mrays, em.shadow_mrays, false);
+    row("render Msamples/s", g.render_msamples, em.render_msamples, false);
+    if (e && (g.primary_hits != e->primary_hits || g.diffuse_hits != e->diffuse_hits ||
+              g.shadow_hits != e->shadow_hits))
+        std::printf("note: hit counts differ (glint %llu/%llu/%llu, embree %llu/%llu/%llu)\n",
+                    (unsigned long long)g.primary_hits, (unsigned long long)g.diffuse_hits,
+                    (unsigned long long)g.shadow_hits, (unsigned long long)e->primary_hits,
+                    (unsigned long long)e->diffuse_hits, (unsigned long long)e->shadow_hits);
+}
+
+}  // namespace
+
+int run_bench(const BenchArgs& args) {
+    const Scene scene = load_gltf(args.scene);
+    for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
+    BenchSettings settings;
+    settings.width = args.width;
+    settings.height = args.height;
+    settings.threads = args.threads;
+    settings.repeat = args.repeat;
+    const float aspect = float(args.width) / float(args.height);
+    const CameraSpec camera = scene.cameras.empty() ? framing_camera(scene.bounds, aspect)
+                                                    : select_camera(scene, args.camera);
+    const BenchReport report = run_bench(scene, camera, settings);
+    if (!args.json) {
+        print_table(report);
+        return 0;
+    }
+    nlohmann::json j = {{"scene", report.scene},
+                        {"triangles", report.triangles},
+                        {"threads", report.threads},
+                        {"res", {report.width, report.height}},
+                        {"repeat", report.repeat},
+                        {"rays", {report.primary_rays, report.diffuse_rays, report.shadow_rays}},
+                        {"glint", to_json(report.glint)},
+                        {"embree", nullptr},
+                        {"ratio", nullptr}};
+    if (report.embree) {
+        j["embree"] = to_json(*report.embree);
+        j["ratio"] = ratios(report.glint, *report.embree);
+    }
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+}
+
+}  // namespace glint
