@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
+#include <glm/vec3.hpp>
 #include <iostream>
 
 #include "image/image_io.h"
@@ -22,6 +24,29 @@ bool parse_resolution(const std::string& s, int& w, int& h) {
         return ec == std::errc() && p == e && v > 0 && v <= max_dimension;
     };
     return parse(s.data(), s.data() + x, w) && parse(s.data() + x + 1, s.data() + s.size(), h);
+}
+
+/// Parses "none" (black) or "R,G,B" with finite, non-negative components.
+bool parse_environment(const std::string& s, glm::vec3& out) {
+    if (s == "none") {
+        out = glm::vec3(0.0f);
+        return true;
+    }
+    float c[3];
+    const char* p = s.data();
+    const char* end = s.data() + s.size();
+    for (int i = 0; i < 3; ++i) {
+        auto [next, ec] = std::from_chars(p, end, c[i]);
+        if (ec != std::errc() || !(c[i] >= 0.0f) || !std::isfinite(c[i])) return false;
+        p = next;
+        if (i < 2) {
+            if (p == end || *p != ',') return false;
+            ++p;
+        }
+    }
+    if (p != end) return false;
+    out = {c[0], c[1], c[2]};
+    return true;
 }
 
 CLI::Validator resolution_validator() {
@@ -84,6 +109,19 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
                      "PNG tone curve: neutral (Khronos PBR Neutral) or none")
         ->check(CLI::IsMember({"neutral", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
+    render->add_option("--integrator", r.integrator, "direct (default) or path")
+        ->check(CLI::IsMember({"direct", "path"}));
+    render->add_option("--max-depth", r.max_depth, "Path tracer bounces after the first hit")
+        ->check(CLI::Range(0, 100000));
+    std::string environment;
+    render->add_option("--env", environment, "Environment: none or a constant radiance R,G,B")
+        ->check(CLI::Validator(
+            [](std::string& s) {
+                glm::vec3 c;
+                return parse_environment(s, c) ? std::string()
+                                               : "expected none or R,G,B, got '" + s + "'";
+            },
+            "none|R,G,B"));
     render->add_flag("--save-partial", r.save_partial,
                      "When interrupted, write the tiles rendered so far (others black)");
 
@@ -111,6 +149,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         app.parse(argc, argv);
         if (*render) {
             if (!resolution.empty()) parse_resolution(resolution, r.width, r.height);
+            if (glm::vec3 c; !environment.empty() && parse_environment(environment, c))
+                r.environment = c;
             check_render_args(r);
             out.render = r;
         } else if (*info) {

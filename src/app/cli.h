@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 
@@ -20,7 +21,10 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string tonemap = "neutral";
     bool quiet = false;
-    bool save_partial = false;  ///< On SIGINT/SIGTERM, write what was rendered so far.
+    bool save_partial = false;             ///< On SIGINT/SIGTERM, write what was rendered so far.
+    std::string integrator = "direct";     ///< "direct" or "path".
+    int max_depth = 64;                    ///< Path tracer bounces after the first hit.
+    std::optional<glm::vec3> environment;  ///< --env; unset = the scene's default.
 };
 
 /// `glint info` arguments.

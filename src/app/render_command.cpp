@@ -11,6 +11,7 @@
 #include "base/error.h"
 #include "image/image_io.h"
 #include "render/direct_integrator.h"
+#include "render/path_integrator.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 
@@ -62,11 +63,16 @@ int run_render(const RenderArgs& args) {
 
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const Environment environment = default_environment(scene);
-    if (scene.lights.empty() && !args.quiet)
+    const bool path = args.integrator == "path";
+    const Environment fallback = default_environment(scene, path);
+    const Environment environment = args.environment ? Environment{*args.environment} : fallback;
+    if (!args.environment && !fallback.is_black() && !args.quiet)
         std::cerr << "glint: " << scene.source
-                  << " has no punctual lights; lighting it with a uniform white environment\n";
-    const DirectIntegrator integrator(tracer, environment);
+                  << " has no lights; lighting it with a uniform white environment\n";
+    const AreaLights area_lights(scene);
+    const DirectIntegrator direct(tracer, environment);
+    const PathIntegrator path_tracer(tracer, area_lights, environment, args.max_depth);
+    const Integrator& integrator = path ? static_cast<const Integrator&>(path_tracer) : direct;
 
     RenderOptions options;
     options.width = size.x;

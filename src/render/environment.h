@@ -15,10 +15,16 @@ struct Environment {
     bool is_black() const { return radiance == glm::vec3(0.0f); }
 };
 
-/// The environment a scene gets when none is asked for: black when it has punctual lights, else a
-/// uniform white sky so that a file without lights is still visible (lit like a clay render).
-inline Environment default_environment(const Scene& scene) {
-    return Environment{scene.lights.empty() ? glm::vec3(1.0f) : glm::vec3(0.0f)};
+/// The environment a scene gets when none is asked for: black when something in it emits light,
+/// else a uniform white sky so that a file without lights is still visible (lit like a clay
+/// render). `emitters_are_lights`: whether emissive surfaces light the scene (they do in the
+/// path tracer, not in the direct shader).
+inline Environment default_environment(const Scene& scene, bool emitters_are_lights = false) {
+    bool lit = !scene.lights.empty();
+    if (emitters_are_lights)
+        for (const Material& m : scene.materials)
+            lit = lit || (m.emissive_factor * m.emissive_strength) != glm::vec3(0.0f);
+    return Environment{lit ? glm::vec3(0.0f) : glm::vec3(1.0f)};
 }
 
 }  // namespace glint
