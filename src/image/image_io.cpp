@@ -156,6 +156,8 @@ RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
     ImageSpec config, opened;
     void* proxy = &reader;
     config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
+    // glTF alpha is straight (unassociated); OIIO would otherwise premultiply PNG colour by it.
+    config.attribute("oiio:UnassociatedAlpha", 1);
     if (!input || !input->open("memory." + format, opened, config)) {
         std::string msg = input ? input->geterror() : OIIO::geterror();
         if (msg.empty()) msg = "unreadable " + format + " data";

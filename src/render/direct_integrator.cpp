@@ -13,7 +13,7 @@ namespace glint {
 SampleResult DirectIntegrator::li(const Ray& ray, Rng& rng) const {
     SampleResult out;
     out.rays = 1;
-    const std::optional<Hit> hit = tracer_.closest(ray);
+    const std::optional<Hit> hit = tracer_.closest(ray, true);
     if (!hit) {
         out.radiance = environment_.eval(ray.dir);
         out.depth = std::numeric_limits<float>::infinity();

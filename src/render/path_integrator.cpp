@@ -77,7 +77,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
     glm::vec3 last_position(0.0f);
     for (int depth = 0;; ++depth) {
         ++out.rays;
-        const std::optional<Hit> hit = tracer_.closest(ray);
+        const std::optional<Hit> hit = tracer_.closest(ray, depth == 0);
         if (!hit) {
             out.radiance += beta * environment_.eval(ray.dir);
             if (depth == 0) out.depth = std::numeric_limits<float>::infinity();

@@ -13,8 +13,10 @@ class Tracer {
   public:
     Tracer(const Scene& scene, const Accelerator& accel);
 
-    /// The nearest hit that is not cut away by an alpha mask.
-    std::optional<Hit> closest(Ray ray) const;
+    /// The nearest hit that is not cut away by an alpha mask. With cull_back_faces (for camera
+    /// rays) the backs of single-sided materials are passed through too, as glTF's doubleSided
+    /// false asks; other rays see both sides, so closed single-sided meshes still cast shadows.
+    std::optional<Hit> closest(Ray ray, bool cull_back_faces = false) const;
     /// Whether any opaque (not masked-out) surface lies on the segment.
     bool occluded(const Ray& ray) const;
 
