@@ -108,6 +108,24 @@ TEST(ImageIo, DecodesSrgbTexturesToLinear) {
     EXPECT_THROW(decode_image(std::vector<unsigned char>{1, 2, 3, 4, 5}, true), Error);
 }
 
+TEST(ImageIo, TextureAlphaStaysStraight) {
+    // White at alpha 128: glTF colour is not premultiplied, so it must decode as white.
+    const fs::path png = temp_dir() / "half_alpha.png";
+    {
+        auto out = OIIO::ImageOutput::create(png.string());
+        ASSERT_TRUE(out);
+        const unsigned char px[4] = {255, 255, 255, 128};
+        ASSERT_TRUE(out->open(png.string(), OIIO::ImageSpec(1, 1, 4, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px));
+        out->close();
+    }
+    std::ifstream f(png, std::ios::binary);
+    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), {});
+    const RgbaImage img = decode_image(bytes, true);
+    EXPECT_NEAR(img.pixels[0].r, 1.0f, 1e-6f);
+    EXPECT_NEAR(img.pixels[0].a, 128 / 255.0f, 1e-6f);
+}
+
 TEST(ImageIo, KnowsWhichFormatsItCanWrite) {
     EXPECT_TRUE(can_write_image("a.png"));
     EXPECT_TRUE(can_write_image("a.exr"));

@@ -95,6 +95,22 @@ TEST(Renderer, StopRequestLeavesTheFilmIncomplete) {
     EXPECT_EQ(full.samples, uint64_t(64 * 64));
 }
 
+TEST(Tracer, CameraRaysPassTheBackOfSingleSidedFacesOnly) {
+    Scene scene = small_scene();
+    const Bvh bvh(scene_triangles(scene));
+    // The floor faces +Y; from below, a camera ray sees its back.
+    const Ray from_below{{1.5f, -1, 1.5f}, {0, 1, 0}};
+    {
+        const Tracer tracer(scene, bvh);
+        EXPECT_FALSE(tracer.closest(from_below, true));  // Culled: single-sided by default.
+        EXPECT_TRUE(tracer.closest(from_below, false));  // Still blocks light.
+        EXPECT_TRUE(tracer.occluded(from_below));
+    }
+    scene.materials[0].double_sided = true;
+    const Tracer tracer(scene, bvh);
+    EXPECT_TRUE(tracer.closest(from_below, true));
+}
+
 TEST(DirectIntegrator, LambertUnderAPointLightAndItsShadow) {
     const Scene scene = small_scene();
     const Bvh bvh(scene_triangles(scene));
