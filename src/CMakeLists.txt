@@ -9,7 +9,7 @@ target_link_libraries(glint_base INTERFACE glm::glm)
 add_library(glint_geometry geometry/triangle.cpp)
 target_link_libraries(glint_geometry PUBLIC glint_base)
 
-add_library(glint_accel accel/bvh.cpp)
+add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)

@@ -14,7 +14,7 @@ function(glint_test name)
 endfunction()
 
 glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp)
-glint_test(accel_test accel/bvh_test.cpp)
+glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp)
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp)

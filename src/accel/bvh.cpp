@@ -33,8 +33,17 @@ bool is_finite(const Triangle& t) {
     return finite(t.p0) && finite(t.p1) && finite(t.p2);
 }
 
+/// The bin of centroid coordinate c. Clamped in float before the cast, which would be undefined
+/// for NaN or out-of-range values: centroids closer than bins / FLT_MAX make scale infinite, and
+/// then (c - lo) * scale is 0 * inf = NaN for the lowest one (bin 0) and +inf for the others.
 int bin_of(float c, float lo, float scale, int bins) {
-    return std::clamp(int((c - lo) * scale), 0, bins - 1);
+    const float b = (c - lo) * scale;
+    return b > 0.0f ? int(std::min(b, float(bins - 1))) : 0;
+}
+
+/// The SAH cost of testing `count` triangles: the number of packets they fill.
+float packets(uint32_t count, const BvhOptions& opt) {
+    return float((count + uint32_t(opt.packet_size) - 1) / uint32_t(opt.packet_size));
 }
 
 /// The binned SAH sweep of Wald (2007): bin centroids, then sweep left and right prefix areas.
@@ -59,14 +68,14 @@ Split find_split(std::span<const BuildPrim> prims, std::span<const uint32_t> ids
         for (int i = opt.bins - 1; i > 0; --i) {
             acc.extend(bins[i].bounds);
             count += bins[i].count;
-            right_cost[i] = acc.half_area() * float(count);
+            right_cost[i] = acc.half_area() * packets(count, opt);
         }
         acc = Aabb{};
         count = 0;
         for (int i = 1; i < opt.bins; ++i) {
             acc.extend(bins[i - 1].bounds);
             count += bins[i - 1].count;
-            const float cost = acc.half_area() * float(count) + right_cost[i];
+            const float cost = acc.half_area() * packets(count, opt) + right_cost[i];
             if (count > 0 && count < ids.size() && cost < best.cost) best = {axis, i, cost};
         }
     }
@@ -111,7 +120,7 @@ Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
 
         const std::span<const uint32_t> range(ids.data() + task.begin, count);
         const Split split = find_split(prims, range, centres, opt);
-        const float leaf_cost = float(count);
+        const float leaf_cost = packets(count, opt);
         const float split_cost = opt.traversal_cost + split.cost / bounds.half_area();
         uint32_t mid;
         if (split.axis >= 0 && (split_cost < leaf_cost || count > uint32_t(opt.max_leaf_size))) {

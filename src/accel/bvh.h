@@ -14,6 +14,8 @@ struct BvhOptions {
     int bins = 16;             ///< SAH bins per axis.
     int max_leaf_size = 8;     ///< A node with more triangles is always split, if it can be.
     float traversal_cost = 1;  ///< Cost of visiting a node, relative to one triangle test.
+    /// Triangles tested at once in a leaf: the SAH counts a leaf's cost in packets of this many.
+    int packet_size = 1;
 };
 
 /// A binary BVH over triangles, built with the binned surface-area heuristic, stored as a flat
@@ -34,7 +36,7 @@ class Bvh final : public Accelerator {
     std::size_t node_count() const { return nodes_.size(); }
     int depth() const { return depth_; }
 
-  private:
+    /// A node of the flat array: children adjacent, left first.
     struct Node {
         Aabb bounds;
         uint32_t first;  ///< Leaf: first triangle; inner node: index of the left child.
@@ -42,6 +44,12 @@ class Bvh final : public Accelerator {
         bool is_leaf() const { return count != 0; }
     };
 
+    /// The tree, for building other layouts from it (nodes_[0] is the root; empty: no triangles).
+    const std::vector<Node>& nodes() const { return nodes_; }
+    /// Leaf order -> the caller's triangle index.
+    const std::vector<uint32_t>& prim_ids() const { return prim_ids_; }
+
+  private:
     template <bool any_hit>
     std::optional<Hit> traverse(const Ray& ray) const;
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "accel/bvh.h"
+#include "accel/wide_bvh.h"
 #include "app/commands.h"
 #include "app/interrupt_watcher.h"
 #include "app/progress_display.h"
@@ -29,7 +29,7 @@ void check_memory(const Scene& scene, int width, int height) {
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     // Film, plus the float copy (11 channels) and OpenImageIO's buffer made when writing.
     const std::size_t image = pixels * (sizeof(FilmPixel) + 2 * 11 * sizeof(float));
-    const std::size_t needed = Bvh::estimated_build_bytes(scene.triangles.size()) +
+    const std::size_t needed = WideBvh::estimated_build_bytes(scene.triangles.size()) +
                                scene.triangles.size() * sizeof(Triangle) + image;
     const std::size_t available = available_memory();
     if (available && needed > available)
@@ -61,7 +61,7 @@ int run_render(const RenderArgs& args) {
     const Camera camera(choose_camera(scene, args.camera, float(size.x) / float(size.y)), size.x,
                         size.y);
 
-    const Bvh bvh(scene_triangles(scene));
+    const WideBvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
     const bool path = args.integrator == "path";
     const Environment fallback = default_environment(scene, path);

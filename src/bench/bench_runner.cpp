@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/wide_bvh.h"
 #include "render/direct_integrator.h"
 #include "render/parallel.h"
 #include "render/renderer.h"
@@ -111,8 +112,8 @@ BenchReport run_bench(const Scene& scene, const CameraSpec& camera_spec,
     report.shadow_rays = rays.shadow.size();
 
     report.glint =
-        measure<Bvh>(scene, triangles, rays, camera_spec, settings, report.threads,
-                     [](const Bvh& a, const Ray& r) { return a.intersect(r).has_value(); });
+        measure<WideBvh>(scene, triangles, rays, camera_spec, settings, report.threads,
+                         [](const WideBvh& a, const Ray& r) { return a.intersect(r).has_value(); });
 #ifdef GLINT_HAS_EMBREE
     report.embree =
         measure<EmbreeAccelerator>(scene, triangles, rays, camera_spec, settings, report.threads,

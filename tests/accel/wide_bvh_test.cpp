@@ -1,0 +1,104 @@
+#include "accel/wide_bvh.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <limits>
+#include <random>
+
+namespace glint {
+namespace {
+
+std::vector<Triangle> soup(int n, unsigned seed, float size) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::vector<Triangle> tris;
+    for (int i = 0; i < n; ++i) {
+        const glm::vec3 c{u(gen), u(gen), u(gen)};
+        tris.push_back({c + size * glm::vec3{u(gen), u(gen), u(gen)},
+                        c + size * glm::vec3{u(gen), u(gen), u(gen)},
+                        c + size * glm::vec3{u(gen), u(gen), u(gen)}});
+    }
+    return tris;
+}
+
+/// The wide BVH must return exactly what the scalar BVH returns: same t, same barycentrics, and
+/// the same triangle unless two triangles are hit at exactly the same t.
+void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays,
+                           int min_hits) {
+    const Bvh scalar(tris);
+    const WideBvh wide(tris);
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int hits = 0;
+    for (int i = 0; i < rays; ++i) {
+        Ray ray{{2 * u(gen), 2 * u(gen), 2 * u(gen)},
+                glm::normalize(glm::vec3{u(gen), u(gen), u(gen)})};
+        if (i % 4 == 1) ray.dir = glm::normalize(glm::vec3{0, u(gen), u(gen)});  // Zero components.
+        if (i % 4 == 2) ray.dir = {0, 0, u(gen) < 0 ? -1.0f : 1.0f};
+        if (i % 3 == 0) ray.t_max = 1.5f;
+        if (i % 5 == 0) ray.t_min = 0.3f;
+        const auto a = scalar.intersect(ray);
+        const auto b = wide.intersect(ray);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << i;
+        ASSERT_EQ(scalar.occluded(ray), wide.occluded(ray)) << "ray " << i;
+        if (!a) continue;
+        ++hits;
+        ASSERT_EQ(a->t, b->t) << "ray " << i;
+        if (a->prim == b->prim) {
+            ASSERT_EQ(a->u, b->u) << "ray " << i;
+            ASSERT_EQ(a->v, b->v) << "ray " << i;
+        }
+    }
+    EXPECT_GT(hits, min_hits);  // The rays really exercise hits.
+}
+
+TEST(WideBvh, MatchesTheScalarBvhExactly) {
+    expect_same_as_scalar(soup(20000, 1, 0.05f), 2, 50000, 5000);
+    expect_same_as_scalar(soup(7, 3, 0.8f), 4, 20000, 500);  // Fewer triangles than one leaf.
+    expect_same_as_scalar(soup(1, 5, 1.5f), 6, 5000, 100);
+}
+
+TEST(WideBvh, AxisAlignedQuadsAndRaysInTheirPlanes) {
+    // A unit cube of 12 triangles: rays along its faces must behave as in the scalar BVH.
+    const glm::vec3 v[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                            {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                          {3, 6, 2}, {3, 7, 6}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+    std::vector<Triangle> cube;
+    for (auto& t : f) cube.push_back({v[t[0]], v[t[1]], v[t[2]]});
+    const Bvh scalar(cube);
+    const WideBvh wide(cube);
+    for (float y : {0.0f, 0.5f, 1.0f})
+        for (float z : {0.0f, 0.25f, 1.0f}) {
+            const Ray ray{{-1, y, z}, {1, 0, 0}};
+            const auto a = scalar.intersect(ray), b = wide.intersect(ray);
+            ASSERT_EQ(a.has_value(), b.has_value()) << y << " " << z;
+            if (a) {
+                EXPECT_EQ(a->t, b->t);
+            }
+        }
+    // From inside, every direction hits the cube.
+    std::mt19937 gen(9);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int i = 0; i < 10000; ++i) {
+        const Ray ray{{0.5f, 0.5f, 0.5f}, glm::normalize(glm::vec3{u(gen), u(gen), u(gen)})};
+        ASSERT_TRUE(wide.intersect(ray)) << i;
+    }
+}
+
+TEST(WideBvh, EmptyAndNonFiniteInput) {
+    const WideBvh empty(std::vector<Triangle>{});
+    EXPECT_FALSE(empty.intersect(Ray{{0, 0, 5}, {0, 0, -1}}));
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<Triangle> tris{{{nan, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+                                     {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}};
+    const WideBvh wide(tris);
+    const auto hit = wide.intersect(Ray{{0, 0, 5}, {0, 0, -1}});
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->prim, 1u);
+    EXPECT_FALSE(wide.intersect(Ray{{0, 0, 5}, {nan, 0, -1}}));
+}
+
+}  // namespace
+}  // namespace glint
