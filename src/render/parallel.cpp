@@ -17,7 +17,8 @@ namespace {
 
 /// Calls task(i) for i in [0, count) on `threads` workers taking indices from one counter;
 /// the first exception stops the handing out and is rethrown after the join.
-void run_indexed(int count, int threads, std::stop_token stop, const std::function<void(int)>& task) {
+void run_indexed(int count, int threads, std::stop_token stop,
+                 const std::function<void(int)>& task) {
     if (threads <= 1) {
         for (int i = 0; i < count && !stop.stop_requested(); ++i) task(i);
         return;
