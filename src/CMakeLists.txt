@@ -16,8 +16,8 @@ add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cp
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 add_library(glint_scene
-  scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_accessors.cpp
-  scene/gltf_meshes.cpp scene/gltf_materials.cpp)
+  scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_file.cpp
+  scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image PRIVATE TinyGLTF::TinyGLTF)
 
 add_library(glint_render

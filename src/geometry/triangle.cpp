@@ -38,8 +38,13 @@ std::optional<TriangleHit> intersect_reference(const Triangle& tri, const Ray& r
     return TriangleHit{float(t), float(u), float(v)};
 }
 
+// The normal, which only gives t, is computed in double and rounded once. In float, the cross
+// product of two long, nearly parallel edges (p0 at the sharp tip of a needle) cancels: on a
+// 5 x 0.001 needle its direction came out 2e-4 rad wrong, which puts the plane used for t
+// 1e-3 off at the needle's far end. In double it is good to an ulp of each component.
 PreparedTriangle prepare(const Triangle& tri) {
-    return {tri.p0, tri.p1, tri.p2, glm::cross(tri.p1 - tri.p0, tri.p2 - tri.p0)};
+    const glm::dvec3 p0(tri.p0), p1(tri.p1), p2(tri.p2);
+    return {tri.p0, tri.p1, tri.p2, glm::vec3(glm::cross(p1 - p0, p2 - p0))};
 }
 
 RayFrame make_ray_frame(const Ray& ray) {

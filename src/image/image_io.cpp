@@ -65,10 +65,12 @@ RgbaImage to_rgba(const ImageBuf& buf) {
 /// Refuses images whose decoded size would be absurd before any pixel memory is allocated.
 void check_size(const ImageSpec& spec) {
     constexpr long long max_pixels = 1LL << 28;  // 268 M pixels, 4 GiB as float RGBA.
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
-        (long long)spec.width * spec.height > max_pixels)
-        throw Error("image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                    " is empty or too large");
+    const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw Error("image size " + size + " is empty");
+    if ((long long)spec.width * spec.height > max_pixels)
+        throw Error("image size " + size + " is too large (more than " +
+                    std::to_string(max_pixels) + " pixels)");
 }
 
 /// A temporary name beside the target, keeping its extension so OIIO picks the same format.

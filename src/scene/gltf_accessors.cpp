@@ -46,15 +46,22 @@ const unsigned char* view_bytes(const Context& ctx, int index, uint64_t offset, 
         ctx.fail(who + ": bufferView " + std::to_string(index) + " names buffer " +
                  std::to_string(view.buffer) + ", which does not exist");
     const tinygltf::Buffer& buffer = model.buffers[view.buffer];
-    if (uint64_t(view.byteOffset) + view.byteLength > buffer.data.size())
+    // Bounds are tested as "a > n || b > n - a", not "a + b > n": JSON allows offsets near
+    // 2^64, and the sum would wrap around to a small number.
+    const uint64_t size = buffer.data.size();
+    if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
         ctx.fail(who + ": bufferView " + std::to_string(index) + " (bytes " +
                  std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
                  ") runs past the end of buffer " + std::to_string(view.buffer) + " (" +
                  std::to_string(buffer.data.size()) + " bytes)");
-    if (offset + length > view.byteLength)
-        ctx.fail(who + ": needs bytes " + std::to_string(offset) + " to " +
-                 std::to_string(offset + length) + " of bufferView " + std::to_string(index) +
-                 ", which has " + std::to_string(view.byteLength));
+    if (offset > view.byteLength || length > view.byteLength - offset) {
+        const std::string end = offset + length >= offset
+                                    ? std::to_string(offset + length)
+                                    : std::to_string(offset) + " + " + std::to_string(length);
+        ctx.fail(who + ": needs bytes " + std::to_string(offset) + " to " + end +
+                 " of bufferView " + std::to_string(index) + ", which has " +
+                 std::to_string(view.byteLength));
+    }
     return buffer.data.data() + view.byteOffset + offset;
 }
 
@@ -75,22 +82,27 @@ std::vector<unsigned char> packed_bytes(const Context& ctx, int index, std::size
         ctx.fail(who + ": count " + std::to_string(acc.count) + " is absurd");
     count = acc.count;
     const uint64_t elem = uint64_t(components) * comp_size;
-    std::vector<unsigned char> out(count * elem, 0);  // No bufferView: all zeros (glTF 3.6.2.3).
 
+    // The source bytes are checked before anything is allocated, so that a count the buffer
+    // cannot back costs no memory.
+    const unsigned char* src = nullptr;
+    uint64_t stride = elem;
     if (acc.bufferView >= 0 && count > 0) {
         if (std::size_t(acc.bufferView) >= model.bufferViews.size())
             ctx.fail(who + ": bufferView " + std::to_string(acc.bufferView) + " does not exist");
         const tinygltf::BufferView& view = model.bufferViews[acc.bufferView];
-        const uint64_t stride = view.byteStride ? view.byteStride : elem;
+        if (view.byteStride) stride = view.byteStride;
         if (stride < elem)
             ctx.fail(who + ": byteStride " + std::to_string(view.byteStride) +
                      " is smaller than its element size " + std::to_string(elem));
         if (stride > max_stride)
             ctx.fail(who + ": byteStride " + std::to_string(stride) + " is absurd");
         const uint64_t span = (count - 1) * stride + elem;
-        const unsigned char* src = view_bytes(ctx, acc.bufferView, acc.byteOffset, span, who);
-        for (std::size_t i = 0; i < count; ++i) std::memcpy(&out[i * elem], src + i * stride, elem);
+        src = view_bytes(ctx, acc.bufferView, acc.byteOffset, span, who);
     }
+    std::vector<unsigned char> out(count * elem, 0);  // No bufferView: all zeros (glTF 3.6.2.3).
+    if (src)
+        for (std::size_t i = 0; i < count; ++i) std::memcpy(&out[i * elem], src + i * stride, elem);
 
     if (acc.sparse.isSparse) {
         const auto& sp = acc.sparse;

@@ -1,16 +1,17 @@
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
-#include <fstream>
+#include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 #include <set>
-#include <sstream>
 
 #include "scene/gltf_context.h"
+#include "scene/gltf_file.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
 
@@ -25,52 +26,6 @@ using gltf::Context;
 const std::set<std::string> supported_extensions = {
     "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_specular",
     "KHR_mesh_quantization", "KHR_texture_transform"};
-
-/// tinygltf image callback: keep the encoded bytes, so that decoding happens in image_io with
-/// OpenImageIO (one library for every image) and only for images a material really uses.
-bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                        const unsigned char* bytes, int size, void*) {
-    image->image.assign(bytes, bytes + size);
-    image->as_is = true;
-    return true;
-}
-
-/// The first line of a tinygltf message, without its trailing newline.
-std::string first_line(const std::string& s) {
-    std::string line = s.substr(0, s.find('\n'));
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    return line;
-}
-
-bool starts_with_glb_magic(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    char magic[4] = {};
-    in.read(magic, 4);
-    return in.gcount() == 4 && std::equal(magic, magic + 4, "glTF");
-}
-
-tinygltf::Model parse(const fs::path& file, std::vector<std::string>& warnings) {
-    std::error_code ec;
-    if (!fs::exists(file, ec)) throw Error(file.string() + ": no such file");
-    if (fs::is_directory(file, ec))
-        throw Error(file.string() + ": is a directory, not a glTF file");
-    tinygltf::TinyGLTF reader;
-    reader.SetImageLoader(keep_encoded_image, nullptr);
-    tinygltf::Model model;
-    std::string err, warn;
-    const bool ok = starts_with_glb_magic(file)
-                        ? reader.LoadBinaryFromFile(&model, &err, &warn, file.string())
-                        : reader.LoadASCIIFromFile(&model, &err, &warn, file.string());
-    if (!ok || !err.empty()) {
-        std::string msg = first_line(err);
-        if (msg.empty()) msg = "not a valid glTF file";
-        throw Error(file.string() + ": " + msg);
-    }
-    std::istringstream lines(warn);
-    for (std::string line; std::getline(lines, line);)
-        if (!line.empty()) warnings.push_back(file.string() + ": " + line);
-    return model;
-}
 
 void check_extensions(const Context& ctx) {
     for (const std::string& ext : ctx.model.extensionsRequired)
@@ -108,6 +63,13 @@ glm::mat4 rigid(const glm::mat4& m) {
     return glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0), m[3]);
 }
 
+/// A number as "%g" prints it: 0.5, -2, 1e+30.
+std::string number(double v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%g", v);
+    return s;
+}
+
 CameraSpec make_camera(const Context& ctx, const tinygltf::Node& node, const glm::mat4& world) {
     const tinygltf::Camera& cam = ctx.model.cameras[node.camera];
     const std::string who = "camera " + std::to_string(node.camera);
@@ -118,24 +80,38 @@ CameraSpec make_camera(const Context& ctx, const tinygltf::Node& node, const glm
         out.projection = Projection::orthographic;
         out.xmag = float(cam.orthographic.xmag);
         out.ymag = float(cam.orthographic.ymag);
-        if (!(out.xmag != 0.0f && out.ymag != 0.0f && std::isfinite(out.xmag) &&
-              std::isfinite(out.ymag)))
-            ctx.fail(who + ": orthographic xmag and ymag must be finite and non-zero");
+        for (const auto& [key, mag] : {std::pair{"xmag", out.xmag}, std::pair{"ymag", out.ymag}}) {
+            if (!(mag != 0.0f && std::isfinite(mag)))
+                ctx.fail(who + ": orthographic " + key + " " + number(mag) +
+                         " must be finite and non-zero");
+            // Valid glTF, and rendered as written: the view is mirrored along that axis.
+            if (mag < 0.0f)
+                ctx.warn(who + ": orthographic " + key + " " + number(mag) +
+                         " is negative, which mirrors the view (glTF: it should not be)");
+        }
     } else {
         out.yfov = float(cam.perspective.yfov);
+        // tinygltf reads a missing aspectRatio as 0 (and an explicit 0 the same way): the
+        // output's own ratio is used then.
         out.aspect_ratio = float(cam.perspective.aspectRatio);
         if (!(out.yfov > 0.0f && out.yfov < 3.14159f))
-            ctx.fail(who + ": perspective yfov " + std::to_string(out.yfov) +
-                     " must lie in (0, pi)");
+            ctx.fail(who + ": perspective yfov " + number(out.yfov) + " must lie in (0, pi)");
         if (!(out.aspect_ratio >= 0.0f) || !std::isfinite(out.aspect_ratio))
-            ctx.fail(who + ": aspectRatio must be positive");
+            ctx.fail(who + ": perspective aspectRatio " + number(out.aspect_ratio) +
+                     " must be positive");
     }
     return out;
 }
 
-Light make_light(const Context& ctx, int index, const glm::mat4& world) {
-    if (index < 0 || std::size_t(index) >= ctx.model.lights.size())
-        ctx.fail("KHR_lights_punctual light " + std::to_string(index) + " does not exist");
+/// The light that `ref`, a node's KHR_lights_punctual "light" value, names, placed at `world`.
+Light make_light(const Context& ctx, const tinygltf::Value& ref, const glm::mat4& world) {
+    // Checked as a double: tinygltf's GetNumberAsInt() casts a JSON real such as 1e10 straight
+    // to int, which is undefined behaviour.
+    if (!ref.IsNumber()) ctx.fail("KHR_lights_punctual: light is not a number");
+    const double i = ref.GetNumberAsDouble();
+    if (!(i >= 0.0 && i < double(ctx.model.lights.size()) && i == std::floor(i)))
+        ctx.fail("KHR_lights_punctual light " + number(i) + " does not exist");
+    const int index = int(i);
     const tinygltf::Light& l = ctx.model.lights[index];
     Light out;
     out.name = l.name;
@@ -171,7 +147,6 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
         for (std::size_t i = 0; i < p.positions.size(); ++i) {
             const glm::vec3 pos = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
             scene.positions.push_back(pos);
-            scene.bounds.extend(pos);
             scene.texcoords0.push_back(p.texcoords0.empty() ? glm::vec2(0) : p.texcoords0[i]);
             scene.texcoords1.push_back(p.texcoords1.empty() ? scene.texcoords0.back()
                                                             : p.texcoords1[i]);
@@ -185,6 +160,9 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
         for (glm::uvec3 t : p.triangles) {
             t += base;
             if (mirrored) std::swap(t.y, t.z);
+            // The bounds are those of the triangles: vertices no triangle uses (such as the
+            // non-finite ones whose triangles were dropped) do not count.
+            for (int k = 0; k < 3; ++k) scene.bounds.extend(scene.positions[t[k]]);
             scene.triangles.push_back(t);
             scene.triangle_materials.push_back(material);
             if (!p.has_normals) {
@@ -202,29 +180,54 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
     }
 }
 
+/// Why `node`, already reached from reached_from[node], must not be reached again from
+/// `parent` (root = -1 for a root node): glTF's nodes form disjoint trees (glTF 3.5.1).
+std::string node_graph_error(const std::vector<int>& reached_from, int node, int parent) {
+    const std::string who = "node " + std::to_string(node);
+    if (parent == node) return who + " is its own child (the node graph has a cycle)";
+    // The first parents lead back to a root, so this walk ends.
+    for (int up = parent; up >= 0; up = reached_from[up])
+        if (up == node)
+            return who + " is its own ancestor (the node graph has a cycle through node " +
+                   std::to_string(parent) + ")";
+    const int first = reached_from[node];
+    if (first >= 0 && parent >= 0)
+        return who + " has two parents, nodes " + std::to_string(first) + " and " +
+               std::to_string(parent) + " (glTF allows one)";
+    if (first < 0 && parent < 0) return who + " is listed twice among the scene's root nodes";
+    return who + " is a root node of the scene and also a child of node " +
+           std::to_string(std::max(first, parent));
+}
+
 /// Walks the chosen scene depth-first (roots in order, children in order), instancing meshes
 /// and collecting cameras and lights in that order.
 void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene) {
     const auto& model = ctx.model;
     std::vector<std::vector<gltf::PrimitiveData>> meshes(model.meshes.size());
     std::vector<bool> decoded(model.meshes.size(), false);
-    std::vector<bool> visited(model.nodes.size(), false);
+    // The parent each node was first reached from: unvisited, or a root (no parent).
+    constexpr int unvisited = -2, root = -1;
+    std::vector<int> reached_from(model.nodes.size(), unvisited);
     std::set<int> meshes_used;
     struct Item {
         int node;
+        int parent_node;  ///< root for the scene's root nodes.
         glm::mat4 parent;
     };
     std::vector<Item> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::mat4(1)});
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+        stack.push_back({*it, root, glm::mat4(1)});
     while (!stack.empty()) {
         const Item item = stack.back();
         stack.pop_back();
         if (item.node < 0 || std::size_t(item.node) >= model.nodes.size())
-            ctx.fail("node " + std::to_string(item.node) + " does not exist");
-        if (visited[item.node])
-            ctx.fail("node " + std::to_string(item.node) +
-                     " is reached twice (the node graph has a cycle or a node with two parents)");
-        visited[item.node] = true;
+            ctx.fail((item.parent_node == root
+                          ? "scene: root node "
+                          : "node " + std::to_string(item.parent_node) + ": child node ") +
+                     std::to_string(item.node) + " does not exist");
+        if (reached_from[item.node] != unvisited)
+            ctx.fail(node_graph_error(reached_from, item.node, item.parent_node));
+        reached_from[item.node] = item.parent_node;
         ++scene.stats.nodes;
         const tinygltf::Node& node = model.nodes[item.node];
         const glm::mat4 world = item.parent * local_transform(node);
@@ -249,10 +252,9 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
         }
         if (auto ext = node.extensions.find("KHR_lights_punctual");
             ext != node.extensions.end() && ext->second.Has("light"))
-            scene.lights.push_back(
-                make_light(ctx, ext->second.Get("light").GetNumberAsInt(), world));
+            scene.lights.push_back(make_light(ctx, ext->second.Get("light"), world));
         for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
-            stack.push_back({*it, world});
+            stack.push_back({*it, item.node, world});
     }
     scene.stats.meshes = meshes_used.size();
 }
@@ -288,7 +290,7 @@ std::vector<int> scene_roots(const Context& ctx, int requested) {
 Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     Scene scene;
     scene.source = file.string();
-    const tinygltf::Model model = parse(file, scene.warnings);
+    const tinygltf::Model model = gltf::read_model(file, scene.warnings);
     const Context ctx{model, file.string(), scene.warnings};
     check_extensions(ctx);
     gltf::load_materials(ctx, scene);

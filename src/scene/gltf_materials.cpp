@@ -1,6 +1,7 @@
 #include "scene/gltf_materials.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -8,6 +9,8 @@
 
 namespace glint::gltf {
 namespace {
+
+namespace fs = std::filesystem;
 
 Wrap to_wrap(int mode) {
     switch (mode) {
@@ -86,7 +89,12 @@ class TextureTable {
                                                                : " '" + img.uri + "'");
         int result = -1;
         if (img.image.empty()) {
-            ctx_.warn(name + ": could not be read; texture ignored");
+            // tinygltf leaves the bytes empty when it cannot read an external file.
+            std::error_code ec;
+            const bool missing =
+                !img.uri.empty() && !fs::exists(fs::path(ctx_.file).parent_path() / img.uri, ec);
+            ctx_.warn(name + (missing ? ": file not found" : ": could not be read") +
+                      "; texture ignored");
         } else {
             try {
                 scene_.images.push_back(decode_image(img.image, srgb));

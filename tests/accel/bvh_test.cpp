@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 #include <random>
+#include <utility>
 
 namespace glint {
 namespace {
@@ -86,6 +87,30 @@ TEST(Bvh, HandlesDegenerateInput) {
     EXPECT_EQ(hit->prim, 198u);  // The triangle at z = 99 is the nearest.
     EXPECT_FLOAT_EQ(hit->t, 901.0f);
     EXPECT_GE(bvh.node_count(), 3u);  // Coincident centroids were still split.
+}
+
+TEST(Bvh, BinsCentroidsAtTheLimitsOfFloat) {
+    // Centroid extents near FLT_MIN make bins / extent infinite, and extents near FLT_MAX
+    // overflow c - lo; either used to turn a bin index into NaN (found by fuzzing; the
+    // sanitizer build catches the undefined cast). The tree must still agree with brute force.
+    for (const auto& [step, size] : {std::pair(3e-38f, 3e-38f), std::pair(1e38f, 1e37f)}) {
+        SCOPED_TRACE(step);
+        std::vector<Triangle> tris;
+        for (int i = -3; i <= 3; ++i) {
+            const float x = float(i) * step;
+            tris.push_back({{x, 0, 0}, {x + size, 0, 0}, {x, size, 0}});
+        }
+        const Bvh bvh(tris);
+        for (int i = -3; i <= 3; ++i) {
+            const Ray ray{{float(i) * step + 0.25f * size, 0.25f * size, 1}, {0, 0, -1}};
+            const auto expected = brute_force(tris, ray);
+            const auto got = bvh.intersect(ray);
+            ASSERT_EQ(got.has_value(), expected.has_value()) << i;
+            if (got) {
+                EXPECT_EQ(got->prim, expected->prim) << i;
+            }
+        }
+    }
 }
 
 TEST(Bvh, AnyHitRespectsTheSegment) {

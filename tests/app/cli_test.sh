@@ -77,5 +77,64 @@ expect 0 'cameras +3' -- info "$src/scenes/multi_camera.gltf"
 expect 0 'mode (POINTS|LINES) skipped' -- info "$data/points_lines.gltf"
 expect 1 'no such file' -- info nope.gltf
 
+# The bad-input corpus (tests/data/gltf/bad/), a representative subset; the GoogleTest suite
+# GltfBadInput covers every file. A fatal case exits 1 with exactly one line, "glint: error:
+# <file>: <where>: <what>", creates no output and leaves an existing one byte-identical.
+cp ok.png previous.png
+fatal() { # fatal NAME MESSAGE: NAME under tests/data/gltf; MESSAGE starts the text after the file
+  local name=$1 message=$2 out rc
+  rm -f fresh.png
+  out=$("$glint" render "$data/$name" -o fresh.png --res 16x12 --spp 1 2>&1)
+  rc=$?
+  if [ "$rc" -ne 1 ]; then
+    fail "$name: exit $rc, expected 1; output: $out"
+  elif [ "$(wc -l <<<"$out")" -ne 1 ] || ! grep -qF -- "glint: error: $data/$name: $message" <<<"$out"; then
+    fail "$name: expected the one line 'glint: error: $data/$name: $message...'; output: $out"
+  elif [ -e fresh.png ]; then
+    fail "$name: the failed render created fresh.png"
+  else
+    pass
+  fi
+  cp previous.png kept.png
+  "$glint" render "$data/$name" -o kept.png --res 16x12 --spp 1 >/dev/null 2>&1
+  cmp -s kept.png previous.png && pass || fail "$name: the failed render changed kept.png"
+}
+fatal bad/truncated.glb 'GLB header: length 824 bytes, but the file has only 549 (truncated)'
+fatal bad/bad_magic.glb "GLB header: magic 'glTX', expected 'glTF'"
+fatal bad/chunk_past_end.glb 'GLB chunk 1 (BIN): 116 bytes from byte 716 run past the end of the file'
+fatal bad/accessor_offset_wraps.gltf 'accessor 0: needs bytes 18446744073709551600 to 18446744073709551600 + 48'
+fatal bad/index_count_huge.gltf 'accessor 2: needs bytes 0 to 1073741820 of bufferView 2, which has 12'
+fatal bad/missing_bin.gltf 'File not found : missing_bin.bin'
+fatal bad/two_parents.gltf 'node 3 has two parents, nodes 1 and 2'
+fatal bad/camera_xmag_zero.gltf 'camera 0: orthographic xmag 0 must be finite and non-zero'
+fatal bad_extension.gltf 'required extension EXT_meshopt_compression is not supported'
+
+# A recoverable case warns (once), renders the good triangles and drops no NaN samples.
+recoverable() { # recoverable NAME TRIANGLES [WARNING]
+  local name=$1 triangles=$2 warning=${3:-} out rc
+  rm -f fresh.png
+  out=$("$glint" render "$data/$name" -o fresh.png --res 16x12 --spp 2 2>&1)
+  rc=$?
+  if [ "$rc" -ne 0 ]; then
+    fail "$name: exit $rc, expected 0; output: $out"
+  elif [ -n "$warning" ] && [ "$(grep -cF -- "glint: warning: $data/$name: $warning" <<<"$out")" -ne 1 ]; then
+    fail "$name: expected one warning '$warning'; output: $out"
+  elif [ -z "$warning" ] && grep -q 'warning' <<<"$out"; then
+    fail "$name: unexpected warning; output: $out"
+  elif ! grep -q "^fresh.png: 16x12, 2 spp, $triangles triangles" <<<"$out" || grep -q 'dropped' <<<"$out"; then
+    fail "$name: expected $triangles triangles and no dropped samples; output: $out"
+  elif [ ! -s fresh.png ]; then
+    fail "$name: no image written"
+  else
+    pass
+  fi
+}
+recoverable bad/warn_missing_image.gltf 2 "image 0 'missing.png': file not found; texture ignored"
+recoverable bad/warn_garbage_image.gltf 2 "image 0 'garbage.png': unrecognised image format"
+recoverable bad/warn_huge_image.gltf 2 "image 0 'huge.png': image size 1000000x1000000 is too large"
+recoverable bad/warn_nan_positions.gltf 3 'mesh 0 primitive 1: 3 triangles with NaN or infinite positions skipped'
+recoverable bad/warn_camera_xmag_negative.gltf 2 'camera 0: orthographic xmag -2 is negative'
+recoverable bad/degenerate_triangles.gltf 6
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

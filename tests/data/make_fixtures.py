@@ -119,22 +119,34 @@ class Gltf:
                            base64.b64encode(self.bin).decode("ascii"))
         write_json(name, self.doc)
 
-    def write_external(self, name):
-        bin_name = os.path.splitext(name)[0] + ".bin"
+    def write_external(self, name, write_bin=True):
+        """Writes `name` and, beside it, the buffer as <stem>.bin (unless write_bin is False)."""
+        bin_name = os.path.splitext(os.path.basename(name))[0] + ".bin"
         self.finish_buffer(bin_name)
         write_json(name, self.doc)
-        with open(os.path.join(OUT, bin_name), "wb") as f:
-            f.write(self.bin)
+        if write_bin:
+            write_bytes(os.path.join(os.path.dirname(name), bin_name), self.bin)
 
-    def write_glb(self, name):
+    def glb_chunks(self):
+        """The JSON and BIN chunk payloads of this document as a .glb, each padded."""
         self.finish_buffer(None)
         js = pad4(json.dumps(self.doc, separators=(",", ":")).encode("utf-8"), b" ")
-        bn = pad4(self.bin)
-        chunks = (struct.pack("<II", len(js), 0x4E4F534A) + js +
-                  struct.pack("<II", len(bn), 0x004E4942) + bn)
-        header = struct.pack("<4sII", b"glTF", 2, 12 + len(chunks))
-        with open(os.path.join(OUT, name), "wb") as f:
-            f.write(header + chunks)
+        return js, pad4(self.bin)
+
+    def write_glb(self, name):
+        write_bytes(name, glb(*self.glb_chunks()))
+
+
+JSON_CHUNK, BIN_CHUNK = 0x4E4F534A, 0x004E4942
+
+
+def glb(js, bn, magic=b"glTF", json_length=None, bin_length=None):
+    """A GLB container: 12-byte header, then the JSON and BIN chunks. The magic and the chunk
+    length fields can be overridden to make broken files; the header's total length stays true."""
+    chunks = (struct.pack("<II", len(js) if json_length is None else json_length, JSON_CHUNK) +
+              js +
+              struct.pack("<II", len(bn) if bin_length is None else bin_length, BIN_CHUNK) + bn)
+    return struct.pack("<4sII", magic, 2, 12 + len(chunks)) + chunks
 
 
 def to_json(value, depth=0):
@@ -160,19 +172,29 @@ def write_text(name, text):
         f.write(text)
 
 
+def write_bytes(name, data):
+    with open(os.path.join(OUT, name), "wb") as f:
+        f.write(data)
+
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def png_chunk(kind, payload):
+    return (struct.pack(">I", len(payload)) + kind + payload +
+            struct.pack(">I", zlib.crc32(kind + payload) & 0xFFFFFFFF))
+
+
+def png_header(width, height):
+    """The IHDR chunk of an 8-bit RGBA image."""
+    return png_chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+
+
 def write_png(name, width, height, rgba_rows):
     """An 8-bit RGBA PNG with no gAMA/sRGB chunks; rgba_rows[y][x] = (r, g, b, a), row 0 on top."""
     raw = b"".join(b"\0" + bytes(flat(row)) for row in rgba_rows)
-
-    def chunk(kind, payload):
-        return (struct.pack(">I", len(payload)) + kind + payload +
-                struct.pack(">I", zlib.crc32(kind + payload) & 0xFFFFFFFF))
-
-    png = (b"\x89PNG\r\n\x1a\n" +
-           chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
-           chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
-    with open(os.path.join(OUT, name), "wb") as f:
-        f.write(png)
+    write_bytes(name, PNG_SIGNATURE + png_header(width, height) +
+                png_chunk(b"IDAT", zlib.compress(raw, 9)) + png_chunk(b"IEND", b""))
 
 
 def quat(axis, degrees):
@@ -532,6 +554,204 @@ def errors():
     g.write_datauri("bad_camera.gltf")
 
 
+# --- Bad-input corpus (bad/): malformed files the loader must refuse or survive -----------------
+# Fatal cases must throw one precise glint::Error; recoverable ones (named "warn_*") must load with
+# a warning and keep the good geometry. Each is described beside its test in gltf_loader_test.cpp.
+
+BAD = "bad"
+
+
+def bad(name):
+    return os.path.join(BAD, name)
+
+
+def quad_primitive(g, with_uv=False):
+    """Two triangles over QUAD, facing +Z, with normals (and texture coordinates)."""
+    attrs = {"POSITION": g.positions(QUAD), "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 4)}
+    if with_uv:
+        attrs["TEXCOORD_0"] = g.data(FLOAT, "VEC2", [[0, 1], [1, 1], [1, 0], [0, 0]])
+    return {"attributes": attrs, "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])}
+
+
+def quad_document(with_uv=False):
+    g = Gltf()
+    g.mesh([quad_primitive(g, with_uv)])
+    g.scene([g.node(mesh=0)])
+    return g
+
+
+def bad_glb():
+    js, bn = quad_document().glb_chunks()
+    whole = glb(js, bn)
+    write_bytes(bad("truncated.glb"), whole[:len(whole) * 2 // 3])  # The header says more.
+    write_bytes(bad("bad_magic.glb"), glb(js, bn, magic=b"glTX"))
+    # The BIN chunk claims 8 bytes more than the file holds: exactly its own header's size, which
+    # tinygltf 2.8's bound (chunk length + JSON end <= total) forgets, so it would read past the
+    # end of the file.
+    write_bytes(bad("chunk_past_end.glb"), glb(js, bn, bin_length=len(bn) + 8))
+    # The JSON chunk claims 8 bytes more than its text: it swallows the BIN chunk's header, and
+    # what follows is read as a chunk header made of vertex data.
+    write_bytes(bad("json_chunk_length.glb"), glb(js, bn, json_length=len(js) + 8))
+    # Valid container, invalid JSON inside.
+    write_bytes(bad("invalid_json.glb"), glb(pad4(b'{"asset": {"version": "2.0"},', b" "), bn))
+    # GLB version 1 (KHR_binary_glTF, glTF 1.0).
+    write_bytes(bad("version_1.glb"), whole[:4] + struct.pack("<I", 1) + whole[8:])
+    # Eight bytes after the length the header gives: ignored, with a warning.
+    write_bytes(bad("warn_trailing_bytes.glb"), whole + b"\0" * 8)
+
+
+def bad_accessors():
+    # bufferView 0 (the quad's 48 bytes of positions) moved to byte 64 of the 108-byte buffer.
+    g = quad_document()
+    g.doc["bufferViews"][0]["byteOffset"] = 64
+    g.write_datauri(bad("view_past_buffer.gltf"))
+
+    # The accessor starts 2^40 bytes into its 48-byte bufferView.
+    g = quad_document()
+    g.doc["accessors"][0]["byteOffset"] = 2 ** 40
+    g.write_datauri(bad("accessor_offset_past_view.gltf"))
+
+    # A byteOffset just below 2^64: offset + size wraps around to a small number.
+    g = quad_document()
+    g.doc["accessors"][0]["byteOffset"] = 2 ** 64 - 16
+    g.write_datauri(bad("accessor_offset_wraps.gltf"))
+
+    g = quad_document()
+    g.doc["accessors"][0]["count"] = -1
+    g.write_datauri(bad("count_negative.gltf"))
+
+    g = quad_document()
+    g.doc["accessors"][0]["count"] = 2 ** 40
+    g.write_datauri(bad("count_huge.gltf"))
+
+    # 2^28 - 1 indices (just under the element limit) of 4 bytes each: 1 GiB, from a 12-byte view.
+    g = quad_document()
+    g.doc["accessors"][2]["count"] = 2 ** 28 - 1
+    g.doc["accessors"][2]["componentType"] = UNSIGNED_INT
+    g.write_datauri(bad("index_count_huge.gltf"))
+
+    # The indices are 0, 1, 2, 0, 2, 3 but POSITION and NORMAL now have 3 vertices.
+    g = quad_document()
+    g.doc["accessors"][0]["count"] = 3
+    g.doc["accessors"][1]["count"] = 3
+    g.write_datauri(bad("index_past_vertex_count.gltf"))
+
+    # byteStride 4 for VEC3 float normals.
+    g = quad_document()
+    g.doc["bufferViews"][1]["byteStride"] = 4
+    g.write_datauri(bad("normal_stride_too_small.gltf"))
+
+
+def bad_files():
+    g = quad_document()
+    g.write_external(bad("missing_bin.gltf"), write_bin=False)
+
+    g = quad_document(with_uv=True)
+    g.doc["images"] = [{"uri": "missing.png"}]
+    g.doc["textures"] = [{"source": 0}]
+    g.doc["materials"] = [{"name": "textured",
+                           "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    g.doc["meshes"][0]["primitives"][0]["material"] = 0
+    for image, case in [("missing.png", "warn_missing_image.gltf"),
+                        ("garbage.png", "warn_garbage_image.gltf"),
+                        ("corrupt.png", "warn_corrupt_image.gltf"),
+                        ("huge.png", "warn_huge_image.gltf")]:
+        g.doc["images"][0]["uri"] = image
+        g.write_datauri(bad(case))
+    # Bytes that are no image at all; a PNG whose pixel data is not zlib; a PNG that declares
+    # 10^6 x 10^6 pixels (16 TB as float RGBA) in a few bytes.
+    write_bytes(bad("garbage.png"), bytes((i * 37 + 11) % 256 for i in range(256)))
+    write_bytes(bad("corrupt.png"), PNG_SIGNATURE + png_header(4, 4) +
+                png_chunk(b"IDAT", b"not zlib data at all") + png_chunk(b"IEND", b""))
+    write_bytes(bad("huge.png"), PNG_SIGNATURE + png_header(10 ** 6, 10 ** 6) +
+                png_chunk(b"IDAT", zlib.compress(b"\0" * 64)) + png_chunk(b"IEND", b""))
+
+
+def bad_geometry():
+    # Primitive 0: a good quad. Primitive 1: six vertices, vertex 4 NaN and vertex 5 +inf;
+    # of its four triangles only (0, 1, 2) is finite. JSON cannot hold NaN: no min/max here.
+    g = Gltf()
+    rows = [[2, 0, 0], [3, 0, 0], [3, 1, 0], [2, 1, 0], [math.nan, 0, 0], [0, math.inf, 0]]
+    pos = g.accessor(g.view(pack(FLOAT, flat(rows)), target=ARRAY_BUFFER), FLOAT, 6, "VEC3")
+    bad_prim = {"attributes": {"POSITION": pos, "NORMAL": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 6)},
+                "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 4, 1, 5, 2, 4, 5, 3])}
+    g.mesh([quad_primitive(g), bad_prim])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(bad("warn_nan_positions.gltf"))
+
+    # A good quad, then degenerate triangles: a repeated corner, three collinear corners, all
+    # three corners equal, and a needle 2^-20 high; without normals, so flat normals are computed
+    # from zero-length cross products. glint keeps them (they cannot be hit, or only edge-on).
+    g = Gltf()
+    rows = [[0, 0, 1], [1, 0, 1], [1, 0, 1], [0, 0, 1], [0.5, 0, 1], [1, 0, 1],
+            [0.5, 0.5, 1], [0.5, 0.5, 1], [0.5, 0.5, 1], [0, 1, 1], [1, 1, 1], [0.5, 1 + 2 ** -20, 1]]
+    g.mesh([{"attributes": {"POSITION": g.positions(QUAD)},
+             "indices": g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])},
+            {"attributes": {"POSITION": g.positions(rows)}}])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(bad("degenerate_triangles.gltf"))
+
+
+def bad_nodes():
+    # Nodes 1 and 2 both list node 3 as a child.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.node(name="root", children=[1, 2])
+    g.node(name="left", children=[3])
+    g.node(name="right", children=[3])
+    g.node(name="shared", mesh=0)
+    g.scene([0])
+    g.write_datauri(bad("two_parents.gltf"))
+
+    # Node 0 is its own child.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.node(name="loop", mesh=0, children=[0])
+    g.scene([0])
+    g.write_datauri(bad("self_child.gltf"))
+
+    # Node 1 is a root of the scene and a child of node 0.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    g.node(name="parent", mesh=0, children=[1])
+    g.node(name="child", mesh=0)
+    g.scene([0, 1])
+    g.write_datauri(bad("root_is_child.gltf"))
+
+
+def bad_cameras():
+    cases = [("camera_yfov_negative.gltf", "perspective", {"yfov": -0.5, "znear": 0.1}),
+             ("camera_aspect_negative.gltf", "perspective",
+              {"yfov": 0.8, "aspectRatio": -1.5, "znear": 0.1}),
+             ("camera_xmag_zero.gltf", "orthographic",
+              {"xmag": 0, "ymag": 1, "znear": 0.1, "zfar": 10}),
+             ("camera_ymag_zero.gltf", "orthographic",
+              {"xmag": 1, "ymag": 0, "znear": 0.1, "zfar": 10}),
+             # glTF: xmag and ymag SHOULD NOT be negative (valid, but mirrors the view).
+             ("warn_camera_xmag_negative.gltf", "orthographic",
+              {"xmag": -2, "ymag": 1, "znear": 0.1, "zfar": 10}),
+             ("warn_camera_ymag_negative.gltf", "orthographic",
+              {"xmag": 2, "ymag": -1, "znear": 0.1, "zfar": 10}),
+             # tinygltf reads an explicit 0 as "not given": the output's ratio is used.
+             ("camera_aspect_zero.gltf", "perspective",
+              {"yfov": 0.8, "aspectRatio": 0, "znear": 0.1})]
+    for name, kind, params in cases:
+        g = quad_document()
+        g.doc["cameras"] = [{"type": kind, kind: params}]
+        g.doc["scenes"][0]["nodes"].append(g.node(name="cam", camera=0, translation=[0.5, 0.5, 3]))
+        g.write_datauri(bad(name))
+
+
+def bad_inputs():
+    os.makedirs(os.path.join(OUT, BAD), exist_ok=True)
+    bad_glb()
+    bad_accessors()
+    bad_files()
+    bad_geometry()
+    bad_nodes()
+    bad_cameras()
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     triangle_datauri()
@@ -554,6 +774,7 @@ def main():
     scene_select()
     mesh_glb()
     errors()
+    bad_inputs()
 
 
 if __name__ == "__main__":

@@ -5,13 +5,19 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "accel/bvh.h"
 #include "base/error.h"
+#include "render/camera.h"
+#include "render/direct_integrator.h"
+#include "render/renderer.h"
 
 namespace glm {
 // Lets GoogleTest print triangles in failure messages.
@@ -627,6 +633,323 @@ TEST(GltfLoaderErrors, UnsupportedRequiredExtension) {
 
 TEST(GltfLoaderErrors, PerspectiveCameraWithZeroFov) {
     expect_load_error("bad_camera.gltf", "yfov");
+}
+
+// === Bad-input corpus (tests/data/gltf/bad/, written by make_fixtures.py's bad_inputs()) =======
+// Fatal cases throw one glint::Error whose message is a single line "<file>: <where>: <what>";
+// recoverable cases ("warn_*" and the degenerate triangles) load with one warning and keep
+// every good triangle, and render without dropped samples.
+
+/// The message of the glint::Error that loading bad/`name` throws ("" and a failure if none).
+std::string bad_input_error(const std::string& name) {
+    try {
+        load("bad/" + name);
+        ADD_FAILURE() << name << ": loaded without an error";
+    } catch (const Error& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << name << ": threw something other than glint::Error: " << e.what();
+    }
+    return "";
+}
+
+/// Loading bad/`name` fails with the one-line "<path>: ..." message containing `phrase`.
+void expect_bad_input(const std::string& name, const std::string& phrase) {
+    SCOPED_TRACE(name);
+    const std::string msg = bad_input_error(name);
+    EXPECT_EQ(msg.rfind(fixture("bad/" + name).string() + ": ", 0), 0u) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_TRUE(contains(msg, phrase)) << "expected '" << phrase << "' in: " << msg;
+}
+
+/// The scene has exactly one warning, naming the file and containing `phrase`.
+void expect_one_warning(const Scene& s, const std::string& name, const std::string& phrase) {
+    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
+    EXPECT_EQ(s.warnings[0].rfind(fixture("bad/" + name).string() + ": ", 0), 0u) << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[0], phrase))
+        << "expected '" << phrase << "' in: " << s.warnings[0];
+}
+
+/// Renders the scene small through its framing camera: no sample may be NaN or infinite.
+void expect_clean_render(const Scene& s) {
+    const Bvh bvh(scene_triangles(s));
+    const Tracer tracer(s, bvh);
+    const DirectIntegrator integrator(tracer, default_environment(s));
+    RenderOptions opt;
+    opt.width = opt.height = 24;
+    opt.spp = 2;
+    RenderStats stats;
+    const Film film =
+        render(Camera(framing_camera(s.bounds, 1.0f), 24, 24), integrator, opt, &stats);
+    EXPECT_EQ(stats.dropped_samples, 0u);
+    float coverage = 0.0f;
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+            const FilmPixel& p = film.at(x, y);
+            ASSERT_TRUE(std::isfinite(p.rgb.r + p.rgb.g + p.rgb.b)) << x << ", " << y;
+            coverage += p.alpha;
+        }
+    EXPECT_GT(coverage, 0.0f);  // The good geometry is in view.
+}
+
+/// The quad the recoverable cases share: two triangles over (0,0,0)-(1,1,0).
+void expect_quad(const Scene& s, std::size_t triangles = 2) {
+    expect_consistent(s);
+    EXPECT_EQ(s.triangles.size(), triangles);
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(0, 0, 0)));
+}
+
+// --- GLB container and JSON ---
+
+TEST(GltfBadInput, TruncatedGlb) {
+    expect_bad_input("truncated.glb", "GLB header: length 824 bytes, but the file has only 549");
+}
+
+TEST(GltfBadInput, GlbWithBadMagic) {
+    expect_bad_input("bad_magic.glb", "GLB header: magic 'glTX', expected 'glTF'");
+}
+
+TEST(GltfBadInput, GlbChunkPastEndOfFile) {
+    // 8 bytes too long: the case tinygltf itself would accept and read past the end.
+    expect_bad_input("chunk_past_end.glb",
+                     "GLB chunk 1 (BIN): 116 bytes from byte 716 run past the end of the file "
+                     "(824 bytes)");
+}
+
+TEST(GltfBadInput, GlbJsonChunkLengthWrong) {
+    expect_bad_input("json_chunk_length.glb",
+                     "GLB chunk 1: type 0x00000000 at byte 716, expected BIN (0x004E4942); is the "
+                     "JSON chunk's length (696) right?");
+}
+
+TEST(GltfBadInput, GlbWithInvalidJson) {
+    expect_bad_input("invalid_json.glb", "parse error at line 1, column 33");
+}
+
+TEST(GltfBadInput, GlbVersion1) {
+    expect_bad_input("version_1.glb", "GLB header: version 1 is not supported (expected 2)");
+}
+
+TEST(GltfBadInput, GlbWithTrailingBytesWarns) {
+    const Scene s = load("bad/warn_trailing_bytes.glb");
+    expect_quad(s);
+    expect_one_warning(s, "warn_trailing_bytes.glb",
+                       "GLB header: length 824 bytes; the 8 bytes after it are ignored");
+}
+
+// --- Buffers and accessors ---
+
+TEST(GltfBadInput, BufferViewPastBuffer) {
+    expect_bad_input("view_past_buffer.gltf",
+                     "accessor 0: bufferView 0 (bytes 64 + 48) runs past the end of buffer 0 (108 "
+                     "bytes)");
+}
+
+TEST(GltfBadInput, AccessorOffsetPastBufferView) {
+    expect_bad_input("accessor_offset_past_view.gltf",
+                     "accessor 0: needs bytes 1099511627776 to 1099511627824 of bufferView 0, "
+                     "which has 48");
+}
+
+TEST(GltfBadInput, AccessorOffsetThatWrapsAround) {
+    // byteOffset 2^64 - 16: offset + size wraps to 32, which a plain sum would let through.
+    expect_bad_input("accessor_offset_wraps.gltf",
+                     "accessor 0: needs bytes 18446744073709551600 to 18446744073709551600 + 48 "
+                     "of bufferView 0");
+}
+
+TEST(GltfBadInput, NegativeCount) {
+    // tinygltf's own message; it does not say which accessor.
+    expect_bad_input("count_negative.gltf", "'count' property is not a positive integer");
+}
+
+TEST(GltfBadInput, AbsurdCount) {
+    expect_bad_input("count_huge.gltf", "accessor 0: count 1099511627776 is absurd");
+}
+
+/// Peak resident memory of this process so far, in bytes.
+long long peak_rss_bytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return (long long)usage.ru_maxrss * 1024;
+}
+
+TEST(GltfBadInput, LargeCountIsRefusedBeforeAllocating) {
+    // 2^28 - 1 u32 indices (1 GiB) claimed from a 12-byte bufferView: refused, not allocated.
+    const long long before = peak_rss_bytes();
+    expect_bad_input("index_count_huge.gltf",
+                     "accessor 2: needs bytes 0 to 1073741820 of bufferView 2, which has 12");
+    EXPECT_LT(peak_rss_bytes() - before, 256ll << 20);
+}
+
+TEST(GltfBadInput, IndexPastVertexCount) {
+    expect_bad_input("index_past_vertex_count.gltf",
+                     "accessor 2: index 3 exceeds vertex count 3 (mesh 0 primitive 0)");
+}
+
+TEST(GltfBadInput, StrideSmallerThanElement) {
+    expect_bad_input("normal_stride_too_small.gltf",
+                     "accessor 1: byteStride 4 is smaller than its element size 12");
+}
+
+TEST(GltfBadInput, MissingBinFile) {
+    expect_bad_input("missing_bin.gltf", "File not found : missing_bin.bin");
+}
+
+// --- Node graph ---
+
+TEST(GltfBadInput, NodeWithTwoParents) {
+    expect_bad_input("two_parents.gltf", "node 3 has two parents, nodes 1 and 2");
+}
+
+TEST(GltfBadInput, NodeIsItsOwnChild) {
+    expect_bad_input("self_child.gltf", "node 0 is its own child (the node graph has a cycle)");
+}
+
+TEST(GltfBadInput, CycleThroughTwoNodes) {
+    expect_load_error("bad_cycle.gltf",
+                      "node 0 is its own ancestor (the node graph has a cycle "
+                      "through node 1)");
+}
+
+TEST(GltfBadInput, RootNodeThatIsAlsoAChild) {
+    expect_bad_input("root_is_child.gltf",
+                     "node 1 is a root node of the scene and also a child of node 0");
+}
+
+// --- Cameras ---
+
+TEST(GltfBadInput, CameraWithNegativeYfov) {
+    expect_bad_input("camera_yfov_negative.gltf", "camera 0: perspective yfov -0.5 must lie in");
+}
+
+TEST(GltfBadInput, CameraWithZeroYfov) {
+    expect_load_error("bad_camera.gltf", "camera 0: perspective yfov 0 must lie in (0, pi)");
+}
+
+TEST(GltfBadInput, CameraWithNegativeAspectRatio) {
+    expect_bad_input("camera_aspect_negative.gltf",
+                     "camera 0: perspective aspectRatio -1.5 must be positive");
+}
+
+TEST(GltfBadInput, OrthographicCameraWithZeroXmagOrYmag) {
+    expect_bad_input("camera_xmag_zero.gltf", "camera 0: orthographic xmag 0 must be finite");
+    expect_bad_input("camera_ymag_zero.gltf", "camera 0: orthographic ymag 0 must be finite");
+}
+
+TEST(GltfBadInput, CameraWithZeroAspectRatioUsesTheOutputRatio) {
+    // tinygltf cannot tell "aspectRatio": 0 from a missing one; both mean "the output's".
+    const Scene s = load("bad/camera_aspect_zero.gltf");
+    expect_quad(s);
+    EXPECT_TRUE(s.warnings.empty());
+    ASSERT_EQ(s.cameras.size(), 1u);
+    EXPECT_EQ(s.cameras[0].aspect_ratio, 0.0f);
+    EXPECT_EQ(default_resolution(&s.cameras[0]), glm::ivec2(1280, 720));
+}
+
+TEST(GltfBadInput, OrthographicCameraWithNegativeMagnificationWarns) {
+    for (const char* axis : {"xmag", "ymag"}) {
+        const std::string name = std::string("warn_camera_") + axis + "_negative.gltf";
+        SCOPED_TRACE(name);
+        const Scene s = load("bad/" + name);
+        expect_quad(s);
+        expect_one_warning(s, name,
+                           std::string("camera 0: orthographic ") + axis + " " +
+                               (axis[0] == 'x' ? "-2" : "-1") + " is negative, which mirrors");
+        ASSERT_EQ(s.cameras.size(), 1u);
+        EXPECT_EQ(default_resolution(&s.cameras[0]), glm::ivec2(1440, 720));  // |xmag / ymag|.
+    }
+}
+
+// --- Unreadable images: the texture is dropped, the geometry kept ---
+
+void expect_untextured_quad(const std::string& name, const std::string& phrase) {
+    SCOPED_TRACE(name);
+    const Scene s = load("bad/" + name);
+    expect_quad(s);
+    expect_one_warning(s, name, phrase);
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].base_color_texture.texture, -1);
+    EXPECT_TRUE(s.images.empty());
+    EXPECT_TRUE(s.textures.empty());
+}
+
+TEST(GltfBadInput, MissingImageFileWarns) {
+    expect_untextured_quad("warn_missing_image.gltf",
+                           "image 0 'missing.png': file not found; texture ignored");
+}
+
+TEST(GltfBadInput, GarbageImageWarns) {
+    expect_untextured_quad("warn_garbage_image.gltf",
+                           "image 0 'garbage.png': unrecognised image format; texture ignored");
+}
+
+TEST(GltfBadInput, CorruptPngWarns) {
+    expect_untextured_quad("warn_corrupt_image.gltf",
+                           "image 0 'corrupt.png': cannot decode image: PNG read error");
+}
+
+TEST(GltfBadInput, HugeImageIsNotAllocated) {
+    // The header declares 10^6 x 10^6 pixels (16 TB as float RGBA); only the header is read.
+    const long long before = peak_rss_bytes();
+    expect_untextured_quad("warn_huge_image.gltf",
+                           "image 0 'huge.png': image size 1000000x1000000 is too large");
+    EXPECT_LT(peak_rss_bytes() - before, 256ll << 20);
+}
+
+// --- Geometry that cannot be rendered as is ---
+
+TEST(GltfBadInput, NonFinitePositionsSkipThoseTrianglesOnce) {
+    const Scene s = load("bad/warn_nan_positions.gltf");
+    expect_consistent(s);
+    expect_one_warning(s, "warn_nan_positions.gltf",
+                       "mesh 0 primitive 1: 3 triangles with NaN or infinite positions skipped");
+    // The quad plus the one finite triangle of primitive 1, (2,0,0) (3,0,0) (3,1,0).
+    ASSERT_EQ(s.triangles.size(), 3u);
+    for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+        const Triangle t = s.triangle(i);
+        for (const glm::vec3& p : {t.p0, t.p1, t.p2})
+            EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << i;
+    }
+    // The unused NaN and infinite vertices do not reach the bounds (which frame the camera).
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(0, 0, 0)));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(3, 1, 0)));
+    expect_clean_render(s);
+}
+
+TEST(GltfBadInput, DegenerateTrianglesLoadAndRender) {
+    const Scene s = load("bad/degenerate_triangles.gltf");
+    expect_consistent(s);
+    EXPECT_TRUE(s.warnings.empty());
+    EXPECT_EQ(s.triangles.size(), 6u);  // Kept: the intersector rejects what cannot be hit.
+    for (const glm::vec3& n : s.normals) {
+        const float len = glm::length(n);
+        EXPECT_TRUE(len == 0.0f || std::abs(len - 1.0f) < eps) << len;  // Zero when undefined.
+    }
+    expect_clean_render(s);
+}
+
+TEST(GltfBadInput, UnknownRequiredExtension) {
+    expect_load_error("bad_extension.gltf",
+                      "required extension EXT_meshopt_compression is not supported");
+}
+
+// --- Fuzzing regressions (tests/fuzz; run the sanitizer build to see the original failures) ---
+
+TEST(GltfFuzzRegression, BvhOverCentroidsCloserThanBinResolution) {
+    // A fan of five vertices around 3e-38: the BVH's bin scale 16 / extent overflowed to +inf
+    // and the lowest centroid's bin became int(NaN), undefined behaviour.
+    const Scene s = load("fuzz_bvh_tiny_centroids.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.triangles.size(), 3u);
+    const Bvh bvh(scene_triangles(s));
+    const Ray ray{{2e-38f, 1e-38f, 1}, {0, 0, -1}};
+    EXPECT_EQ(bvh.occluded(ray), bvh.intersect(ray).has_value());
+}
+
+TEST(GltfFuzzRegression, LightIndexThatIsARealNumber) {
+    // "light": 1e10 went through tinygltf's GetNumberAsInt(), an undefined double-to-int cast.
+    expect_load_error("fuzz_light_index_real.gltf", "light 1e+10 does not exist");
 }
 
 }  // namespace

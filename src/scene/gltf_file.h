@@ -1,0 +1,18 @@
+#pragma once
+
+// Internal to the glTF loader: reading a .gltf or .glb file into a tinygltf model.
+
+#include <tiny_gltf.h>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace glint::gltf {
+
+/// Reads and parses the file, JSON or GLB as its first bytes say. The GLB container is checked
+/// here before tinygltf sees it, so that a broken one gets a precise message. Images are kept
+/// encoded (decoding is left to the materials that use them). Throws the one-line Error
+/// "<file>: <what>"; tinygltf's warnings are appended to `warnings` as "<file>: <what>".
+tinygltf::Model read_model(const std::filesystem::path& file, std::vector<std::string>& warnings);
+
+}  // namespace glint::gltf
