@@ -26,6 +26,11 @@ SampleResult DirectIntegrator::li(const Ray& ray, Rng& rng) const {
     out.depth = hit->t;
     out.albedo = albedo;
     out.radiance = emission(scene, s);
+    if (scene.materials[s.material].unlit) {
+        out.radiance += albedo;  // KHR_materials_unlit: the base colour is the result.
+        out.normal = s.front_face ? s.shading_normal : -s.shading_normal;
+        return out;
+    }
 
     // Shade the side the ray arrived on: back faces reflect like front faces, with both
     // normals turned towards the viewer.

@@ -107,6 +107,12 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
             }
             out.radiance += beta * le * weight;
         }
+        if (scene.materials[s.material].unlit) {
+            // KHR_materials_unlit: the surface shows its base colour and reflects nothing; like
+            // emission it is never light-sampled, so it counts with full weight.
+            out.radiance += beta * albedo;
+            break;
+        }
         if (depth >= max_depth_ + 1) break;
 
         const glm::vec3 diffuse = albedo / pi;

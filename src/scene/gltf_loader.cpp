@@ -25,7 +25,7 @@ using gltf::Context;
 /// KHR_materials_specular is accepted because the direct shader is purely diffuse anyway.
 const std::set<std::string> supported_extensions = {
     "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_specular",
-    "KHR_mesh_quantization", "KHR_texture_transform"};
+    "KHR_mesh_quantization", "KHR_texture_transform", "KHR_materials_unlit"};
 
 void check_extensions(const Context& ctx) {
     for (const std::string& ext : ctx.model.extensionsRequired)

@@ -46,6 +46,7 @@ struct Material {
     AlphaMode alpha_mode = AlphaMode::opaque;
     float alpha_cutoff = 0.5f;
     bool double_sided = false;
+    bool unlit = false;  ///< KHR_materials_unlit: shows its base colour, ignores lighting.
 };
 
 enum class Projection { perspective, orthographic };

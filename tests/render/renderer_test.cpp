@@ -8,6 +8,7 @@
 
 #include "accel/bvh.h"
 #include "render/direct_integrator.h"
+#include "render/path_integrator.h"
 #include "scene/gltf_loader.h"
 
 namespace glint {
@@ -109,6 +110,25 @@ TEST(Tracer, CameraRaysPassTheBackOfSingleSidedFacesOnly) {
     scene.materials[0].double_sided = true;
     const Tracer tracer(scene, bvh);
     EXPECT_TRUE(tracer.closest(from_below, true));
+}
+
+TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
+    Scene scene = small_scene();
+    scene.materials[0].unlit = true;
+    scene.materials[0].base_color_factor = {0.25f, 0.5f, 0.75f, 1.0f};
+    const Bvh bvh(scene_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    const Environment env{glm::vec3(3.0f)};
+    const AreaLights lights(scene);
+    const DirectIntegrator direct(tracer, env);
+    const PathIntegrator path(tracer, lights, env, 8);
+    const Ray down{{1.5f, 5, 1.5f}, {0, -1, 0}};
+    for (const Integrator* integrator :
+         {static_cast<const Integrator*>(&direct), static_cast<const Integrator*>(&path)}) {
+        Rng rng(0, 0, 0, 0);
+        const SampleResult r = integrator->li(down, rng);
+        EXPECT_EQ(r.radiance, glm::vec3(0.25f, 0.5f, 0.75f));
+    }
 }
 
 TEST(DirectIntegrator, LambertUnderAPointLightAndItsShadow) {
