@@ -14,10 +14,38 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # multiply-adds would break it, so contraction is off everywhere.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
+option(GLINT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies GLINT_SANITIZE)"
+       OFF)
+if(GLINT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GLINT_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(GLINT_SANITIZE ON)
+  # Coverage feedback for every library; only the fuzz executables link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(GLINT_SANITIZE)
+  # No recovery: a UBSan finding aborts, so the test (or fuzz input) that triggered it fails.
+  set(glint_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${glint_sanitizers} -fno-omit-frame-pointer)
+  add_link_options(${glint_sanitizers})
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config references a missing opencv4 folder; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-find_package(TinyGLTF REQUIRED)
+if(GLINT_SANITIZE)
+  # Debian's libtinygltf.so is not instrumented, so ASan could not see its memory accesses nor
+  # libFuzzer its coverage: compile the same header into the build instead.
+  add_library(glint_tinygltf STATIC cmake/tinygltf.cpp)
+  target_compile_definitions(glint_tinygltf PUBLIC TINYGLTF_NO_STB_IMAGE
+                                                   TINYGLTF_NO_STB_IMAGE_WRITE)
+  target_compile_options(glint_tinygltf PRIVATE -w)  # Third-party code: not our warnings.
+  add_library(TinyGLTF::TinyGLTF ALIAS glint_tinygltf)
+else()
+  find_package(TinyGLTF REQUIRED)
+endif()
 find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -32,4 +60,7 @@ add_subdirectory(src)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(GLINT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -17,7 +17,7 @@ class DirectIntegrator final : public Integrator {
 
   private:
     const Tracer& tracer_;
-    const Environment& environment_;
+    const Environment environment_;  ///< A copy, so that a temporary passed in cannot dangle.
 };
 
 }  // namespace glint

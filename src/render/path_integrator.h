@@ -28,8 +28,8 @@ class PathIntegrator final : public Integrator {
   private:
     const Tracer& tracer_;
     const AreaLights& area_lights_;
-    const Environment& environment_;
-    int max_depth_;  ///< Bounces after the first hit; 0 = direct lighting only.
+    const Environment environment_;  ///< A copy, so that a temporary passed in cannot dangle.
+    int max_depth_;                  ///< Bounces after the first hit; 0 = direct lighting only.
 };
 
 }  // namespace glint

@@ -10,6 +10,10 @@ namespace {
 // Element counts above this are refused before allocating: 2^28 vertices is far beyond any
 // real asset and keeps a corrupt count from exhausting memory.
 constexpr uint64_t max_elements = uint64_t(1) << 28;
+// Without a bufferView an accessor is zeros (glTF 3.6.2.3) that no byte of the file backs, so a
+// few bytes of JSON could ask for gigabytes. glint reads accessors only as a primitive's
+// attributes and indices, where such zeros are at most the base of a small sparse edit.
+constexpr uint64_t max_zero_elements = uint64_t(1) << 20;
 constexpr uint64_t max_stride = 1 << 16;
 
 std::string accessor_name(int index) {
@@ -80,6 +84,8 @@ std::vector<unsigned char> packed_bytes(const Context& ctx, int index, std::size
     component_type = acc.componentType;
     if (acc.count > max_elements)
         ctx.fail(who + ": count " + std::to_string(acc.count) + " is absurd");
+    if (acc.bufferView < 0 && acc.count > max_zero_elements)
+        ctx.fail(who + ": count " + std::to_string(acc.count) + " without a bufferView is absurd");
     count = acc.count;
     const uint64_t elem = uint64_t(components) * comp_size;
 

@@ -952,5 +952,11 @@ TEST(GltfFuzzRegression, LightIndexThatIsARealNumber) {
     expect_load_error("fuzz_light_index_real.gltf", "light 1e+10 does not exist");
 }
 
+TEST(GltfFuzzRegression, HugeAccessorWithoutBufferView) {
+    // 2^28 - 1 zero VEC3s from 200 bytes of JSON: 3 GiB before anything could fail.
+    expect_load_error("fuzz_zero_accessor_huge_count.gltf",
+                      "accessor 0: count 268435455 without a bufferView is absurd");
+}
+
 }  // namespace
 }  // namespace glint

@@ -1,0 +1,136 @@
+// libFuzzer target for the glTF loading path: load_gltf on arbitrary bytes (a .glb if they start
+// with its magic, else .gltf JSON, as for any file), then the binary and the 4-wide BVH over the
+// result and a few rays through both. glint::Error is the expected answer to bad input; anything
+// else (another exception, a crash, an ASan or UBSan report, a hang, an inconsistent Scene, the
+// two trees disagreeing on a hit) is a bug. Build and run it with scripts/fuzz.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accel/bvh.h"
+#include "accel/wide_bvh.h"
+#include "base/error.h"
+#include "scene/gltf_loader.h"
+#include "scene/texture.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A directory of this process's own: relative URIs in the input resolve to nothing there, and
+// parallel fuzzing jobs never share an input file. Removed at exit.
+std::string work_dir;
+
+void remove_work_dir() {
+    std::error_code ec;
+    fs::remove_all(work_dir, ec);
+}
+
+[[noreturn]] void bug(const char* what) {
+    std::fprintf(stderr, "gltf_loader_fuzz: %s\n", what);
+    std::abort();
+}
+
+/// What the renderer relies on without checking: every index refers to something that exists.
+void check_consistent(const glint::Scene& s) {
+    const std::size_t n = s.positions.size();
+    if (s.normals.size() != n || s.texcoords0.size() != n || s.texcoords1.size() != n ||
+        s.colors.size() != n)
+        bug("Scene: per-vertex arrays differ in length");
+    if (s.triangle_materials.size() != s.triangles.size()) bug("Scene: one material per triangle");
+    if (s.materials.empty()) bug("Scene: no default material");
+    for (const glm::uvec3& t : s.triangles)
+        if (t.x >= n || t.y >= n || t.z >= n) bug("Scene: triangle index out of range");
+    for (uint32_t m : s.triangle_materials)
+        if (m >= s.materials.size()) bug("Scene: material index out of range");
+    for (const glint::Material& m : s.materials)
+        for (int t : {m.base_color_texture.texture, m.emissive_texture.texture})
+            if (t >= int(s.textures.size())) bug("Scene: texture index out of range");
+    for (const glint::Texture& t : s.textures)
+        if (t.image >= s.images.size()) bug("Scene: image index out of range");
+}
+
+/// Rays from outside the scene's bounds through its centre and towards its first triangles,
+/// each with a shadow ray back from what it hits, through the binary BVH and the renderer's
+/// 4-wide one. They must agree on whether a ray hits, and any-hit must agree with nearest-hit.
+/// The nearest t is not compared: for a ray (nearly) in a triangle's plane the intersector's t
+/// is ill-conditioned and can fall outside the triangle's box, and then each tree's culling
+/// decides which of several hits it reports.
+void trace(const glint::Scene& scene) {
+    const std::vector<glint::Triangle> triangles = glint::scene_triangles(scene);
+    const glint::Bvh bvh(triangles);
+    const glint::WideBvh wide(triangles);
+    auto check = [&](const glint::Ray& ray) {
+        const std::optional<glint::Hit> hit = bvh.intersect(ray);
+        if (wide.intersect(ray).has_value() != hit.has_value())
+            bug("Bvh and WideBvh disagree on whether a ray hits");
+        if (bvh.occluded(ray) != hit.has_value() || wide.occluded(ray) != hit.has_value())
+            bug("occluded() disagrees with intersect()");
+        return hit;
+    };
+    const glm::vec3 centre = scene.bounds.centre();
+    const float radius = 2.0f * glm::length(scene.bounds.diagonal()) + 1.0f;
+    auto shoot = [&](glm::vec3 origin, glm::vec3 target) {
+        const glint::Ray ray{origin, glm::normalize(target - origin)};
+        if (const auto hit = check(ray)) {
+            const glm::vec3 p = ray.origin + hit->t * ray.dir;
+            check(glint::Ray{p, -ray.dir, 1e-4f * hit->t, hit->t});
+        }
+    };
+    for (const glm::vec3 d : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0, 0, 1),
+                              glm::vec3(-0.48f, 0.6f, -0.64f)})
+        shoot(centre + radius * d, centre);
+    for (std::size_t i = 0; i < std::min<std::size_t>(scene.triangles.size(), 4); ++i) {
+        const glint::Triangle t = scene.triangle(i);
+        shoot(centre + radius * glm::vec3(0.36f, 0.48f, 0.8f), (t.p0 + t.p1 + t.p2) / 3.0f);
+    }
+}
+
+/// A few lookups per texture, inside, outside and far outside [0, 1]^2.
+void sample(const glint::Scene& scene) {
+    for (const glint::Texture& t : scene.textures)
+        for (const glm::vec2 uv :
+             {glm::vec2(0.3f, 0.7f), glm::vec2(-1.25f, 2.5f), glm::vec2(1e9f, -1e9f)})
+            glint::sample_texture(scene.images[t.image], t.sampler, uv);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    std::string dir = (fs::temp_directory_path() / "glint-fuzz-XXXXXX").string();
+    if (!mkdtemp(dir.data())) {
+        std::perror("gltf_loader_fuzz: mkdtemp");
+        std::exit(1);
+    }
+    work_dir = dir;
+    std::atexit(remove_work_dir);
+    return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+    const fs::path file = fs::path(work_dir) / "input.gltf";
+    {
+        std::ofstream out(file, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
+    }
+    try {
+        const glint::Scene scene = glint::load_gltf(file);
+        check_consistent(scene);
+        trace(scene);
+        sample(scene);
+    } catch (const glint::Error&) {
+        // Bad input, reported the way the command line reports it: expected.
+    }
+    fs::remove(file);
+    return 0;
+}
