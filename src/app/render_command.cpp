@@ -38,9 +38,10 @@ void check_memory(const Scene& scene, int width, int height) {
                     gib(available) + " of memory is available");
 }
 
-/// The scene camera asked for, or one that frames the scene when it has none.
-CameraSpec choose_camera(const Scene& scene, const std::string& selector, float aspect) {
-    if (!scene.cameras.empty()) return select_camera(scene, selector);
+/// The scene camera already selected, or one that frames the scene when it has none.
+CameraSpec camera_or_framing(const Scene& scene, const CameraSpec* selected,
+                             const std::string& selector, float aspect) {
+    if (selected) return *selected;
     if (selector != "0")
         throw Error(scene.source + ": no camera '" + selector + "' (the scene has no cameras)");
     return framing_camera(scene.bounds, aspect);
@@ -58,8 +59,9 @@ int run_render(const RenderArgs& args) {
     const glm::ivec2 size =
         args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
     check_memory(scene, size.x, size.y);
-    const Camera camera(choose_camera(scene, args.camera, float(size.x) / float(size.y)), size.x,
-                        size.y);
+    const Camera camera(
+        camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
+        size.y);
 
     const WideBvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
