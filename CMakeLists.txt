@@ -10,6 +10,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Rebuilds (several worktrees, sanitizer builds) are much faster through ccache when present.
+find_program(GLINT_CCACHE ccache)
+if(GLINT_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GLINT_CCACHE})
+endif()
+
 # The watertight intersector relies on exact IEEE symmetry (a x b == -(b x a)); fused
 # multiply-adds would break it, so contraction is off everywhere.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
