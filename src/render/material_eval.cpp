@@ -29,6 +29,20 @@ glm::vec3 emission(const Scene& scene, const SurfacePoint& s) {
     return m.emissive_factor * tex * m.emissive_strength;
 }
 
+ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float /*footprint*/) {
+    const Material& m = scene.materials[s.material];
+    ShadingParams p;
+    const glm::vec4 color = base_color(scene, s);
+    p.base_color = glm::vec3(color);
+    p.alpha = color.a;
+    p.metallic = m.metallic_factor;
+    p.roughness = m.roughness_factor;
+    p.emission = emission(scene, s);
+    p.normal = s.shading_normal;
+    p.unlit = m.unlit;
+    return p;
+}
+
 bool alpha_masked(const Scene& scene, const SurfacePoint& s) {
     const Material& m = scene.materials[s.material];
     return m.alpha_mode == AlphaMode::mask && base_color(scene, s).a < m.alpha_cutoff;

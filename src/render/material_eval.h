@@ -8,6 +8,29 @@
 
 namespace glint {
 
+/// A glTF material's parameters at one surface point, with every texture applied: what a BSDF
+/// needs, and nothing about how light scatters.
+struct ShadingParams {
+    glm::vec3 base_color{1.0f};  ///< Linear; factor x texture x vertex colour.
+    float alpha = 1.0f;
+    float metallic = 1.0f;
+    float roughness = 1.0f;  ///< Perceptual (glTF) roughness; the GGX alpha is its square.
+    glm::vec3 emission{0.0f};
+    float occlusion = 1.0f;  ///< Ambient occlusion (for the direct and ao integrators only).
+    float ior = 1.5f;        ///< KHR_materials_ior.
+    float specular = 1.0f;   ///< KHR_materials_specular: strength of the dielectric F0.
+    glm::vec3 specular_color{1.0f};
+    float transmission = 0.0f;  ///< KHR_materials_transmission.
+    /// Unit world-space shading normal after normal mapping, on the same side as
+    /// SurfacePoint::shading_normal (the integrator flips both for back faces).
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    bool unlit = false;  ///< KHR_materials_unlit.
+};
+
+/// Evaluates the hit's material. `footprint` is the world-space width of the ray's footprint at
+/// the hit (0 = sharpest texture level), for filtered texture lookups.
+ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float footprint = 0.0f);
+
 /// Base colour and alpha: factor x texture x vertex colour (glTF 3.9.2), linear.
 glm::vec4 base_color(const Scene& scene, const SurfacePoint& s);
 
