@@ -109,8 +109,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
                      "PNG tone curve: neutral (Khronos PBR Neutral) or none")
         ->check(CLI::IsMember({"neutral", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
-    render->add_option("--integrator", r.integrator, "direct (default) or path")
-        ->check(CLI::IsMember({"direct", "path"}));
+    render
+        ->add_option("--integrator", r.integrator,
+                     "path (default), direct, or a debugging view: ao, normals, albedo, depth")
+        ->check(CLI::IsMember({"path", "direct", "ao", "normals", "albedo", "depth"}));
     render->add_option("--max-depth", r.max_depth, "Path tracer bounces after the first hit")
         ->check(CLI::Range(0, 100000));
     std::string environment;

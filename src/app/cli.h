@@ -22,7 +22,7 @@ struct RenderArgs {
     std::string tonemap = "neutral";
     bool quiet = false;
     bool save_partial = false;             ///< On SIGINT/SIGTERM, write what was rendered so far.
-    std::string integrator = "direct";     ///< "direct" or "path".
+    std::string integrator = "path";       ///< path, direct, ao, normals, albedo or depth.
     int max_depth = 64;                    ///< Path tracer bounces after the first hit.
     std::optional<glm::vec3> environment;  ///< --env; unset = the scene's default.
 };

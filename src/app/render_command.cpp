@@ -2,6 +2,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "accel/wide_bvh.h"
 #include "app/commands.h"
@@ -10,6 +11,7 @@
 #include "app/resources.h"
 #include "base/error.h"
 #include "image/image_io.h"
+#include "render/debug_integrator.h"
 #include "render/direct_integrator.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
@@ -47,6 +49,19 @@ CameraSpec camera_or_framing(const Scene& scene, const CameraSpec* selected,
     return framing_camera(scene.bounds, aspect);
 }
 
+/// The integrator --integrator names; area lights live as long as the integrator.
+std::unique_ptr<Integrator> make_integrator(const std::string& name, const Tracer& tracer,
+                                            const Environment& environment, int max_depth,
+                                            const RayCone& cone) {
+    if (name == "path") return std::make_unique<PathTracer>(tracer, environment, max_depth, cone);
+    if (name == "direct") return std::make_unique<DirectIntegrator>(tracer, environment, cone);
+    const DebugView view = name == "ao"        ? DebugView::ao
+                           : name == "normals" ? DebugView::normals
+                           : name == "albedo"  ? DebugView::albedo
+                                               : DebugView::depth;
+    return std::make_unique<DebugIntegrator>(tracer, view, cone);
+}
+
 }  // namespace
 
 int run_render(const RenderArgs& args) {
@@ -65,16 +80,13 @@ int run_render(const RenderArgs& args) {
 
     const WideBvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const bool path = args.integrator == "path";
-    const Environment fallback = default_environment(scene, path);
+    const Environment fallback = default_environment(scene);
     const Environment environment = args.environment ? Environment{*args.environment} : fallback;
     if (!args.environment && !fallback.is_black() && !args.quiet)
         std::cerr << "glint: " << scene.source
                   << " has no lights; lighting it with a uniform white environment\n";
-    const AreaLights area_lights(scene);
-    const DirectIntegrator direct(tracer, environment);
-    const PathIntegrator path_tracer(tracer, area_lights, environment, args.max_depth);
-    const Integrator& integrator = path ? static_cast<const Integrator&>(path_tracer) : direct;
+    const std::unique_ptr<Integrator> integrator =
+        make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
 
     RenderOptions options;
     options.width = size.x;
@@ -85,7 +97,7 @@ int run_render(const RenderArgs& args) {
     ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
     RenderStats stats;
     const Film film = render(
-        camera, integrator, options, &stats, [&](double f) { progress.update(f); },
+        camera, *integrator, options, &stats, [&](double f) { progress.update(f); },
         interrupt.token());
     progress.finish();
 

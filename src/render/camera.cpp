@@ -41,6 +41,11 @@ Ray Camera::generate_ray(glm::vec2 film) const {
     return ray;
 }
 
+RayCone Camera::pixel_cone() const {
+    const float pixel = 2.0f * half_extent_.y * inv_size_.y;
+    return projection_ == Projection::perspective ? RayCone{0.0f, pixel} : RayCone{pixel, 0.0f};
+}
+
 const CameraSpec& select_camera(const Scene& scene, const std::string& selector) {
     int index = -1;
     const char* end = selector.data() + selector.size();

@@ -13,12 +13,23 @@ namespace glint {
 /// is the top-left corner of the image and (width, height) the bottom-right, so pixel (x, y)'s
 /// centre is (x + 0.5, y + 0.5); the camera looks down its local -Z with +Y up; ray directions
 /// are unit length, so t is distance (for orthographic cameras, from the camera plane).
+/// A ray's footprint as a cone (Akenine-Moller et al. 2019): its width at the origin and how
+/// fast it widens, in radians. Texture lookups use width_at(t) to pick a mip level.
+struct RayCone {
+    float width = 0.0f;
+    float spread = 0.0f;
+    float width_at(float t) const { return width + spread * t; }
+};
+
 class Camera {
   public:
     Camera(const CameraSpec& spec, int width, int height);
 
     /// The ray through a film position, in pixels.
     Ray generate_ray(glm::vec2 film) const;
+    /// The footprint of one pixel's rays: widening by a pixel's angle (perspective) or a pixel
+    /// wide from the start (orthographic).
+    RayCone pixel_cone() const;
 
   private:
     Projection projection_;

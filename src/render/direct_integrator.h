@@ -1,23 +1,18 @@
 #pragma once
 
-#include "render/environment.h"
-#include "render/integrator.h"
-#include "render/tracer.h"
+#include "render/path_integrator.h"
 
 namespace glint {
 
-/// Direct lighting: Lambertian diffuse of the base colour under every punctual light (with
-/// shadow rays), emission, and one cosine-sampled environment ray per sample for ambient light.
-class DirectIntegrator final : public Integrator {
+/// Direct lighting only: the path tracer stopped after its first bounce (max depth 0), with the
+/// environment's light darkened by the material's occlusionTexture. Every light type is sampled
+/// exactly as in full path tracing, so the two integrators agree on direct light by
+/// construction; this one is the quick preview and the debugging view of light setups.
+class DirectIntegrator final : public PathTracer {
   public:
-    DirectIntegrator(const Tracer& tracer, const Environment& environment)
-        : tracer_(tracer), environment_(environment) {}
-
-    SampleResult li(const Ray& ray, Rng& rng) const override;
-
-  private:
-    const Tracer& tracer_;
-    const Environment environment_;  ///< A copy, so that a temporary passed in cannot dangle.
+    DirectIntegrator(const Tracer& tracer, const Environment& environment,
+                     const RayCone& camera_cone = {})
+        : PathTracer(tracer, environment, PathOptions{0, true, camera_cone}) {}
 };
 
 }  // namespace glint

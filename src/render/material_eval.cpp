@@ -40,6 +40,7 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float /*
     p.emission = emission(scene, s);
     p.normal = s.shading_normal;
     p.unlit = m.unlit;
+    p.specular = m.specular_factor;
     return p;
 }
 

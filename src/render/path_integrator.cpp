@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/ray_offset.h"
+#include "render/bsdf.h"
 #include "render/material_eval.h"
 #include "render/punctual_light.h"
 #include "render/sampling.h"
@@ -13,6 +14,9 @@ namespace glint {
 namespace {
 
 constexpr int rr_depth = 3;
+/// How far a ray cone opens after a glossy or diffuse bounce, in radians: indirect rays see
+/// textures through a wide footprint, which removes their aliasing noise at no visible cost.
+constexpr float scattered_cone_spread = 0.2f;
 
 /// The power heuristic with beta = 2.
 float power_heuristic(float pdf_a, float pdf_b) {
@@ -20,50 +24,84 @@ float power_heuristic(float pdf_a, float pdf_b) {
     return a / (a + b);
 }
 
+/// A scattering point as the light sampling routines need it.
+struct Vertex {
+    const SurfacePoint& s;
+    glm::vec3 ng;  ///< Geometric normal on the side the ray arrived from.
+    glm::vec3 ns;  ///< Shading normal on the same side.
+    const Bsdf& bsdf;
+
+    /// wi leaves on the same side of both normals, so shading normals cannot leak light through
+    /// the geometry.
+    bool consistent(const glm::vec3& wi) const {
+        const float a = glm::dot(ng, wi), b = glm::dot(ns, wi);
+        return (a > 0.0f && b > 0.0f) || (a < 0.0f && b < 0.0f);
+    }
+    /// Where a ray towards wi starts: above the surface for reflection (from the
+    /// terminator-corrected point), below it for transmission.
+    glm::vec3 origin_towards(const glm::vec3& wi) const {
+        return glm::dot(ng, wi) > 0.0f
+                   ? offset_ray_origin(s.shading_position, s.position_error, ng, wi)
+                   : offset_ray_origin(s.position, s.position_error, ng, wi);
+    }
+};
+
 /// Light from one power-chosen point on an emissive triangle, MIS-weighted against BSDF sampling.
-glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, const SurfacePoint& s,
-                            const glm::vec3& origin, const glm::vec3& ns, const glm::vec3& ng,
-                            const glm::vec3& diffuse, Rng& rng, uint32_t& rays) {
+glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, const Vertex& v,
+                            Rng& rng, uint32_t& rays) {
     const AreaLightSample ls =
         lights.sample(rng.next_float(), {rng.next_float(), rng.next_float()});
-    const glm::vec3 to_light = ls.position - s.position;
+    const glm::vec3 to_light = ls.position - v.s.position;
     const float d2 = glm::dot(to_light, to_light);
     if (!(d2 > 0.0f)) return glm::vec3(0.0f);
-    const glm::vec3 wi = to_light / std::sqrt(d2);
-    const float cos_surface = glm::dot(ns, wi);
-    if (cos_surface <= 0.0f || glm::dot(ng, wi) <= 0.0f) return glm::vec3(0.0f);
-    const Scene& scene = tracer.scene();
     const float d = std::sqrt(d2);
+    const glm::vec3 wi = to_light / d;
+    if (!v.consistent(wi)) return glm::vec3(0.0f);
+    const glm::vec3 f = v.bsdf.eval(wi);
+    if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    const Scene& scene = tracer.scene();
     const SurfacePoint light_point =
-        surface_at(scene, Ray{s.position, wi}, Hit{d, ls.u, ls.v, ls.prim});
+        surface_at(scene, Ray{v.s.position, wi}, Hit{d, ls.u, ls.v, ls.prim});
     const glm::vec3 le = emission(scene, light_point);
     const float cos_light = std::abs(glm::dot(ls.normal, wi));
     if (le == glm::vec3(0.0f) || !(cos_light > 0.0f)) return glm::vec3(0.0f);
     // The segment between the two offset end points, shortened by a relative epsilon so that it
     // stops before the light's own surface at any scale.
+    const glm::vec3 origin = v.origin_towards(wi);
     const glm::vec3 target = offset_ray_origin(ls.position, ls.position_error, ls.normal, -wi);
     ++rays;
-    if (tracer.occluded(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f})) return glm::vec3(0.0f);
+    if (tracer.occluded(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng))
+        return glm::vec3(0.0f);
     const float pdf_light = ls.pdf_area * d2 / cos_light;
-    const float pdf_bsdf = cos_surface / pi;
-    return diffuse * le * (cos_surface * power_heuristic(pdf_light, pdf_bsdf) / pdf_light);
+    return f * le * (power_heuristic(pdf_light, v.bsdf.pdf(wi)) / pdf_light);
 }
 
 /// Light from every punctual light (delta lights: no MIS, BSDF sampling can never hit them).
-glm::vec3 sample_punctual_lights(const Tracer& tracer, const SurfacePoint& s,
-                                 const glm::vec3& origin, const glm::vec3& ns, const glm::vec3& ng,
-                                 const glm::vec3& diffuse, uint32_t& rays) {
+glm::vec3 sample_punctual_lights(const Tracer& tracer, const Vertex& v, Rng& rng, uint32_t& rays) {
     glm::vec3 sum(0.0f);
     for (const Light& light : tracer.scene().lights) {
-        const std::optional<LightSample> ls = illuminate(light, s.position);
-        if (!ls) continue;
-        const float cos_theta = glm::dot(ns, ls->wi);
-        if (cos_theta <= 0.0f || glm::dot(ng, ls->wi) <= 0.0f) continue;
+        const std::optional<LightSample> ls = illuminate(light, v.s.position);
+        if (!ls || !v.consistent(ls->wi)) continue;
+        const glm::vec3 f = v.bsdf.eval(ls->wi);
+        if (f == glm::vec3(0.0f)) continue;
         ++rays;
-        if (!tracer.occluded(Ray{origin, ls->wi, 0.0f, ls->distance}))
-            sum += diffuse * ls->irradiance * cos_theta;
+        if (!tracer.occluded(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng))
+            sum += f * ls->irradiance;
     }
     return sum;
+}
+
+/// Light from one environment direction drawn by the environment's own importance sampling.
+glm::vec3 sample_environment(const Tracer& tracer, const Environment& env, const Vertex& v,
+                             Rng& rng, uint32_t& rays) {
+    const EnvSample es = env.sample({rng.next_float(), rng.next_float()});
+    if (!(es.pdf > 0.0f) || es.radiance == glm::vec3(0.0f) || !v.consistent(es.wi))
+        return glm::vec3(0.0f);
+    const glm::vec3 f = v.bsdf.eval(es.wi);
+    if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    ++rays;
+    if (tracer.occluded(Ray{v.origin_towards(es.wi), es.wi}, &rng)) return glm::vec3(0.0f);
+    return f * es.radiance * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
 }
 
 }  // namespace
@@ -72,73 +110,91 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
     const Scene& scene = tracer_.scene();
     SampleResult out;
     Ray ray = camera_ray;
+    RayCone cone = options_.camera_cone;
     glm::vec3 beta(1.0f);
-    float pdf_bsdf = 0.0f;  // Solid-angle pdf of the last BSDF sample; 0 before the first.
+    float pdf_bsdf = 0.0f;     // Solid-angle pdf of the last BSDF sample.
+    bool delta_bounce = true;  // The last bounce could not have been light-sampled (or none yet).
+    float env_scale = 1.0f;    // The direct integrator's ambient occlusion, once known.
     glm::vec3 last_position(0.0f);
     for (int depth = 0;; ++depth) {
         ++out.rays;
-        const std::optional<Hit> hit = tracer_.closest(ray, depth == 0);
+        const std::optional<Hit> hit = tracer_.closest(ray, depth == 0, &rng);
         if (!hit) {
-            out.radiance += beta * environment_.eval(ray.dir);
+            if (!environment_.is_black()) {
+                const float weight =
+                    delta_bounce ? 1.0f : power_heuristic(pdf_bsdf, environment_.pdf(ray.dir));
+                out.radiance += beta * environment_.eval(ray.dir) * (weight * env_scale);
+            }
             if (depth == 0) out.depth = std::numeric_limits<float>::infinity();
             break;
         }
         const SurfacePoint s = surface_at(scene, ray, *hit);
-        const glm::vec3 albedo = glm::vec3(base_color(scene, s));
+        const ShadingParams params = shading_params(scene, s, cone.width_at(hit->t));
+        const glm::vec3 wo = -glm::normalize(ray.dir);
         const glm::vec3 ng = s.front_face ? s.geometric_normal : -s.geometric_normal;
-        const glm::vec3 ns = s.front_face ? s.shading_normal : -s.shading_normal;
+        glm::vec3 ns = s.front_face ? params.normal : -params.normal;
+        // Interpolated or mapped normals can face away from the viewer; shade with the
+        // geometric normal there rather than return black.
+        if (!(glm::dot(ns, wo) > 0.0f)) ns = ng;
         if (depth == 0) {
             out.hit = true;
             out.depth = hit->t;
             out.normal = ns;
-            out.albedo = albedo;
+            out.albedo = params.base_color;
+            if (options_.apply_occlusion) env_scale = params.occlusion;
         }
 
-        // Emission reached by the BSDF sample: full weight at the camera, MIS weight after.
-        const glm::vec3 le = emission(scene, s);
-        if (le != glm::vec3(0.0f)) {
+        // Emission reached by the BSDF sample: full weight at the camera and after a delta
+        // bounce, else the MIS weight against having sampled the same point as a light.
+        if (params.emission != glm::vec3(0.0f)) {
             float weight = 1.0f;
-            if (depth > 0) {
+            if (!delta_bounce) {
                 const float d2 = glm::dot(s.position - last_position, s.position - last_position);
                 const float cos_light =
                     std::abs(glm::dot(s.geometric_normal, ray.dir)) / glm::length(ray.dir);
                 const float pdf_light = area_lights_.pdf_area(hit->prim) * d2 / cos_light;
                 weight = power_heuristic(pdf_bsdf, pdf_light);
             }
-            out.radiance += beta * le * weight;
+            out.radiance += beta * params.emission * weight;
         }
-        if (scene.materials[s.material].unlit) {
+        if (params.unlit) {
             // KHR_materials_unlit: the surface shows its base colour and reflects nothing; like
             // emission it is never light-sampled, so it counts with full weight.
-            out.radiance += beta * albedo;
+            out.radiance += beta * params.base_color;
             break;
         }
-        if (depth >= max_depth_ + 1) break;
+        if (depth >= options_.max_depth + 1) break;
 
-        const glm::vec3 diffuse = albedo / pi;
-        const glm::vec3 origin = offset_ray_origin(s.shading_position, s.position_error, ng, ng);
-        glm::vec3 direct = sample_punctual_lights(tracer_, s, origin, ns, ng, diffuse, out.rays);
-        if (!area_lights_.empty())
-            direct +=
-                sample_area_light(tracer_, area_lights_, s, origin, ns, ng, diffuse, rng, out.rays);
-        out.radiance += beta * direct;
+        const Bsdf bsdf(params, ns, wo);
+        if (bsdf.is_black()) break;
+        const Vertex v{s, ng, ns, bsdf};
+        if (!bsdf.only_delta_lobes()) {
+            glm::vec3 direct = sample_punctual_lights(tracer_, v, rng, out.rays);
+            if (!area_lights_.empty())
+                direct += sample_area_light(tracer_, area_lights_, v, rng, out.rays);
+            if (!environment_.is_black())
+                direct += sample_environment(tracer_, environment_, v, rng, out.rays) * env_scale;
+            out.radiance += beta * direct;
+        }
 
-        // Continue with a cosine-distributed direction (f cos / pdf = albedo), after the last
-        // vertex too: its BSDF sample carries the other half of the MIS estimate of direct light,
-        // collected as emission one vertex later.
-        const glm::vec3 wi =
-            Frame(ns).to_world(sample_cosine_hemisphere({rng.next_float(), rng.next_float()}));
-        const float cos_theta = glm::dot(ns, wi);
-        if (cos_theta <= 0.0f || glm::dot(ng, wi) <= 0.0f) break;
-        beta *= albedo;
-        pdf_bsdf = cos_theta / pi;
+        // Continue, after the last vertex too: its BSDF sample carries the other half of the
+        // MIS estimate of direct light, collected as emission one vertex later.
+        const float u_lobe = rng.next_float();
+        const std::optional<BsdfSample> bs =
+            bsdf.sample(u_lobe, {rng.next_float(), rng.next_float()});
+        if (!bs || !v.consistent(bs->wi)) break;
+        beta *= bs->weight;
+        pdf_bsdf = bs->pdf;
+        delta_bounce = bs->delta;
+        if (!delta_bounce) cone.spread = std::max(cone.spread, scattered_cone_spread);
+        cone.width = cone.width_at(hit->t);
         if (depth + 1 >= rr_depth) {
             const float survive = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
             if (!(rng.next_float() < survive)) break;
             beta /= survive;
         }
         last_position = s.position;
-        ray = Ray{origin, wi};
+        ray = Ray{v.origin_towards(bs->wi), bs->wi};
     }
     return out;
 }

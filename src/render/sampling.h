@@ -30,6 +30,9 @@ struct Frame {
         b = {c, sign + n.y * n.y * a, -n.y};
     }
     glm::vec3 to_world(const glm::vec3& v) const { return v.x * t + v.y * b + v.z * n; }
+    glm::vec3 to_local(const glm::vec3& v) const {
+        return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)};
+    }
 };
 
 /// A cosine-distributed direction about +Z (Malley's method); its pdf is cos(theta) / pi.

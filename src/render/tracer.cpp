@@ -13,7 +13,12 @@ Tracer::Tracer(const Scene& scene, const Accelerator& accel)
     : scene_(scene),
       accel_(accel),
       has_masks_(std::any_of(scene.materials.begin(), scene.materials.end(),
-                             [](const Material& m) { return m.alpha_mode == AlphaMode::mask; })) {}
+                             [](const Material& m) { return m.alpha_mode == AlphaMode::mask; })),
+      has_blends_(std::any_of(scene.materials.begin(), scene.materials.end(),
+                              [](const Material& m) { return m.alpha_mode == AlphaMode::blend; })) {
+}
+
+namespace {
 
 /// Whether the hit is on the back of a triangle whose material is single-sided.
 bool culled_back_face(const Scene& scene, const Ray& ray, const Hit& hit) {
@@ -22,21 +27,31 @@ bool culled_back_face(const Scene& scene, const Ray& ray, const Hit& hit) {
     return glm::dot(ray.dir, glm::cross(t.p1 - t.p0, t.p2 - t.p0)) > 0.0f;
 }
 
-std::optional<Hit> Tracer::closest(Ray ray, bool cull_back_faces) const {
+/// Whether a hit on an alpha-blended surface lets this ray through: with probability 1 - alpha.
+bool passes_blend(const Scene& scene, const Ray& ray, const Hit& hit, Rng& rng) {
+    if (scene.materials[scene.triangle_materials[hit.prim]].alpha_mode != AlphaMode::blend)
+        return false;
+    return rng.next_float() >= base_color(scene, surface_at(scene, ray, hit)).a;
+}
+
+}  // namespace
+
+std::optional<Hit> Tracer::closest(Ray ray, bool cull_back_faces, Rng* rng) const {
     // Each skipped hit moves t_min just past it; a ray meets only finitely many triangles.
     for (;;) {
         std::optional<Hit> hit = accel_.intersect(ray);
         if (!hit) return hit;
         const bool skip = (cull_back_faces && culled_back_face(scene_, ray, *hit)) ||
-                          (has_masks_ && alpha_masked(scene_, surface_at(scene_, ray, *hit)));
+                          (has_masks_ && alpha_masked(scene_, surface_at(scene_, ray, *hit))) ||
+                          (has_blends_ && rng && passes_blend(scene_, ray, *hit, *rng));
         if (!skip) return hit;
         ray.t_min = std::nextafter(hit->t, std::numeric_limits<float>::infinity());
     }
 }
 
-bool Tracer::occluded(const Ray& ray) const {
-    if (!has_masks_) return accel_.occluded(ray);
-    return closest(ray).has_value();
+bool Tracer::occluded(const Ray& ray, Rng* rng) const {
+    if (!has_masks_ && !(has_blends_ && rng)) return accel_.occluded(ray);
+    return closest(ray, false, rng).has_value();
 }
 
 }  // namespace glint

@@ -173,6 +173,9 @@ void load_materials(const Context& ctx, Scene& scene) {
         out.alpha_cutoff = float(m.alphaCutoff);
         out.double_sided = m.doubleSided;
         out.unlit = m.extensions.count("KHR_materials_unlit") > 0;
+        if (auto it = m.extensions.find("KHR_materials_specular");
+            it != m.extensions.end() && it->second.Has("specularFactor"))
+            out.specular_factor = float(it->second.Get("specularFactor").GetNumberAsDouble());
         for (const TextureRef* t : {&out.base_color_texture, &out.emissive_texture})
             if (t->texture >= 0 && (t->texcoord < 0 || t->texcoord > 1))
                 ctx.warn(who + ": TEXCOORD_" + std::to_string(t->texcoord) +

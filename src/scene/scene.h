@@ -47,6 +47,7 @@ struct Material {
     float alpha_cutoff = 0.5f;
     bool double_sided = false;
     bool unlit = false;  ///< KHR_materials_unlit: shows its base colour, ignores lighting.
+    float specular_factor = 1.0f;  ///< KHR_materials_specular: the dielectric specular weight.
 };
 
 enum class Projection { perspective, orthographic };

@@ -48,7 +48,7 @@ Film render_cbox(int spp, int max_depth) {
     const Tracer tracer(scene, bvh);
     const AreaLights lights(scene);
     const Environment black;
-    const PathIntegrator integrator(tracer, lights, black, max_depth);
+    const PathIntegrator integrator(tracer, lights, black, PathOptions{max_depth, false, {}});
     RenderOptions options;
     options.width = options.height = 256;
     options.spp = spp;

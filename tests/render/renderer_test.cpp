@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "accel/bvh.h"
+#include "render/bsdf.h"
 #include "render/direct_integrator.h"
 #include "render/path_integrator.h"
 #include "scene/gltf_loader.h"
@@ -121,7 +122,7 @@ TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
     const Environment env{glm::vec3(3.0f)};
     const AreaLights lights(scene);
     const DirectIntegrator direct(tracer, env);
-    const PathIntegrator path(tracer, lights, env, 8);
+    const PathIntegrator path(tracer, lights, env, PathOptions{8, false, {}});
     const Ray down{{1.5f, 5, 1.5f}, {0, -1, 0}};
     for (const Integrator* integrator :
          {static_cast<const Integrator*>(&direct), static_cast<const Integrator*>(&path)}) {
@@ -131,7 +132,7 @@ TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
     }
 }
 
-TEST(DirectIntegrator, LambertUnderAPointLightAndItsShadow) {
+TEST(DirectIntegrator, PointLightAndItsShadow) {
     const Scene scene = small_scene();
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
@@ -139,11 +140,15 @@ TEST(DirectIntegrator, LambertUnderAPointLightAndItsShadow) {
     const DirectIntegrator integrator(tracer, black);
     Rng rng(0, 0, 0, 0);
 
-    // Lit floor point: L = albedo / pi * I * cos(theta) / d^2.
+    // Lit floor point: L = f(wo, wi) cos(theta) I / d^2, with glTF's default material (white,
+    // metallic 1, roughness 1) seen from straight above.
     const glm::vec3 p{1.5f, 0, 1.5f};
     const glm::vec3 to_light = scene.lights[0].position - p;
     const float d2 = glm::dot(to_light, to_light);
-    const float expected = 10.0f / 3.14159265f * (to_light.y / std::sqrt(d2)) / d2;
+    ShadingParams white_metal;
+    const glm::vec3 up(0, 1, 0);
+    const float expected = Bsdf(white_metal, up, up).eval(glm::normalize(to_light)).r * 10.0f / d2;
+    EXPECT_GT(expected, 0.05f);
     const SampleResult lit = integrator.li(Ray{p + glm::vec3(0, 5, 0), {0, -1, 0}}, rng);
     ASSERT_TRUE(lit.hit);
     EXPECT_NEAR(lit.radiance.r, expected, 1e-5f);

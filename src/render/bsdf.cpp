@@ -1,0 +1,161 @@
+#include "render/bsdf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/microfacet.h"
+
+namespace glint {
+namespace {
+
+/// Below this GGX alpha the lobes are treated as perfect mirrors: the microfacet density would
+/// be too peaked for light sampling to find, and too peaked for float to evaluate well.
+constexpr float delta_alpha = 1e-3f;
+
+float max_component(const glm::vec3& v) {
+    return std::max(v.x, std::max(v.y, v.z));
+}
+float average(const glm::vec3& v) {
+    return (v.x + v.y + v.z) / 3.0f;
+}
+
+float schlick_weight(float c) {
+    const float m = std::clamp(1.0f - c, 0.0f, 1.0f);
+    const float m2 = m * m;
+    return m2 * m2 * m;
+}
+
+glm::vec3 reflect_local(const glm::vec3& w, const glm::vec3& h) {
+    return 2.0f * glm::dot(w, h) * h - w;
+}
+
+/// The transmitted direction of a thin surface seen as its reflection mirrored to the far side.
+glm::vec3 mirror_through_surface(const glm::vec3& w) {
+    return {w.x, w.y, -w.z};
+}
+
+}  // namespace
+
+Bsdf::Bsdf(const ShadingParams& p, const glm::vec3& normal, const glm::vec3& wo)
+    : frame_(normal),
+      wo_(frame_.to_local(wo)),
+      base_color_(glm::clamp(p.base_color, 0.0f, 1.0f)),
+      metallic_(std::clamp(p.metallic, 0.0f, 1.0f)),
+      transmission_(std::clamp(p.transmission, 0.0f, 1.0f)),
+      specular_weight_(std::clamp(p.specular, 0.0f, 1.0f)),
+      alpha_(std::clamp(p.roughness, 0.0f, 1.0f) * std::clamp(p.roughness, 0.0f, 1.0f)),
+      delta_(alpha_ < delta_alpha) {
+    const float r = (p.ior - 1.0f) / (p.ior + 1.0f);
+    dielectric_f0_ = glm::min(glm::vec3(r * r) * glm::max(p.specular_color, 0.0f), 1.0f);
+    if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
+
+    const float c = wo_.z;
+    if (!delta_) {
+        compensation_dielectric_ =
+            ggx::energy_compensation(c, alpha_, max_component(dielectric_f0_));
+        compensation_metal_ = ggx::energy_compensation(c, alpha_, average(base_color_));
+    }
+    // Lobe selection in proportion to each lobe's estimated albedo from wo.
+    const float fr = max_component(dielectric_fresnel(c));
+    const float under = (1.0f - metallic_) * (1.0f - specular_weight_ * fr) * average(base_color_);
+    const float spec = average((1.0f - metallic_) * specular_weight_ * dielectric_fresnel(c) +
+                               metallic_ * metal_fresnel(c));
+    const float diffuse = under * (1.0f - transmission_);
+    const float transmitted = under * transmission_;
+    const float total = spec + diffuse + transmitted;
+    if (!(total > 0.0f)) return;
+    p_specular_ = spec / total;
+    p_diffuse_ = diffuse / total;
+    p_transmission_ = transmitted / total;
+}
+
+glm::vec3 Bsdf::dielectric_fresnel(float c) const {
+    return dielectric_f0_ + (1.0f - dielectric_f0_) * schlick_weight(c);
+}
+
+glm::vec3 Bsdf::metal_fresnel(float c) const {
+    return base_color_ + (1.0f - base_color_) * schlick_weight(c);
+}
+
+glm::vec3 Bsdf::eval(const glm::vec3& wi) const {
+    if (is_black()) return glm::vec3(0.0f);
+    return eval_local(frame_.to_local(wi));
+}
+
+float Bsdf::pdf(const glm::vec3& wi) const {
+    if (is_black()) return 0.0f;
+    return pdf_local(frame_.to_local(wi));
+}
+
+glm::vec3 Bsdf::eval_local(const glm::vec3& wi) const {
+    const bool reflected = wi.z > 0.0f;
+    const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);  // On wo's side.
+    if (!(wr.z > 0.0f)) return glm::vec3(0.0f);
+    const glm::vec3 h = glm::normalize(wo_ + wr);
+    const float c = std::abs(glm::dot(wo_, h));
+    const glm::vec3 fr = dielectric_fresnel(c);
+    const float under = (1.0f - metallic_) * (1.0f - specular_weight_ * max_component(fr));
+    // The GGX lobe times cos(theta_i): D G2 / (4 cos_o).
+    const float ggx = delta_ ? 0.0f
+                             : ggx::distribution(h, alpha_) *
+                                   ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
+    if (!reflected) return under * transmission_ * base_color_ * ggx;
+    const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);
+    const glm::vec3 specular =
+        ((1.0f - metallic_) * specular_weight_ * compensation_dielectric_ * fr +
+         metallic_ * compensation_metal_ * metal_fresnel(c)) *
+        ggx;
+    return diffuse + specular;
+}
+
+float Bsdf::pdf_local(const glm::vec3& wi) const {
+    const bool reflected = wi.z > 0.0f;
+    const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);
+    if (!(wr.z > 0.0f)) return 0.0f;
+    float pdf = reflected ? p_diffuse_ * wr.z / pi : 0.0f;
+    if (!delta_) {
+        // Visible-normal sampling then reflection: pdf(wi) = pdf(h) / (4 |wo.h|).
+        const glm::vec3 h = glm::normalize(wo_ + wr);
+        const float lobe = ggx::pdf_visible_normal(wo_, h, alpha_) / (4.0f * glm::dot(wo_, h));
+        pdf += (reflected ? p_specular_ : p_transmission_) * lobe;
+    }
+    return pdf;
+}
+
+std::optional<BsdfSample> Bsdf::sample(float u_lobe, glm::vec2 u) const {
+    if (is_black()) return std::nullopt;
+    glm::vec3 wi;
+    if (u_lobe < p_diffuse_) {
+        wi = sample_cosine_hemisphere(u);
+    } else {
+        const bool transmit = u_lobe >= p_diffuse_ + p_specular_;
+        if (delta_) {
+            // A mirror reflects about the normal; a smooth thin surface passes light straight on.
+            const float c = wo_.z;
+            const glm::vec3 fr = dielectric_fresnel(c);
+            glm::vec3 weight;
+            float p;
+            if (transmit) {
+                wi = -wo_;
+                p = p_transmission_;
+                weight = (1.0f - metallic_) * (1.0f - specular_weight_ * max_component(fr)) *
+                         transmission_ * base_color_;
+            } else {
+                wi = {-wo_.x, -wo_.y, wo_.z};
+                p = p_specular_;
+                weight = (1.0f - metallic_) * specular_weight_ * fr + metallic_ * metal_fresnel(c);
+            }
+            return BsdfSample{frame_.to_world(wi), weight / p, p, true};
+        }
+        const glm::vec3 h = ggx::sample_visible_normal(wo_, alpha_, u);
+        wi = reflect_local(wo_, h);
+        if (!(wi.z > 0.0f)) return std::nullopt;
+        if (transmit) wi = mirror_through_surface(wi);
+    }
+    const float p = pdf_local(wi);
+    if (!(p > 0.0f)) return std::nullopt;
+    return BsdfSample{frame_.to_world(wi), eval_local(wi) / p, p, false};
+}
+
+}  // namespace glint

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+
+#include "render/material_eval.h"
+#include "render/sampling.h"
+
+namespace glint {
+
+/// A direction drawn from a BSDF.
+struct BsdfSample {
+    glm::vec3 wi;      ///< Unit, world space.
+    glm::vec3 weight;  ///< f |cos theta_i| / pdf: what the path throughput is multiplied by.
+    float pdf;         ///< Solid-angle density; for a delta lobe, the probability of choosing it.
+    bool delta;        ///< From a perfectly smooth lobe: light sampling could not have found it.
+};
+
+/// glTF 2.0's metallic-roughness BSDF at one shading point, seen from one direction:
+///   mix(dielectric, metal, metallic), where
+///   metal      = GGX specular with Schlick's Fresnel towards the base colour, and
+///   dielectric = fresnel_mix of a GGX specular layer (KHR_materials_specular weight and colour,
+///                KHR_materials_ior's f0) over mix(Lambert diffuse, thin GGX transmission,
+///                KHR_materials_transmission), as the specification's Appendix B and the
+///                extensions' reference formulas define it.
+/// The GGX lobes use height-correlated Smith masking, visible-normal sampling and Turquin's
+/// multiple-scattering energy compensation. Roughness near 0 becomes a delta (mirror) lobe.
+/// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
+/// other side without bending, spread by the GGX lobe mirrored through the surface.
+class Bsdf {
+  public:
+    /// `normal` is the shading normal turned to the side wo is on; wo points away from the
+    /// surface (towards the viewer), both unit length.
+    Bsdf(const ShadingParams& params, const glm::vec3& normal, const glm::vec3& wo);
+
+    /// f(wo, wi) |cos theta_i| over the non-delta lobes.
+    glm::vec3 eval(const glm::vec3& wi) const;
+    /// The solid-angle density with which sample() draws wi (non-delta lobes only).
+    float pdf(const glm::vec3& wi) const;
+    /// Draws a direction: u_lobe picks the lobe, u the direction within it.
+    std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const;
+
+    /// Whether every lobe is a delta, so that light sampling cannot contribute.
+    bool only_delta_lobes() const { return p_diffuse_ == 0.0f && delta_; }
+    /// Whether the BSDF reflects or transmits anything at all.
+    bool is_black() const { return p_diffuse_ + p_specular_ + p_transmission_ == 0.0f; }
+
+  private:
+    /// Dielectric Fresnel reflectance (RGB) and metal reflectance at cos(theta) = c.
+    glm::vec3 dielectric_fresnel(float c) const;
+    glm::vec3 metal_fresnel(float c) const;
+    /// f cos for a reflected local direction (wi.z > 0) or a transmitted one (wi.z < 0).
+    glm::vec3 eval_local(const glm::vec3& wi) const;
+    float pdf_local(const glm::vec3& wi) const;
+
+    Frame frame_;
+    glm::vec3 wo_;  ///< Local.
+    glm::vec3 base_color_;
+    float metallic_, transmission_, specular_weight_;
+    glm::vec3 dielectric_f0_;
+    float alpha_;
+    bool delta_;  ///< The GGX lobes are mirrors.
+    float compensation_dielectric_ = 1.0f, compensation_metal_ = 1.0f;
+    float p_diffuse_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f;  ///< Sum to 1 or 0.
+};
+
+}  // namespace glint

@@ -1,0 +1,105 @@
+#include "render/microfacet.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/sampling.h"
+
+namespace glint::ggx {
+
+float distribution(const glm::vec3& h, float alpha) {
+    const float a2 = alpha * alpha;
+    const float c2 = h.z * h.z;
+    const float d = c2 * (a2 - 1.0f) + 1.0f;
+    return a2 / (pi * d * d);
+}
+
+float lambda(const glm::vec3& w, float alpha) {
+    const float c2 = w.z * w.z;
+    if (!(c2 > 0.0f)) return std::numeric_limits<float>::infinity();
+    const float tan2 = std::max(0.0f, 1.0f - c2) / c2;
+    return 0.5f * (std::sqrt(1.0f + alpha * alpha * tan2) - 1.0f);
+}
+
+float masking(const glm::vec3& w, float alpha) {
+    return 1.0f / (1.0f + lambda(w, alpha));
+}
+
+float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, float alpha) {
+    return 1.0f / (1.0f + lambda(wo, alpha) + lambda(wi, alpha));
+}
+
+glm::vec3 sample_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 u) {
+    // Stretch the view direction to the hemisphere configuration (alpha = 1), sample the
+    // spherical cap of directions visible from it, and unstretch the resulting normal.
+    const glm::vec3 v = glm::normalize(glm::vec3(alpha * wo.x, alpha * wo.y, wo.z));
+    const float phi = 2.0f * pi * u.x;
+    const float z = (1.0f - u.y) * (1.0f + v.z) - v.z;
+    const float sin_theta = std::sqrt(std::clamp(1.0f - z * z, 0.0f, 1.0f));
+    const glm::vec3 c(sin_theta * std::cos(phi), sin_theta * std::sin(phi), z);
+    const glm::vec3 h = c + v;
+    return glm::normalize(glm::vec3(alpha * h.x, alpha * h.y, std::max(h.z, 0.0f)));
+}
+
+float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha) {
+    if (!(wo.z > 0.0f)) return 0.0f;
+    return masking(wo, alpha) * std::max(0.0f, glm::dot(wo, h)) * distribution(h, alpha) / wo.z;
+}
+
+namespace {
+
+constexpr int table_size = 32;
+
+/// E(mu, alpha) on a table_size^2 grid over mu, alpha in [0, 1], by stratified visible-normal
+/// sampling: with F = 1 each sample's weight f cos / pdf is exactly G2 / G1(wo).
+struct AlbedoTable {
+    std::array<float, table_size * table_size> e{};
+
+    AlbedoTable() {
+        constexpr int strata = 32;  // 32 x 32 stratified samples per entry.
+        for (int j = 0; j < table_size; ++j) {
+            const float alpha = std::max(1e-3f, float(j) / float(table_size - 1));
+            for (int i = 0; i < table_size; ++i) {
+                const float mu = std::max(1e-3f, float(i) / float(table_size - 1));
+                const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+                double sum = 0.0;
+                for (int a = 0; a < strata; ++a)
+                    for (int b = 0; b < strata; ++b) {
+                        const glm::vec2 u((float(a) + 0.5f) / strata, (float(b) + 0.5f) / strata);
+                        const glm::vec3 h = sample_visible_normal(wo, alpha, u);
+                        const glm::vec3 wi = 2.0f * glm::dot(wo, h) * h - wo;
+                        if (wi.z <= 0.0f) continue;
+                        sum += masking_shadowing(wo, wi, alpha) / masking(wo, alpha);
+                    }
+                e[std::size_t(j * table_size + i)] = float(sum / double(strata * strata));
+            }
+        }
+    }
+};
+
+const AlbedoTable& albedo_table() {
+    static const AlbedoTable table;  // Immutable once built; C++ makes the first use thread-safe.
+    return table;
+}
+
+}  // namespace
+
+float directional_albedo(float mu, float alpha) {
+    const auto& e = albedo_table().e;
+    const float x = std::clamp(mu, 0.0f, 1.0f) * float(table_size - 1);
+    const float y = std::clamp(alpha, 0.0f, 1.0f) * float(table_size - 1);
+    const int i = std::min(int(x), table_size - 2), j = std::min(int(y), table_size - 2);
+    const float fx = x - float(i), fy = y - float(j);
+    const auto at = [&](int a, int b) { return e[std::size_t(b * table_size + a)]; };
+    return (1.0f - fy) * ((1.0f - fx) * at(i, j) + fx * at(i + 1, j)) +
+           fy * ((1.0f - fx) * at(i, j + 1) + fx * at(i + 1, j + 1));
+}
+
+float energy_compensation(float mu, float alpha, float f0) {
+    const float e = directional_albedo(mu, alpha);
+    return e > 0.0f ? 1.0f + f0 * (1.0f - e) / e : 1.0f;
+}
+
+}  // namespace glint::ggx

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace glint {
+
+/// The isotropic GGX (Trowbridge-Reitz) microfacet distribution with height-correlated Smith
+/// masking-shadowing, as glTF's Appendix B specifies. Directions are in the local shading frame
+/// (+Z = normal) and unit length. `alpha` is the GGX width: glTF's roughness squared.
+namespace ggx {
+
+/// D(h): the density of microfacet normals h, per steradian of projected area.
+float distribution(const glm::vec3& h, float alpha);
+
+/// Smith's Lambda(w), from which G1 = 1 / (1 + Lambda) and G2 = 1 / (1 + Lambda_o + Lambda_i).
+float lambda(const glm::vec3& w, float alpha);
+
+/// G1(w): the fraction of microfacets visible from w.
+float masking(const glm::vec3& w, float alpha);
+
+/// G2(wo, wi), height-correlated: the fraction visible from both directions.
+float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, float alpha);
+
+/// A microfacet normal drawn from the distribution of normals visible from wo (wo.z > 0), by
+/// Dupuy and Benyoub's spherical-cap method (2023). Its density is pdf_visible_normal().
+glm::vec3 sample_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 u);
+
+/// Density of sample_visible_normal()'s h: G1(wo) max(0, wo.h) D(h) / wo.z.
+float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha);
+
+/// E(mu, alpha): the directional albedo of the single-scattering GGX reflector with a perfect
+/// (F = 1) Fresnel term, seen at cos(theta_o) = mu, from a table integrated once on first use.
+/// 1 - E is the energy that single scattering loses to multiple bounces between microfacets.
+float directional_albedo(float mu, float alpha);
+
+/// Turquin's (2019) multiple-scattering compensation: the factor that scales a single-scattering
+/// GGX lobe with normal-incidence reflectance f0 so that it loses no energy when f0 = 1, and
+/// correspondingly less than single scattering does for darker f0.
+float energy_compensation(float mu, float alpha, float f0);
+
+}  // namespace ggx
+}  // namespace glint

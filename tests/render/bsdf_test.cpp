@@ -1,0 +1,167 @@
+#include "render/bsdf.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/microfacet.h"
+#include "render/rng.h"
+
+namespace glint {
+namespace {
+
+glm::vec3 direction(float cos_theta, float phi = 0.3f) {
+    const float s = std::sqrt(1.0f - cos_theta * cos_theta);
+    return {s * std::cos(phi), s * std::sin(phi), cos_theta};
+}
+
+ShadingParams params(float metallic, float roughness, float transmission = 0.0f,
+                     float specular = 1.0f) {
+    ShadingParams p;
+    p.base_color = glm::vec3(0.8f, 0.6f, 0.3f);
+    p.metallic = metallic;
+    p.roughness = roughness;
+    p.transmission = transmission;
+    p.specular = specular;
+    return p;
+}
+
+/// Directional albedo two ways: by the BSDF's own importance sampling (mean of the weights) and
+/// by uniform sphere sampling of eval(). They agree only if sample(), pdf() and eval() do.
+struct Albedo {
+    glm::vec3 sampled{0.0f}, uniform{0.0f};
+    double pdf_integral = 0.0;  ///< Integral of pdf() over the sphere.
+    /// The fraction of sample() calls that returned a direction: GGX lobes lose the microfacet
+    /// reflections that point below the surface, and pdf() must integrate to exactly this.
+    double accepted = 0.0;
+};
+
+Albedo albedo(const Bsdf& bsdf, int n = 400000) {
+    Albedo a;
+    Rng rng(7, 1, 2, 3);
+    glm::dvec3 s(0.0), u(0.0);
+    for (int i = 0; i < n; ++i) {
+        if (auto bs = bsdf.sample(rng.next_float(), {rng.next_float(), rng.next_float()})) {
+            s += glm::dvec3(bs->weight);
+            a.accepted += 1.0 / n;
+        }
+        const float z = 1.0f - 2.0f * rng.next_float(), phi = 6.2831853f * rng.next_float();
+        const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+        const glm::vec3 w(r * std::cos(phi), r * std::sin(phi), z);
+        u += glm::dvec3(bsdf.eval(w)) * (4.0 * M_PI);
+        a.pdf_integral += double(bsdf.pdf(w)) * 4.0 * M_PI / n;
+    }
+    a.sampled = glm::vec3(s / double(n));
+    a.uniform = glm::vec3(u / double(n));
+    return a;
+}
+
+TEST(Bsdf, SamplingEvaluationAndDensityAgree) {
+    const glm::vec3 n(0, 0, 1);
+    for (float metallic : {0.0f, 0.5f, 1.0f})
+        for (float roughness : {0.3f, 0.6f, 1.0f})
+            for (float transmission : {0.0f, 0.7f})
+                for (float c : {0.3f, 0.9f}) {
+                    SCOPED_TRACE(testing::Message()
+                                 << "metallic " << metallic << " roughness " << roughness
+                                 << " transmission " << transmission << " cos " << c);
+                    const Bsdf bsdf(params(metallic, roughness, transmission), n, direction(c));
+                    const Albedo a = albedo(bsdf);
+                    EXPECT_NEAR(a.pdf_integral, a.accepted, 0.04);  // MC error of peaked lobes.
+                    EXPECT_GT(a.accepted, 0.4);
+                    for (int k = 0; k < 3; ++k) {
+                        EXPECT_NEAR(a.sampled[k], a.uniform[k], 0.03f * a.uniform[k] + 2e-3f);
+                        EXPECT_LE(a.sampled[k], 1.01f);
+                    }
+                }
+}
+
+TEST(Bsdf, SampleReportsItsOwnEvaluationAndDensity) {
+    const Bsdf bsdf(params(0.3f, 0.5f, 0.4f), glm::vec3(0, 0, 1), direction(0.6f));
+    Rng rng(1, 2, 3, 4);
+    for (int i = 0; i < 1000; ++i) {
+        const auto bs = bsdf.sample(rng.next_float(), {rng.next_float(), rng.next_float()});
+        if (!bs) continue;
+        EXPECT_FALSE(bs->delta);
+        EXPECT_NEAR(bs->pdf, bsdf.pdf(bs->wi), 1e-4f * bs->pdf);
+        const glm::vec3 expected = bsdf.eval(bs->wi) / bs->pdf;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(bs->weight[k], expected[k], 1e-4f * expected[k]);
+    }
+}
+
+TEST(Bsdf, WhiteRoughMetalKeepsItsEnergyThroughCompensation) {
+    // Single-scattering GGX loses up to ~40% at roughness 1; the compensated lobe must not.
+    for (float roughness : {0.25f, 0.5f, 0.75f, 1.0f})
+        for (float c : {0.2f, 0.5f, 1.0f}) {
+            ShadingParams p = params(1.0f, roughness);
+            p.base_color = glm::vec3(1.0f);
+            const Albedo a = albedo(Bsdf(p, {0, 0, 1}, direction(c)), 200000);
+            EXPECT_NEAR(a.sampled.x, 1.0f, 0.015f) << "roughness " << roughness << " cos " << c;
+            EXPECT_LT(ggx::directional_albedo(c, roughness * roughness),
+                      roughness > 0.5f ? 0.95f : 1.0f);
+        }
+}
+
+TEST(Bsdf, LambertianAndMirrorLimits) {
+    ShadingParams diffuse = params(0.0f, 1.0f, 0.0f, 0.0f);  // specular 0: pure Lambert.
+    const Bsdf lambert(diffuse, {0, 0, 1}, direction(0.4f));
+    const glm::vec3 wi = direction(0.7f, 2.0f);
+    const glm::vec3 f = lambert.eval(wi);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(f[k], diffuse.base_color[k] * 0.7f / float(M_PI), 1e-6f);
+    EXPECT_NEAR(lambert.pdf(wi), 0.7f / float(M_PI), 1e-6f);
+
+    ShadingParams mirror = params(1.0f, 0.0f);
+    mirror.base_color = glm::vec3(1.0f);
+    const glm::vec3 wo = direction(0.5f, 1.0f);
+    const Bsdf m(mirror, {0, 0, 1}, wo);
+    EXPECT_TRUE(m.only_delta_lobes());
+    const auto bs = m.sample(0.5f, {0.3f, 0.3f});
+    ASSERT_TRUE(bs);
+    EXPECT_TRUE(bs->delta);
+    EXPECT_NEAR(glm::length(bs->wi - glm::vec3(-wo.x, -wo.y, wo.z)), 0.0f, 1e-6f);
+    EXPECT_EQ(bs->weight, glm::vec3(1.0f));
+    EXPECT_EQ(m.eval(bs->wi), glm::vec3(0.0f));  // A delta lobe is invisible to light sampling.
+}
+
+TEST(Bsdf, DielectricFollowsTheSpecificationsFresnelMix) {
+    // Appendix B written out independently: (1 - F) diffuse + F D V with the spec's
+    // height-correlated V, for wo = wi mirrored (h = n, so VdotH = NdotV).
+    const float roughness = 0.5f, alpha = roughness * roughness;
+    const glm::vec3 wo = direction(0.8f, 0.0f), wi = direction(0.8f, float(M_PI));
+    ShadingParams p = params(0.0f, roughness);
+    const Bsdf bsdf(p, {0, 0, 1}, wo);
+    const float c = 0.8f, f0 = 0.04f;
+    const float F = f0 + (1 - f0) * std::pow(1 - c, 5.0f);
+    const float a2 = alpha * alpha;
+    const float D = 1.0f / (float(M_PI) * a2);  // At NdotH = 1.
+    const float V = 0.5f / (c * std::sqrt(c * c * (1 - a2) + a2) * 2.0f);
+    const float compensation = ggx::energy_compensation(c, alpha, f0);
+    for (int k = 0; k < 3; ++k) {
+        const float expected =
+            ((1 - F) * p.base_color[k] / float(M_PI) + F * D * V * compensation) * c;
+        EXPECT_NEAR(bsdf.eval(wi)[k], expected, 1e-5f);
+    }
+}
+
+TEST(Bsdf, ThinTransmissionPassesLightThroughTinted) {
+    ShadingParams glass = params(0.0f, 0.0f, 1.0f);
+    glass.base_color = glm::vec3(1.0f, 0.5f, 0.25f);
+    const glm::vec3 wo = direction(1.0f);
+    const Bsdf bsdf(glass, {0, 0, 1}, wo);
+    Rng rng(3, 3, 3, 3);
+    glm::dvec3 through(0.0), reflected(0.0);
+    for (int i = 0; i < 10000; ++i) {
+        const auto bs = bsdf.sample(rng.next_float(), {rng.next_float(), rng.next_float()});
+        ASSERT_TRUE(bs);
+        (bs->wi.z < 0 ? through : reflected) += glm::dvec3(bs->weight) / 10000.0;
+    }
+    // Straight through loses the 4% reflected at normal incidence, tinted by the base colour.
+    EXPECT_NEAR(through.x, 0.96, 0.01);
+    EXPECT_NEAR(through.y, 0.48, 0.01);
+    EXPECT_NEAR(reflected.x, 0.04, 0.01);
+}
+
+}  // namespace
+}  // namespace glint
