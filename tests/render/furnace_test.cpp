@@ -1,0 +1,133 @@
+// White furnace tests: a closed white object under a uniform white sky must look exactly as
+// bright as the sky wherever the BSDF conserves energy, so any light the integrator or the BSDF
+// loses or invents shows up as a deviation from 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "accel/bvh.h"
+#include "render/path_integrator.h"
+#include "render/renderer.h"
+
+namespace glint {
+namespace {
+
+/// A finely tessellated, smooth-shaded unit sphere at the origin with one material.
+Scene sphere(const Material& material) {
+    Scene s;
+    s.source = "furnace sphere";
+    constexpr int rings = 96, segments = 192;
+    for (int i = 0; i <= rings; ++i)
+        for (int j = 0; j <= segments; ++j) {
+            const float theta = float(M_PI) * float(i) / rings;
+            const float phi = 2.0f * float(M_PI) * float(j) / segments;
+            const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
+                              std::sin(theta) * std::sin(phi));
+            s.positions.push_back(p);
+            s.normals.push_back(p);
+        }
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const uint32_t a = uint32_t(i * (segments + 1) + j), b = a + segments + 1;
+            // Counter-clockwise seen from outside.
+            s.triangles.push_back({a, a + 1, b});
+            s.triangles.push_back({a + 1, b + 1, b});
+        }
+    s.texcoords0.assign(s.positions.size(), glm::vec2(0));
+    s.texcoords1 = s.texcoords0;
+    s.colors.assign(s.positions.size(), glm::vec4(1));
+    s.triangle_materials.assign(s.triangles.size(), 0);
+    s.materials = {material};
+    for (const glm::vec3& p : s.positions) s.bounds.extend(p);
+    return s;
+}
+
+/// Renders the sphere filling a square orthographic view, every pixel on the sphere.
+Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0) {
+    const Scene scene = sphere(material);
+    const Bvh bvh(scene_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    const AreaLights lights(scene);
+    const PathIntegrator integrator(tracer, lights, Environment{glm::vec3(1.0f)},
+                                    PathOptions{64, false, {}});
+    CameraSpec spec;
+    spec.projection = Projection::orthographic;
+    spec.xmag = spec.ymag = 0.65f;  // Inside the silhouette: every ray hits.
+    spec.to_world[3] = glm::vec4(0, 0, 5, 1);
+    RenderOptions options;
+    options.width = options.height = size;
+    options.spp = spp;
+    options.seed = seed;
+    return render(Camera(spec, size, size), integrator, options);
+}
+
+struct Stats {
+    double mean = 0, min = 1e9, rms_error = 0;  // Of the green channel, against 1.
+};
+
+Stats stats(const Film& film) {
+    Stats s;
+    const double n = double(film.width()) * film.height();
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+            const double v = film.at(x, y).rgb.g;
+            s.mean += v / n;
+            s.min = std::min(s.min, v);
+            s.rms_error += (v - 1.0) * (v - 1.0) / n;
+        }
+    s.rms_error = std::sqrt(s.rms_error);
+    return s;
+}
+
+Material white(float metallic, float roughness, float specular = 1.0f) {
+    Material m;
+    m.metallic_factor = metallic;
+    m.roughness_factor = roughness;
+    m.specular_factor = specular;
+    return m;
+}
+
+TEST(Furnace, WhiteLambertianSphereIsAsBrightAsTheSky) {
+    const Stats s = stats(furnace(white(0.0f, 1.0f, 0.0f), 64));
+    std::printf("white Lambertian: mean %.4f, min %.4f\n", s.mean, s.min);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_GT(s.min, 0.85);  // No black speckles.
+}
+
+TEST(Furnace, WhiteMirrorReflectsTheSkyExactly) {
+    const Film film = furnace(white(1.0f, 0.0f), 4);
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x)
+            for (int c = 0; c < 3; ++c) ASSERT_NEAR(film.at(x, y).rgb[c], 1.0f, 1e-5f);
+}
+
+TEST(Furnace, RoughWhiteMetalKeepsItsEnergy) {
+    // Single-scattering GGX would lose up to ~40% at roughness 1; the compensated BSDF not.
+    for (float roughness : {0.3f, 0.6f, 1.0f}) {
+        const Stats s = stats(furnace(white(1.0f, roughness), 64));
+        RecordProperty("mean_roughness_" + std::to_string(roughness), std::to_string(s.mean));
+        std::printf("rough white metal, roughness %.1f: mean %.4f, min %.4f\n", roughness, s.mean,
+                    s.min);
+        EXPECT_NEAR(s.mean, 1.0, 0.02) << "roughness " << roughness;
+    }
+}
+
+TEST(Furnace, ErrorFallsAsOneOverTheSquareRootOfTheSampleCount) {
+    // Quadrupling the samples must halve the RMS error of a pixel, as an unbiased Monte Carlo
+    // estimator's does; a biased one stops improving.
+    const Material m = white(0.0f, 0.5f, 1.0f);
+    double last = 0;
+    for (int spp : {4, 16, 64}) {
+        const double e = stats(furnace(m, spp, 12, 5)).rms_error;
+        std::printf("%d spp: RMS error %.5f\n", spp, e);
+        if (last > 0) {
+            EXPECT_GT(last / e, 1.6) << spp << " spp";
+            EXPECT_LT(last / e, 2.5) << spp << " spp";
+        }
+        last = e;
+    }
+}
+
+}  // namespace
+}  // namespace glint
