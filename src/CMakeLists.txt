@@ -23,7 +23,8 @@ target_link_libraries(glint_scene PUBLIC glint_geometry glint_image PRIVATE Tiny
 add_library(glint_render
   render/camera.cpp render/surface.cpp render/material_eval.cpp render/tracer.cpp
   render/punctual_light.cpp render/direct_integrator.cpp render/area_lights.cpp
-  render/path_integrator.cpp render/parallel.cpp render/renderer.cpp)
+  render/path_integrator.cpp render/parallel.cpp render/renderer.cpp render/distribution.cpp
+  render/environment.cpp render/environment_map.cpp render/sky.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/ray_sets.cpp bench/bench_runner.cpp)

@@ -31,3 +31,7 @@ add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/faults_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/faults)
 set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 glint_test(bench_test bench/bench_test.cpp)
+
+# Environment lighting: distributions, maps and the sky.
+glint_test(environment_test render/distribution_test.cpp render/environment_test.cpp
+           render/sky_test.cpp)

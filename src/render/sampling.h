@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -37,6 +38,14 @@ inline glm::vec3 sample_cosine_hemisphere(glm::vec2 u) {
     const float r = std::sqrt(u.x);
     const float phi = 2.0f * pi * u.y;
     return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u.x))};
+}
+
+/// A direction uniform over the unit sphere (Archimedes' equal-area map); its pdf is 1 / (4 pi).
+inline glm::vec3 sample_uniform_sphere(glm::vec2 u) {
+    const float z = 1.0f - 2.0f * u.x;
+    const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    const float phi = 2.0f * pi * u.y;
+    return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
 }  // namespace glint

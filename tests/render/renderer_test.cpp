@@ -37,8 +37,7 @@ Scene small_scene() {
 Film render_with(const Scene& scene, int threads, int tile, uint64_t seed = 0) {
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    Environment env;
-    env.radiance = glm::vec3(0.2f);
+    const Environment env(glm::vec3(0.2f));
     const DirectIntegrator integrator(tracer, env);
     CameraSpec spec;
     spec.to_world[3] = glm::vec4(0, 1.5f, 5, 1);
