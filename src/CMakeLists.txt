@@ -37,7 +37,7 @@ endif()
 
 add_library(glint_app
   app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
-  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp)
+  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp app/environment_setup.cpp)
 target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 

@@ -32,6 +32,10 @@ add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/faults_test.sh
 set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 glint_test(bench_test bench/bench_test.cpp)
 
-# Environment lighting: distributions, maps and the sky.
+# Environment lighting: distributions, maps, the sky, and --env files written with OIIO.
 glint_test(environment_test render/distribution_test.cpp render/environment_test.cpp
-           render/sky_test.cpp)
+           render/sky_test.cpp app/environment_setup_test.cpp)
+target_link_libraries(environment_test PRIVATE PkgConfig::OIIO)
+add_test(NAME cli_env COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/env_cli_test.sh $<TARGET_FILE:glint>
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/cli_env)
+set_tests_properties(cli_env PROPERTIES TIMEOUT 300)

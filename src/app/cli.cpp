@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <glm/vec3.hpp>
 #include <iostream>
 
@@ -26,12 +28,8 @@ bool parse_resolution(const std::string& s, int& w, int& h) {
     return parse(s.data(), s.data() + x, w) && parse(s.data() + x + 1, s.data() + s.size(), h);
 }
 
-/// Parses "none" (black) or "R,G,B" with finite, non-negative components.
-bool parse_environment(const std::string& s, glm::vec3& out) {
-    if (s == "none") {
-        out = glm::vec3(0.0f);
-        return true;
-    }
+/// Parses "R,G,B" with finite, non-negative components.
+bool parse_rgb(const std::string& s, glm::vec3& out) {
     float c[3];
     const char* p = s.data();
     const char* end = s.data() + s.size();
@@ -47,6 +45,43 @@ bool parse_environment(const std::string& s, glm::vec3& out) {
     if (p != end) return false;
     out = {c[0], c[1], c[2]};
     return true;
+}
+
+/// Parses --env: "none", "sky", "R,G,B" or an image file. A value with a comma that is neither a
+/// colour nor an existing file is taken for a mistyped colour (a usage error), so that
+/// "-1,0,0" or "1,1" is refused here rather than reported as a missing file.
+bool parse_environment(const std::string& s, EnvironmentArgs& out) {
+    using Kind = EnvironmentArgs::Kind;
+    std::error_code ec;
+    if (s == "none") {
+        out.kind = Kind::none;
+    } else if (s == "sky") {
+        out.kind = Kind::sky;
+    } else if (parse_rgb(s, out.radiance)) {
+        out.kind = Kind::constant;
+    } else if (s.empty() || (s.find(',') != std::string::npos && !std::filesystem::exists(s, ec))) {
+        return false;
+    } else {
+        out.kind = Kind::map;
+        out.file = s;
+    }
+    return true;
+}
+
+/// Accepts a finite number in [lo, hi] (CLI::Range lets NaN through).
+CLI::Validator finite_in(float lo, float hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& s) {
+            float v;
+            auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec == std::errc() && p == s.data() + s.size() && std::isfinite(v) && v >= lo &&
+                v <= hi)
+                return std::string();
+            char range[64];
+            std::snprintf(range, sizeof range, "from %g to %g", double(lo), double(hi));
+            return "expected a finite number " + std::string(range) + ", got '" + s + "'";
+        },
+        "NUMBER");
 }
 
 CLI::Validator resolution_validator() {
@@ -114,14 +149,30 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     render->add_option("--max-depth", r.max_depth, "Path tracer bounces after the first hit")
         ->check(CLI::Range(0, 100000));
     std::string environment;
-    render->add_option("--env", environment, "Environment: none or a constant radiance R,G,B")
+    render
+        ->add_option("--env", environment,
+                     "Environment: none, R,G,B (constant radiance), sky, or an equirectangular "
+                     "image file")
         ->check(CLI::Validator(
             [](std::string& s) {
-                glm::vec3 c;
-                return parse_environment(s, c) ? std::string()
-                                               : "expected none or R,G,B, got '" + s + "'";
+                EnvironmentArgs e;
+                return parse_environment(s, e)
+                           ? std::string()
+                           : "expected none, sky, R,G,B (finite, >= 0) or an image file, got '" +
+                                 s + "'";
             },
-            "none|R,G,B"));
+            "none|R,G,B|sky|FILE"));
+    render
+        ->add_option("--env-intensity", r.environment.intensity, "Environment radiance multiplier")
+        ->check(finite_in(0.0f, 1e30f));
+    render
+        ->add_option("--env-rotate", r.environment.rotate_degrees,
+                     "Turn the environment about +Y by DEG (right-handed)")
+        ->check(finite_in(-1e6f, 1e6f));
+    render
+        ->add_option("--sun-elevation", r.environment.sun_elevation_degrees,
+                     "Sun height above the horizon in degrees, for --env sky (default 35)")
+        ->check(finite_in(0.0f, 90.0f));
     render->add_flag("--save-partial", r.save_partial,
                      "When interrupted, write the tiles rendered so far (others black)");
 
@@ -149,8 +200,7 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         app.parse(argc, argv);
         if (*render) {
             if (!resolution.empty()) parse_resolution(resolution, r.width, r.height);
-            if (glm::vec3 c; !environment.empty() && parse_environment(environment, c))
-                r.environment = c;
+            if (!environment.empty()) parse_environment(environment, r.environment);
             check_render_args(r);
             out.render = r;
         } else if (*info) {

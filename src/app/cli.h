@@ -8,6 +8,17 @@
 
 namespace glint {
 
+/// What --env and its companions asked for.
+struct EnvironmentArgs {
+    enum class Kind { scene_default, none, constant, sky, map };
+    Kind kind = Kind::scene_default;
+    glm::vec3 radiance{0.0f};     ///< Kind::constant.
+    std::filesystem::path file;   ///< Kind::map: an equirectangular image.
+    float intensity = 1.0f;       ///< --env-intensity: multiplies whichever environment is used.
+    float rotate_degrees = 0.0f;  ///< --env-rotate: about +Y, right-handed.
+    float sun_elevation_degrees = 35.0f;  ///< --sun-elevation, for Kind::sky.
+};
+
 /// `glint render` arguments.
 struct RenderArgs {
     std::filesystem::path scene;
@@ -21,10 +32,10 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string tonemap = "neutral";
     bool quiet = false;
-    bool save_partial = false;             ///< On SIGINT/SIGTERM, write what was rendered so far.
-    std::string integrator = "direct";     ///< "direct" or "path".
-    int max_depth = 64;                    ///< Path tracer bounces after the first hit.
-    std::optional<glm::vec3> environment;  ///< --env; unset = the scene's default.
+    bool save_partial = false;          ///< On SIGINT/SIGTERM, write what was rendered so far.
+    std::string integrator = "direct";  ///< "direct" or "path".
+    int max_depth = 64;                 ///< Path tracer bounces after the first hit.
+    EnvironmentArgs environment;
 };
 
 /// `glint info` arguments.

@@ -5,6 +5,7 @@
 
 #include "accel/wide_bvh.h"
 #include "app/commands.h"
+#include "app/environment_setup.h"
 #include "app/interrupt_watcher.h"
 #include "app/progress_display.h"
 #include "app/resources.h"
@@ -63,14 +64,11 @@ int run_render(const RenderArgs& args) {
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
 
+    // Before the BVH build, so that an unreadable map fails fast.
+    const bool path = args.integrator == "path";
+    const Environment environment = make_environment(args.environment, scene, path, args.quiet);
     const WideBvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const bool path = args.integrator == "path";
-    const Environment fallback = default_environment(scene, path);
-    const Environment environment = args.environment ? Environment{*args.environment} : fallback;
-    if (!args.environment && !fallback.is_black() && !args.quiet)
-        std::cerr << "glint: " << scene.source
-                  << " has no lights; lighting it with a uniform white environment\n";
     const AreaLights area_lights(scene);
     const DirectIntegrator direct(tracer, environment);
     const PathIntegrator path_tracer(tracer, area_lights, environment, args.max_depth);

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# End-to-end checks of the environment flags: --env none|R,G,B|sky|FILE, --env-intensity,
+# --env-rotate, --sun-elevation. Exit codes: 0 ok, 1 unreadable map, 2 bad usage.
+# Usage: env_cli_test.sh GLINT SOURCE_DIR WORK_DIR
+set -uo pipefail
+glint=$1
+src=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work"
+cd "$work" || exit 1
+
+passed=0
+failed=0
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+pass() { passed=$((passed + 1)); }
+
+# expect CODE PATTERN -- ARGS...: exit code and an output line matching PATTERN.
+expect() {
+  local code=$1 pattern=$2
+  shift 3
+  local out
+  out=$("$glint" "$@" 2>&1)
+  local rc=$?
+  if [ "$rc" -ne "$code" ]; then
+    fail "glint $* exited $rc, expected $code; output: $out"
+  elif ! grep -qE -- "$pattern" <<<"$out"; then
+    fail "glint $* printed no line matching '$pattern'; output: $out"
+  else
+    pass
+  fi
+}
+
+lit=$src/scenes/cornell_box.gltf                # Has a point light.
+unlit=$src/tests/data/gltf/fan.gltf              # Has no lights at all.
+small=(--res 24x16 --spp 2)
+
+# Usage errors: exit 2, the flag named, nothing written.
+expect 2 "--env: expected none, sky, R,G,B" -- render "$lit" -o a.png --env -1,0,0
+expect 2 "--env: expected" -- render "$lit" -o a.png --env 1,1
+expect 2 "--env: expected" -- render "$lit" -o a.png --env nan,0,0
+expect 2 "--env-intensity: expected a finite number" -- render "$lit" -o a.png --env-intensity -1
+expect 2 "--env-intensity: expected a finite number" -- render "$lit" -o a.png --env-intensity nan
+expect 2 "--env-rotate: expected a finite number" -- render "$lit" -o a.png --env-rotate inf
+expect 2 "--sun-elevation: expected a finite number" -- render "$lit" -o a.png --sun-elevation 91
+[ -e a.png ] && fail "a usage error left a.png behind" || pass
+
+# An unreadable map: exit 1 with one line naming the file; no output.
+expect 1 "^glint: error: nope.hdr: no such file$" -- render "$lit" -o a.png --env nope.hdr
+echo "not an image" > garbage.exr
+out=$("$glint" render "$lit" -o a.png --env garbage.exr 2>&1)
+[ $? -eq 1 ] && [ "$(wc -l <<<"$out")" -eq 1 ] && grep -q "^glint: error: garbage.exr: " <<<"$out" &&
+  pass || fail "garbage.exr: $out"
+[ -e a.png ] && fail "a failed render left a.png behind" || pass
+
+# The default rule: a scene without lights gets white and is told so, also with the new flags.
+expect 0 "has no lights; lighting it with a uniform white environment" -- \
+  render "$unlit" -o d.png "${small[@]}" --env-intensity 2
+expect 0 "has no lights" -- render "$unlit" -o d.png "${small[@]}" --integrator path --env-rotate 30
+out=$("$glint" render "$unlit" -o d.png "${small[@]}" --env sky 2>&1)
+grep -q "has no lights" <<<"$out" && fail "--env sky still announced the default: $out" || pass
+out=$("$glint" render "$lit" -o d.png "${small[@]}" 2>&1)
+grep -q "has no lights" <<<"$out" && fail "a lit scene was announced as unlit: $out" || pass
+
+# Every kind renders; a map written by oiiotool (not 2:1, to show any size is accepted).
+oiiotool --pattern constant:color=0.2,0.4,0.8 8x8 3 -d float -o map.exr >/dev/null 2>&1 ||
+  fail "oiiotool could not write map.exr"
+for env in none 0.5,0.5,0.5 sky map.exr; do
+  expect 0 "e.png: 24x16, 2 spp" -- render "$unlit" -o e.png "${small[@]}" --env "$env"
+done
+
+# The background seen by camera rays is the map: a constant map gives its colour (EXR, linear).
+expect 0 "bg.exr: 8x8" -- render "$unlit" -o bg.exr --res 8x8 --spp 1 --env map.exr --env-intensity 2
+corner=$(oiiotool bg.exr --cut 1x1+0+0 --printinfo:stats=1 2>/dev/null | grep -i "avg" | head -1)
+grep -qE "0\.4(0*)? 0\.8(0*)? 1\.6" <<<"$corner" && pass || fail "background pixel: $corner"
+
+# Same bits for any thread count under the sky.
+"$glint" render "$lit" -o t1.exr "${small[@]}" --env sky --integrator path --threads 1 -q &&
+  "$glint" render "$lit" -o t2.exr "${small[@]}" --env sky --integrator path --threads 2 -q &&
+  idiff -a t1.exr t2.exr >/dev/null 2>&1 && pass || fail "sky renders with 1 and 2 threads differ"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
