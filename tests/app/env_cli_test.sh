@@ -3,32 +3,7 @@
 # --env-rotate, --sun-elevation. Exit codes: 0 ok, 1 unreadable map, 2 bad usage.
 # Usage: env_cli_test.sh GLINT SOURCE_DIR WORK_DIR
 set -uo pipefail
-glint=$1
-src=$2
-work=$3
-rm -rf "$work" && mkdir -p "$work"
-cd "$work" || exit 1
-
-passed=0
-failed=0
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-pass() { passed=$((passed + 1)); }
-
-# expect CODE PATTERN -- ARGS...: exit code and an output line matching PATTERN.
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out
-  out=$("$glint" "$@" 2>&1)
-  local rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    fail "glint $* exited $rc, expected $code; output: $out"
-  elif ! grep -qE -- "$pattern" <<<"$out"; then
-    fail "glint $* printed no line matching '$pattern'; output: $out"
-  else
-    pass
-  fi
-}
+source "$(dirname "$0")/cli_helpers.sh" "$@"
 
 lit=$src/scenes/cornell_box.gltf                # Has a point light.
 unlit=$src/tests/data/gltf/fan.gltf              # Has no lights at all.

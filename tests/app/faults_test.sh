@@ -5,13 +5,7 @@
 # previous image.
 # Usage: faults_test.sh GLINT SOURCE_DIR WORK_DIR
 set -uo pipefail
-glint=$1
-src=$2
-work=$3
-rm -rf "$work" && mkdir -p "$work"
-cd "$work" || exit 1
-passed=0
-failed=0
+source "$(dirname "$0")/cli_helpers.sh" "$@"
 check() { if eval "$1"; then passed=$((passed + 1)); else echo "FAIL: $2"; failed=$((failed + 1)); fi; }
 
 # A render long enough to interrupt (seconds at this spp), signalled once it has started.
