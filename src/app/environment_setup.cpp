@@ -28,7 +28,8 @@ bool is_display_format(const fs::path& file) {
 
 RgbaImage read_environment_image(const fs::path& file) {
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw Error(file.string() + ": no such file");
+    if (!fs::exists(file, ec)) throw Error(file.string() + ": no such file");
+    if (!fs::is_regular_file(file, ec)) throw Error(file.string() + ": not a regular file");
     if (!is_display_format(file)) return read_image(file);
     std::ifstream in(file, std::ios::binary);
     const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in),

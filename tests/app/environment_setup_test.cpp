@@ -107,7 +107,9 @@ TEST(EnvironmentSetup, UnreadableFilesNameTheFile) {
     std::ofstream(garbage_png) << "not an image either";
     EXPECT_EQ(message(garbage_png).rfind(garbage_png.string() + ": ", 0), 0u)
         << message(garbage_png);
-    EXPECT_EQ(message(scratch("")).rfind(scratch("").string(), 0), 0u);  // A folder.
+    const fs::path folder = scratch("a_folder.exr");
+    fs::create_directories(folder);
+    EXPECT_EQ(message(folder), folder.string() + ": not a regular file");
     for (const std::string& m : {message(garbage), message(garbage_png)})
         EXPECT_EQ(m.find('\n'), std::string::npos) << m;
 }
