@@ -163,11 +163,12 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             },
             "none|R,G,B|sky|FILE"));
     render
-        ->add_option("--env-intensity", r.environment.intensity, "Environment radiance multiplier")
+        ->add_option("--env-intensity", r.environment.intensity,
+                     "Environment radiance multiplier (default 1)")
         ->check(finite_in(0.0f, 1e30f));
     render
         ->add_option("--env-rotate", r.environment.rotate_degrees,
-                     "Turn the environment about +Y by DEG (right-handed)")
+                     "Turn the environment about +Y, in degrees (right-handed)")
         ->check(finite_in(-1e6f, 1e6f));
     render
         ->add_option("--sun-elevation", r.environment.sun_elevation_degrees,
