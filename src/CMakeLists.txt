@@ -22,8 +22,10 @@ target_link_libraries(glint_scene PUBLIC glint_geometry glint_image PRIVATE Tiny
 
 add_library(glint_render
   render/camera.cpp render/surface.cpp render/material_eval.cpp render/tracer.cpp
-  render/punctual_light.cpp render/area_lights.cpp
-  render/path_integrator.cpp render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp render/renderer.cpp)
+  render/punctual_light.cpp render/area_lights.cpp render/path_integrator.cpp
+  render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp
+  render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
+  render/sky.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/ray_sets.cpp bench/bench_runner.cpp)
@@ -36,7 +38,7 @@ endif()
 
 add_library(glint_app
   app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
-  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp)
+  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp app/environment_setup.cpp)
 target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 

@@ -6,6 +6,7 @@
 
 #include "accel/wide_bvh.h"
 #include "app/commands.h"
+#include "app/environment_setup.h"
 #include "app/interrupt_watcher.h"
 #include "app/progress_display.h"
 #include "app/resources.h"
@@ -78,13 +79,10 @@ int run_render(const RenderArgs& args) {
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
 
+    // Before the BVH build, so that an unreadable map fails fast.
+    const Environment environment = make_environment(args.environment, scene, args.quiet);
     const WideBvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const Environment fallback = default_environment(scene);
-    const Environment environment = args.environment ? Environment{*args.environment} : fallback;
-    if (!args.environment && !fallback.is_black() && !args.quiet)
-        std::cerr << "glint: " << scene.source
-                  << " has no lights; lighting it with a uniform white environment\n";
     const std::unique_ptr<Integrator> integrator =
         make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
 

@@ -46,9 +46,7 @@ Albedo albedo(const Bsdf& bsdf, int n = 400000) {
             s += glm::dvec3(bs->weight);
             a.accepted += 1.0 / n;
         }
-        const float z = 1.0f - 2.0f * rng.next_float(), phi = 6.2831853f * rng.next_float();
-        const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-        const glm::vec3 w(r * std::cos(phi), r * std::sin(phi), z);
+        const glm::vec3 w = sample_uniform_sphere({rng.next_float(), rng.next_float()});
         u += glm::dvec3(bsdf.eval(w)) * (4.0 * M_PI);
         a.pdf_integral += double(bsdf.pdf(w)) * 4.0 * M_PI / n;
     }
