@@ -12,7 +12,8 @@ target_link_libraries(glint_geometry PUBLIC glint_base)
 add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 
-add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)
+add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
+  image/atomic_write.cpp image/frame_tiling.cpp image/exr_parts.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 add_library(glint_scene
@@ -36,7 +37,8 @@ endif()
 
 add_library(glint_app
   app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
-  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp)
+  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp app/frame_region.cpp
+  app/render_settings.cpp app/part_check.cpp app/merge_command.cpp)
 target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 

@@ -6,13 +6,14 @@
 #include <glm/vec3.hpp>
 #include <iostream>
 
+#include "app/frame_region.h"
+#include "app/version.h"
 #include "image/image_io.h"
 #include "image/tonemap.h"
 
 namespace glint {
 namespace {
 
-constexpr const char* version = "glint 0.1.0";
 constexpr int max_dimension = 32768;
 
 /// Parses "WxH" into positive sizes no larger than max_dimension.
@@ -60,28 +61,39 @@ CLI::Validator resolution_validator() {
         "WxH");
 }
 
-/// Usage checks that need more than one argument or the file system.
-void check_render_args(const RenderArgs& a) {
+/// Usage checks of an output image that need the file system: a writable type, an existing
+/// folder, not one of the inputs.
+void check_output(const std::filesystem::path& output,
+                  const std::vector<std::filesystem::path>& inputs, const char* what) {
     namespace fs = std::filesystem;
-    if (!can_write_image(a.output))
+    if (!can_write_image(output))
         throw CLI::ValidationError("-o", "cannot write images of type '" +
-                                             a.output.extension().string() +
-                                             "': " + a.output.string());
-    const fs::path folder = a.output.parent_path();
+                                             output.extension().string() + "': " + output.string());
+    const fs::path folder = output.parent_path();
     std::error_code ec;
     if (!folder.empty() && !fs::is_directory(folder, ec))
         throw CLI::ValidationError("-o", "folder does not exist: " + folder.string());
-    if (fs::exists(a.output, ec) && fs::exists(a.scene, ec) &&
-        fs::equivalent(a.output, a.scene, ec))
-        throw CLI::ValidationError("-o",
-                                   "output would overwrite the input scene: " + a.output.string());
+    for (const fs::path& input : inputs)
+        if (fs::exists(output, ec) && fs::exists(input, ec) && fs::equivalent(output, input, ec))
+            throw CLI::ValidationError("-o", std::string("output would overwrite the input ") +
+                                                 what + ": " + output.string());
+}
+
+/// A CLI11 check by one of glint's parsers.
+template <class Parse>
+CLI::Validator parser_validator(Parse parse, const std::string& syntax) {
+    return CLI::Validator(
+        [parse, syntax](std::string& s) {
+            return parse(s) ? std::string() : "expected " + syntax + ", got '" + s + "'";
+        },
+        syntax);
 }
 
 }  // namespace
 
 CommandLine parse_command_line(int argc, const char* const* argv) {
     CLI::App app{"glint: a CPU ray tracer for glTF 2.0 scenes", "glint"};
-    app.set_version_flag("--version", version);
+    app.set_version_flag("--version", glint_version);
     app.require_subcommand(1);
 
     RenderArgs r;
@@ -124,6 +136,23 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             "none|R,G,B"));
     render->add_flag("--save-partial", r.save_partial,
                      "When interrupted, write the tiles rendered so far (others black)");
+    std::string region, tile;
+    CLI::Option* region_option =
+        render
+            ->add_option("--region", region,
+                         "Render only pixels x0 <= x < x1, y0 <= y < y1 of the frame")
+            ->check(parser_validator(parse_region, "X0,Y0,X1,Y1 with x0 < x1, y0 < y1"));
+    render->add_option("--tile", tile, "Render only tile I (0-based) of N balanced tiles (a grid)")
+        ->check(parser_validator(parse_tile, "I/N with 0 <= I < N <= 65536"))
+        ->excludes(region_option);
+
+    MergeArgs m;
+    CLI::App* merge =
+        app.add_subcommand("merge", "Assemble EXR parts from render --region/--tile into a frame");
+    merge->add_option("parts", m.parts, "The EXR parts")->required();
+    merge->add_option("-o,--output", m.output, "The frame: .exr (all channels) or .png")
+        ->required();
+    merge->add_flag("-q,--quiet", m.quiet, "No summary line");
 
     InfoArgs i;
     CLI::App* info = app.add_subcommand("info", "Print what a glTF scene contains");
@@ -151,13 +180,18 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             if (!resolution.empty()) parse_resolution(resolution, r.width, r.height);
             if (glm::vec3 c; !environment.empty() && parse_environment(environment, c))
                 r.environment = c;
-            check_render_args(r);
+            if (!region.empty()) r.region = parse_region(region);
+            if (!tile.empty()) r.tile = parse_tile(tile);
+            check_output(r.output, {r.scene}, "scene");
             out.render = r;
         } else if (*info) {
             out.info = i;
         } else if (*bench) {
             if (!bench_resolution.empty()) parse_resolution(bench_resolution, b.width, b.height);
             out.bench = b;
+        } else if (*merge) {
+            check_output(m.output, m.parts, "part");
+            out.merge = m;
         }
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);

@@ -5,8 +5,16 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "image/pixel_window.h"
 
 namespace glint {
+
+/// `glint render --tile I/N`: the index-th (0-based) of count tiles of the frame.
+struct TileChoice {
+    int index = 0, count = 1;
+};
 
 /// `glint render` arguments.
 struct RenderArgs {
@@ -25,6 +33,8 @@ struct RenderArgs {
     std::string integrator = "direct";     ///< "direct" or "path".
     int max_depth = 64;                    ///< Path tracer bounces after the first hit.
     std::optional<glm::vec3> environment;  ///< --env; unset = the scene's default.
+    std::optional<PixelWindow> region;     ///< --region X0,Y0,X1,Y1; unset = the whole frame.
+    std::optional<TileChoice> tile;        ///< --tile I/N, the alternative to --region.
 };
 
 /// `glint info` arguments.
@@ -43,12 +53,20 @@ struct BenchArgs {
     bool json = false;
 };
 
+/// `glint merge` arguments.
+struct MergeArgs {
+    std::vector<std::filesystem::path> parts;
+    std::filesystem::path output;
+    bool quiet = false;
+};
+
 /// The parsed command line: exactly one of the commands, or an exit code when parsing already
 /// finished the job (--help, --version: 0; a usage error: 2, with the message printed).
 struct CommandLine {
     std::optional<RenderArgs> render;
     std::optional<InfoArgs> info;
     std::optional<BenchArgs> bench;
+    std::optional<MergeArgs> merge;
     std::optional<int> exit_code;
 };
 

@@ -14,4 +14,8 @@ int run_info(const InfoArgs& args);
 /// report medians and ratios. Returns the exit code; throws Error.
 int run_bench(const BenchArgs& args);
 
+/// `glint merge`: check that EXR parts of one frame fit together, assemble and write it. Returns
+/// the exit code; throws Error naming the offending part.
+int run_merge(const MergeArgs& args);
+
 }  // namespace glint

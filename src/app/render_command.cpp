@@ -5,8 +5,10 @@
 
 #include "accel/wide_bvh.h"
 #include "app/commands.h"
+#include "app/frame_region.h"
 #include "app/interrupt_watcher.h"
 #include "app/progress_display.h"
+#include "app/render_settings.h"
 #include "app/resources.h"
 #include "base/error.h"
 #include "image/image_io.h"
@@ -25,16 +27,16 @@ std::string gib(std::size_t bytes) {
 }
 
 /// Refuses a render that would not fit in memory, before the kernel's OOM killer decides.
-void check_memory(const Scene& scene, int width, int height) {
-    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+void check_memory(const Scene& scene, const PixelWindow& window) {
+    const std::size_t pixels = window.pixels();
     // Film, plus the float copy (11 channels) and OpenImageIO's buffer made when writing.
     const std::size_t image = pixels * (sizeof(FilmPixel) + 2 * 11 * sizeof(float));
     const std::size_t needed = WideBvh::estimated_build_bytes(scene.triangles.size()) +
                                scene.triangles.size() * sizeof(Triangle) + image;
     const std::size_t available = available_memory();
     if (available && needed > available)
-        throw Error(scene.source + ": rendering " + std::to_string(width) + "x" +
-                    std::to_string(height) + " needs about " + gib(needed) + " but only " +
+        throw Error(scene.source + ": rendering " + std::to_string(window.width()) + "x" +
+                    std::to_string(window.height()) + " needs about " + gib(needed) + " but only " +
                     gib(available) + " of memory is available");
 }
 
@@ -58,7 +60,8 @@ int run_render(const RenderArgs& args) {
         scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
     const glm::ivec2 size =
         args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
-    check_memory(scene, size.x, size.y);
+    const PixelWindow window = render_window(args, size.x, size.y);
+    check_memory(scene, window);
     const Camera camera(
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
@@ -82,6 +85,7 @@ int run_render(const RenderArgs& args) {
     options.spp = args.spp;
     options.seed = args.seed;
     options.threads = args.threads;
+    options.region = window;
     ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
     RenderStats stats;
     const Film film = render(
@@ -91,18 +95,23 @@ int run_render(const RenderArgs& args) {
 
     Tonemap curve = Tonemap::neutral;
     parse_tonemap(args.tonemap, curve);
+    const FrameInfo frame{window.x0, window.y0, size.x, size.y,
+                          render_settings(args, size.x, size.y)};
     if (!stats.complete) {
         const int sig = interrupt.signal();
-        if (args.save_partial) write_image(film, args.output, {args.exposure, curve});
+        if (args.save_partial) write_image(film, args.output, {args.exposure, curve}, frame);
         std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
                   << (args.save_partial ? "partial image written to " + args.output.string()
                                         : std::string("no image written"))
                   << '\n';
         return 128 + sig;
     }
-    write_image(film, args.output, {args.exposure, curve});
+    write_image(film, args.output, {args.exposure, curve}, frame);
 
     if (!args.quiet) {
+        if (window != PixelWindow{0, 0, size.x, size.y})
+            std::printf("%s: region %s of the frame\n", args.output.string().c_str(),
+                        to_string(window).c_str());
         std::printf("%s: %dx%d, %d spp, %zu triangles, %.2f s, %.2f Mrays/s, peak memory %zu MiB\n",
                     args.output.string().c_str(), size.x, size.y, args.spp, scene.triangles.size(),
                     stats.seconds, double(stats.rays) / stats.seconds * 1e-6, peak_memory() >> 20);

@@ -12,4 +12,11 @@ class Error : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// A bad command line found only once the scene is known (e.g. a --region outside the frame the
+/// camera gives): reported like an Error but with the usage exit code, 2.
+class UsageError : public Error {
+  public:
+    using Error::Error;
+};
+
 }  // namespace glint

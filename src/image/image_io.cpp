@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "base/error.h"
+#include "image/atomic_write.h"
 
 namespace glint {
 namespace {
@@ -73,36 +74,6 @@ void check_size(const ImageSpec& spec) {
                     std::to_string(max_pixels) + " pixels)");
 }
 
-/// A temporary name beside the target, keeping its extension so OIIO picks the same format.
-fs::path temp_path_for(const fs::path& path) {
-    std::string name = ".";
-    name += path.stem().string();
-    name += ".tmp";
-    name += std::to_string(getpid());
-    name += path.extension().string();
-    fs::path tmp = path;
-    tmp.replace_filename(name);
-    return tmp;
-}
-
-/// Writes buf to path atomically through a temporary file.
-void write_atomically(const ImageBuf& buf, const fs::path& path, TypeDesc format) {
-    const fs::path tmp = temp_path_for(path);
-    if (!buf.write(tmp.string(), format)) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        std::string msg = buf.geterror();
-        if (msg.empty()) msg = "write failed";
-        throw Error(path.string() + ": cannot write image: " + msg.substr(0, msg.find('\n')));
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw Error(path.string() + ": cannot write image: " + ec.message());
-    }
-}
-
 bool is_linear_format(const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
@@ -145,6 +116,16 @@ ImageBuf linear_image(const Film& film) {
         }
     buf.set_pixels(buf.roi(), TypeDesc::FLOAT, data.data());
     return buf;
+}
+
+/// Sets the data window to the film's place in the frame, the display window to the frame.
+void place_in_frame(ImageBuf& buf, const FrameInfo& frame) {
+    const ImageSpec& spec = buf.spec();
+    const int full_width = frame.full_width > 0 ? frame.full_width : spec.width;
+    const int full_height = frame.full_height > 0 ? frame.full_height : spec.height;
+    buf.set_origin(frame.x, frame.y);
+    buf.set_full(0, full_width, 0, full_height, 0, 1);
+    for (const auto& [name, value] : frame.attributes) buf.specmod().attribute(name, value);
 }
 
 }  // namespace
@@ -206,10 +187,13 @@ bool can_write_image(const fs::path& path) {
     return out != nullptr;
 }
 
-void write_image(const Film& film, const fs::path& path, const DisplaySettings& display) {
-    if (is_linear_format(path))
-        write_atomically(linear_image(film), path, TypeDesc::FLOAT);
-    else
+void write_image(const Film& film, const fs::path& path, const DisplaySettings& display,
+                 const FrameInfo& frame) {
+    if (is_linear_format(path)) {
+        ImageBuf buf = linear_image(film);
+        place_in_frame(buf, frame);
+        write_atomically(buf, path, TypeDesc::FLOAT);
+    } else
         write_atomically(display_image(film, display), path, TypeDesc::UINT8);
 }
 

@@ -4,6 +4,7 @@
 #include <span>
 
 #include "image/film.h"
+#include "image/frame_info.h"
 #include "image/rgba_image.h"
 #include "image/tonemap.h"
 
@@ -29,8 +30,9 @@ bool can_write_image(const std::filesystem::path& path);
 /// Writes the film by the output's extension: 8-bit sRGB for PNG (and other display formats),
 /// scene-linear float RGBA plus the Z, N.XYZ and albedo.RGB AOV channels for EXR. The file
 /// appears atomically: it is written to a temporary beside it and renamed, so a failure leaves
-/// any previous file untouched. Throws Error.
+/// any previous file untouched. `frame` places a region's film in its frame (EXR only). Throws
+/// Error.
 void write_image(const Film& film, const std::filesystem::path& path,
-                 const DisplaySettings& display);
+                 const DisplaySettings& display, const FrameInfo& frame = {});
 
 }  // namespace glint

@@ -4,12 +4,12 @@
 #include <functional>
 #include <stop_token>
 
+#include "image/pixel_window.h"
+
 namespace glint {
 
 /// A rectangle of pixels [x0, x1) x [y0, y1).
-struct Tile {
-    int x0, y0, x1, y1;
-};
+using Tile = PixelWindow;
 
 /// Runs body(tile) for every tile of a width x height image on `threads` worker threads
 /// (threads <= 1 runs inline, for debugging). Tiles are handed out in a fixed order from a

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
 
 #include "render/parallel.h"
 #include "render/sampling.h"
@@ -55,15 +56,19 @@ void render_pixel(const Camera& camera, const Integrator& integrator, const Rend
 Film render(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
             RenderStats* stats, const ProgressCallback& progress, std::stop_token stop) {
     const auto start = std::chrono::steady_clock::now();
-    Film film(options.width, options.height);
+    const PixelWindow frame{0, 0, options.width, options.height};
+    const PixelWindow window = options.region.empty() ? frame : options.region;
+    if (!frame.contains(window))
+        throw std::invalid_argument("render: region " + to_string(window) + " outside the frame");
+    Film film(window.width(), window.height());
     const int threads = options.threads > 0 ? options.threads : hardware_threads();
-    const double total_pixels = double(options.width) * double(options.height);
+    const double total_pixels = double(window.pixels());
     std::atomic<uint64_t> pixels_done{0};
     Counters totals;
     std::mutex totals_mutex;
 
     parallel_for_tiles(
-        options.width, options.height, options.tile_size, threads,
+        window.width(), window.height(), options.tile_size, threads,
         [&](const Tile& t) {
             Counters local;
             int rows = 0;
@@ -71,7 +76,8 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
             // even at thousands of samples per pixel.
             for (int y = t.y0; y < t.y1 && !stop.stop_requested(); ++y, ++rows)
                 for (int x = t.x0; x < t.x1; ++x)
-                    render_pixel(camera, integrator, options, x, y, film.at(x, y), local);
+                    render_pixel(camera, integrator, options, window.x0 + x, window.y0 + y,
+                                 film.at(x, y), local);
             {
                 std::lock_guard lock(totals_mutex);
                 totals.rays += local.rays;

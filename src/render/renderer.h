@@ -5,6 +5,7 @@
 #include <stop_token>
 
 #include "image/film.h"
+#include "image/pixel_window.h"
 #include "render/camera.h"
 #include "render/integrator.h"
 
@@ -18,6 +19,7 @@ struct RenderOptions {
     uint64_t seed = 0;  ///< Decorrelates whole images; same seed, same bits.
     int threads = 0;    ///< 0 = all hardware threads.
     int tile_size = 32;
+    PixelWindow region;  ///< The frame's pixels to render (the film's size); empty = all.
 };
 
 /// What a render did, for the closing stats line.
@@ -34,7 +36,7 @@ using ProgressCallback = std::function<void(double fraction)>;
 
 /// Renders the image: tiles in parallel, each pixel's samples in order, each sample with its
 /// own random stream seeded by (seed, x, y, sample index), so the result is bit-identical for
-/// any thread count and tile order.
+/// any thread count and tile order, and a region's pixels equal those of the whole frame.
 Film render(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
             RenderStats* stats = nullptr, const ProgressCallback& progress = {},
             std::stop_token stop = {});

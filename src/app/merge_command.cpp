@@ -1,0 +1,54 @@
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/part_check.h"
+#include "base/error.h"
+#include "image/exr_parts.h"
+#include "image/image_io.h"
+
+namespace glint {
+namespace {
+
+bool is_exr(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    return ext == ".exr";
+}
+
+/// The frame's colour and coverage as a Film, for the display writer that glint render uses.
+Film film_from_frame(const ChannelImage& frame, const std::filesystem::path& output) {
+    const int r = frame.channel("R"), g = frame.channel("G"), b = frame.channel("B");
+    const int a = frame.channel("A");
+    if (r < 0 || g < 0 || b < 0)
+        throw Error(output.string() + ": the parts have no R, G, B channels to display");
+    Film film(frame.width, frame.height);
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            FilmPixel& p = film.at(x, y);
+            p.rgb = {frame.at(x, y, r), frame.at(x, y, g), frame.at(x, y, b)};
+            p.alpha = a < 0 ? 1.0f : frame.at(x, y, a);
+        }
+    return film;
+}
+
+}  // namespace
+
+int run_merge(const MergeArgs& args) {
+    std::vector<PartHeader> parts;
+    for (const std::filesystem::path& path : args.parts) parts.push_back(read_part_header(path));
+    check_parts(parts);
+    const ChannelImage frame = assemble_parts(parts);
+    if (is_exr(args.output))
+        write_frame_exr(frame, parts.front(), args.output);
+    else  // Tone-mapped as glint render would have, with the settings the parts record.
+        write_image(film_from_frame(frame, args.output), args.output,
+                    recorded_display(parts.front()));
+    if (!args.quiet)
+        std::printf("%s: %dx%d from %zu parts\n", args.output.string().c_str(), frame.width,
+                    frame.height, parts.size());
+    return 0;
+}
+
+}  // namespace glint
