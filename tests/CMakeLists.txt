@@ -32,3 +32,14 @@ add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/faults_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/faults)
 set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 glint_test(bench_test bench/bench_test.cpp)
+
+# One frame rendered in parts (--tile, --region) and merged: bit-identical to a full render;
+# merge refuses gaps, overlaps and mismatched settings. The second runs the parts under GNU
+# parallel and is skipped (exit 77) when parallel is not installed.
+add_test(NAME distributed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/distributed_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/distributed)
+add_test(NAME distributed_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/distributed_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}
+         ${PROJECT_BINARY_DIR}/test_output/distributed_parallel parallel)
+set_tests_properties(distributed distributed_parallel PROPERTIES TIMEOUT 120)
+set_tests_properties(distributed_parallel PROPERTIES SKIP_RETURN_CODE 77)
