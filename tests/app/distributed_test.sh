@@ -99,6 +99,17 @@ same_pixels full.png merged.png && pass || fail "merged.png differs from full.pn
 iinfo region.png 2>/dev/null | grep -q '10 x    5, 3 channel, uint8 png' && pass ||
   fail "region.png: $(iinfo region.png 2>&1)"
 
+# The Slurm scripts' own logic, outside Slurm: the variables an array task of --array=0-1 sees.
+# (Slurm itself is not run.)
+for i in 0 1; do
+  GLINT=$glint SLURM_ARRAY_TASK_ID=$i SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0 \
+    SLURM_ARRAY_TASK_MAX=1 SLURM_CPUS_PER_TASK=1 \
+    bash "$src/scripts/cluster/slurm-render.sh" "$scene" slurm_parts "${settings[@]}" ||
+    fail "slurm-render.sh task $i failed"
+done
+GLINT=$glint bash "$src/scripts/cluster/slurm-merge.sh" slurm_parts slurm.exr >/dev/null &&
+  same_pixels full.exr slurm.exr && pass || fail "slurm-render.sh/slurm-merge.sh frame differs"
+
 # Refusals: exit 1, a line naming the part and the problem, no output written.
 expect 1 'gap: no part covers pixels x=32..63, y=0' -- merge tile0.exr tile2.exr tile3.exr -o bad.exr
 "$glint" render "$scene" -o top.exr "${settings[@]}" --region 0,0,64,18
