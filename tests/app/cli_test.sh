@@ -6,29 +6,10 @@ set -uo pipefail
 glint=$1
 src=$2
 work=$3
+# shellcheck source=expect.sh
+source "$(dirname "$0")/expect.sh"
 rm -rf "$work" && mkdir -p "$work"
 cd "$work" || exit 1
-
-passed=0
-failed=0
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-pass() { passed=$((passed + 1)); }
-
-# expect CODE PATTERN -- ARGS...: exit code and a stderr/stdout line matching PATTERN.
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out
-  out=$("$glint" "$@" 2>&1)
-  local rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    fail "glint $* exited $rc, expected $code; output: $out"
-  elif ! grep -qE -- "$pattern" <<<"$out"; then
-    fail "glint $* printed no line matching '$pattern'; output: $out"
-  else
-    pass
-  fi
-}
 
 scene=$src/scenes/cornell_box.gltf
 data=$src/tests/data/gltf
@@ -136,5 +117,4 @@ recoverable bad/warn_nan_positions.gltf 3 'mesh 0 primitive 1: 3 triangles with 
 recoverable bad/warn_camera_xmag_negative.gltf 2 'camera 0: orthographic xmag -2 is negative'
 recoverable bad/degenerate_triangles.gltf 6
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -9,13 +9,10 @@ glint=$1
 src=$2
 work=$3
 mode=${4:-serial}
+# shellcheck source=expect.sh
+source "$(dirname "$0")/expect.sh"
 rm -rf "$work" && mkdir -p "$work"
 cd "$work" || exit 1
-
-passed=0
-failed=0
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-pass() { passed=$((passed + 1)); }
 
 # The path tracer with a fixed seed: every pixel's noise depends on (seed, x, y, sample), so a
 # part rendered with the wrong coordinates or settings cannot pass for the right one.
@@ -25,22 +22,6 @@ settings=("${common[@]}" --spp 2 --seed 5)
 
 # same_pixels A B: every channel of every pixel equal (idiff with all thresholds at 0).
 same_pixels() { idiff -fail 0 -failpercent 0 -hardfail 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
-
-# expect CODE PATTERN -- ARGS...: exit code and an output line matching PATTERN.
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out rc
-  out=$("$glint" "$@" 2>&1)
-  rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    fail "glint $* exited $rc, expected $code; output: $out"
-  elif ! grep -qE -- "$pattern" <<<"$out"; then
-    fail "glint $* printed no line matching '$pattern'; output: $out"
-  else
-    pass
-  fi
-}
 
 "$glint" render "$scene" -o full.exr "${settings[@]}" || fail "full render failed"
 
@@ -54,8 +35,7 @@ if [ "$mode" = parallel ]; then
     --threads 1 --tile {}/4 ::: 0 1 2 3 || fail "parallel renders failed"
   expect 0 'merged.exr: 64x36 from 4 parts' -- merge part_*.exr -o merged.exr
   same_pixels full.exr merged.exr && pass || fail "parts rendered by parallel differ from the full render"
-  echo "$passed passed, $failed failed"
-  [ "$failed" -eq 0 ]
+  finish
   exit
 fi
 
@@ -139,5 +119,4 @@ expect 2 'parts' -- merge -o bad.exr
 [ -e bad.exr ] && fail "a usage error wrote bad.exr" || pass
 [ "$(ls -A | grep -c tmp)" -eq 0 ] && pass || fail "temporary files left: $(ls -A)"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
