@@ -57,6 +57,9 @@ void check_parts(std::span<const PartHeader> parts) {
         if (part.channels != first.channels)
             throw Error(part.path.string() + ": channels " + joined(part.channels) +
                         " differ from " + first.path.string() + "'s " + joined(first.channels));
+        if (setting(part, "glint:partial"))
+            throw Error(part.path.string() +
+                        ": an interrupted render (--save-partial), with pixels missing");
         check_same_settings(first, part);
         windows.push_back(part.data);
         names.push_back(part.path.string());

@@ -8,8 +8,8 @@
 namespace glint {
 
 /// Checks that EXR parts make up one frame: the same display window, channels and glint:*
-/// settings as the first part, data windows that tile the display window exactly. Throws Error
-/// naming the offending part (and pixels).
+/// settings as the first part, none interrupted (glint:partial), data windows that tile the
+/// display window exactly. Throws Error naming the offending part (and pixels).
 void check_parts(std::span<const PartHeader> parts);
 
 /// The exposure and tone curve a part records (glint:exposure, glint:tonemap). Throws Error.

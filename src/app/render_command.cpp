@@ -99,7 +99,11 @@ int run_render(const RenderArgs& args) {
                           render_settings(args, size.x, size.y)};
     if (!stats.complete) {
         const int sig = interrupt.signal();
-        if (args.save_partial) write_image(film, args.output, {args.exposure, curve}, frame);
+        if (args.save_partial) {
+            FrameInfo partial = frame;  // So that glint merge refuses it as a part.
+            partial.attributes.emplace_back("glint:partial", "interrupted");
+            write_image(film, args.output, {args.exposure, curve}, partial);
+        }
         std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
                   << (args.save_partial ? "partial image written to " + args.output.string()
                                         : std::string("no image written"))

@@ -66,6 +66,13 @@ TEST(PartCheck, GapsAndOverlapsAreRefused) {
               "parts do not tile the frame 0,0,8,4: a and b overlap in pixels 4,0,5,4");
 }
 
+TEST(PartCheck, InterruptedPartsAreRefused) {
+    PartHeader partial = part("b", {4, 0, 8, 4});
+    partial.settings.emplace_back("glint:partial", "interrupted");
+    EXPECT_EQ(error_of({part("a", {0, 0, 4, 4}), partial}),
+              "b: an interrupted render (--save-partial), with pixels missing");
+}
+
 TEST(PartCheck, PartsWithoutGlintSettingsAreRefused) {
     PartHeader foreign = part("x.exr", {0, 0, 8, 4});
     foreign.settings.clear();
