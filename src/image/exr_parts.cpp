@@ -91,9 +91,8 @@ void write_frame_exr(const ChannelImage& frame, const PartHeader& like, const fs
     spec.tile_width = spec.tile_height = 0;  // Scanlines, as glint render writes.
     spec.set_format(TypeDesc::FLOAT);
     spec.channelformats.clear();
-    OIIO::ImageBuf buf(spec);
-    if (!buf.set_pixels(buf.roi(), TypeDesc::FLOAT, frame.pixels.data()))
-        throw Error(path.string() + ": cannot write image: " + buf.geterror());
+    // Wraps the frame's pixels rather than copying them: merge needs one frame of memory.
+    const OIIO::ImageBuf buf(spec, const_cast<float*>(frame.pixels.data()));
     write_atomically(buf, path, TypeDesc::FLOAT);
 }
 
