@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/part_check.h"
+#include "app/resources.h"
 #include "base/error.h"
 #include "image/exr_parts.h"
 #include "image/image_io.h"
@@ -15,6 +16,20 @@ bool is_exr(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     return ext == ".exr";
+}
+
+/// Refuses a frame that would not fit in memory: merge holds it once, and for a display format
+/// also a Film and the writer's RGB float and sRGB copies.
+void check_memory(const PartHeader& first, bool exr) {
+    const std::size_t per_pixel =
+        first.channels.size() * sizeof(float) + (exr ? 0 : sizeof(FilmPixel) + 6 * sizeof(float));
+    const std::size_t needed = first.display.pixels() * per_pixel;
+    const std::size_t available = available_memory();
+    if (available && needed > available)
+        throw Error(first.path.string() + ": merging the " + std::to_string(first.display.width()) +
+                    "x" + std::to_string(first.display.height()) + " frame needs about " +
+                    std::to_string(needed >> 20) + " MiB but only " +
+                    std::to_string(available >> 20) + " MiB of memory is available");
 }
 
 /// The frame's colour and coverage as a Film, for the display writer that glint render uses.
@@ -38,9 +53,11 @@ Film film_from_frame(const ChannelImage& frame, const std::filesystem::path& out
 int run_merge(const MergeArgs& args) {
     std::vector<PartHeader> parts;
     for (const std::filesystem::path& path : args.parts) parts.push_back(read_part_header(path));
+    const bool exr = is_exr(args.output);
+    check_memory(parts.front(), exr);  // First: a huge display window says so, not "gap".
     check_parts(parts);
     const ChannelImage frame = assemble_parts(parts);
-    if (is_exr(args.output))
+    if (exr)
         write_frame_exr(frame, parts.front(), args.output);
     else  // Tone-mapped as glint render would have, with the settings the parts record.
         write_image(film_from_frame(frame, args.output), args.output,

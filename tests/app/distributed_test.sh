@@ -103,6 +103,12 @@ expect 1 "other_scene.exr: glint:scene is 'default.gltf, " -- merge tile0.exr ti
 expect 1 'wide.exr: display window 0,0,66,36 differs' -- merge tile0.exr tile1.exr tile2.exr wide.exr -o bad.exr
 expect 1 'region.png: not an EXR file' -- merge region.png -o bad.exr
 expect 1 'nope.exr: cannot read image' -- merge tile0.exr nope.exr -o bad.exr
+# A part claiming a 32768x32768 frame (11 float channels: 44 GiB) is refused up front, unless
+# this machine really has that much memory free.
+oiiotool tile0.exr --fullsize 32768x32768 -o huge.exr
+if [ "$(awk '/MemAvailable/ { print $2 }' /proc/meminfo)" -lt $((44 << 20)) ]; then
+  expect 1 'huge.exr: merging the 32768x32768 frame needs about 45056 MiB but only' -- merge huge.exr -o bad.exr
+fi
 [ -e bad.exr ] && fail "a refused merge wrote bad.exr" || pass
 echo previous > keep.exr
 expect 1 'gap' -- merge tile0.exr -o keep.exr
