@@ -62,6 +62,9 @@ int run_render(const RenderArgs& args) {
         args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
     const PixelWindow window = render_window(args, size.x, size.y);
     check_memory(scene, window);
+    // Recorded before rendering, so the scene's identity is that of the file just loaded.
+    const FrameInfo frame{window.x0, window.y0, size.x, size.y,
+                          render_settings(args, size.x, size.y)};
     const Camera camera(
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
@@ -95,8 +98,6 @@ int run_render(const RenderArgs& args) {
 
     Tonemap curve = Tonemap::neutral;
     parse_tonemap(args.tonemap, curve);
-    const FrameInfo frame{window.x0, window.y0, size.x, size.y,
-                          render_settings(args, size.x, size.y)};
     if (!stats.complete) {
         const int sig = interrupt.signal();
         if (args.save_partial) {
