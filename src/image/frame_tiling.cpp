@@ -54,10 +54,7 @@ std::optional<std::string> tiling_problem(const PixelWindow& frame,
     }
     for (std::size_t i = 0; i < parts.size(); ++i)
         for (std::size_t j = i + 1; j < parts.size(); ++j) {
-            const PixelWindow& a = parts[i];
-            const PixelWindow& b = parts[j];
-            const PixelWindow both{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
-                                   std::min(a.y1, b.y1)};
+            const PixelWindow both = intersection(parts[i], parts[j]);
             if (!both.empty())
                 return names[i] + " and " + names[j] + " overlap in pixels " + to_string(both);
         }

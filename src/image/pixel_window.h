@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 
@@ -20,6 +21,11 @@ struct PixelWindow {
     }
     bool operator==(const PixelWindow&) const = default;
 };
+
+/// The pixels in both a and b (empty when they are disjoint).
+inline PixelWindow intersection(const PixelWindow& a, const PixelWindow& b) {
+    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
 
 /// "X0,Y0,X1,Y1", the syntax of `glint render --region`.
 inline std::string to_string(const PixelWindow& w) {

@@ -67,17 +67,21 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
     Counters totals;
     std::mutex totals_mutex;
 
+    // The frame's own tiles, clipped to the region, so that a region is cut exactly as the full
+    // render is (work done per tile stays the same) and pixels keep frame coordinates.
     parallel_for_tiles(
-        window.width(), window.height(), options.tile_size, threads,
-        [&](const Tile& t) {
+        options.width, options.height, options.tile_size, threads,
+        [&](const Tile& frame_tile) {
+            const Tile t = intersection(frame_tile, window);
+            if (t.empty()) return;
             Counters local;
             int rows = 0;
             // Polled per row, so that a stop request is honoured within a fraction of a second
             // even at thousands of samples per pixel.
             for (int y = t.y0; y < t.y1 && !stop.stop_requested(); ++y, ++rows)
                 for (int x = t.x0; x < t.x1; ++x)
-                    render_pixel(camera, integrator, options, window.x0 + x, window.y0 + y,
-                                 film.at(x, y), local);
+                    render_pixel(camera, integrator, options, x, y,
+                                 film.at(x - window.x0, y - window.y0), local);
             {
                 std::lock_guard lock(totals_mutex);
                 totals.rays += local.rays;
