@@ -19,7 +19,8 @@ glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp)
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/scale_test.cpp
            render/nan_test.cpp render/region_test.cpp)
-glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame_tiling_test.cpp)
+glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame_tiling_test.cpp
+           image/exr_parts_test.cpp)
 glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp)
 glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp)
 glint_test(golden_test golden/golden_test.cpp)
