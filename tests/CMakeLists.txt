@@ -21,7 +21,7 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/nan_test.cpp render/region_test.cpp)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame_tiling_test.cpp
            image/exr_parts_test.cpp)
-glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp)
+glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp app/render_settings_test.cpp)
 glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp)
 glint_test(golden_test golden/golden_test.cpp)
 

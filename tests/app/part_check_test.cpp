@@ -2,15 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
-#include "app/render_settings.h"
 #include "base/error.h"
 
 namespace glint {
 namespace {
-
-namespace fs = std::filesystem;
 
 PartHeader part(const std::string& name, PixelWindow data, const std::string& spp = "4") {
     PartHeader h;
@@ -86,47 +81,6 @@ TEST(PartCheck, RecordedDisplaySettings) {
     PartHeader bad = part("a", {0, 0, 8, 4});
     bad.settings[0].second = "half";
     EXPECT_THROW(recorded_display(bad), Error);
-}
-
-TEST(RenderSettings, SceneIdentityIsNameAndContentNotFolder) {
-    const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test_output" / "render_settings";
-    fs::create_directories(dir / "other");
-    auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
-    write(dir / "s.gltf", "abc");
-    write(dir / "other" / "s.gltf", "abc");
-    const std::string id = file_identity(dir / "s.gltf");
-    // FNV-1a 64 of "abc", the published test vector.
-    EXPECT_EQ(id, "s.gltf, 3 bytes, fnv1a64 e71fa2190541574b");
-    EXPECT_EQ(file_identity(dir / "other" / "s.gltf"), id);
-    write(dir / "other" / "s.gltf", "abd");
-    EXPECT_NE(file_identity(dir / "other" / "s.gltf"), id);
-    EXPECT_THROW(file_identity(dir / "missing.gltf"), Error);
-}
-
-TEST(RenderSettings, RecordsWhatChangesPixelsButNotThreads) {
-    const fs::path scene = fs::path(GLINT_SOURCE_DIR) / "scenes" / "default.gltf";
-    RenderArgs a;
-    a.scene = scene;
-    a.spp = 5;
-    a.exposure = -1.5f;
-    RenderArgs b = a;
-    b.threads = 7;
-    b.quiet = true;
-    b.region = PixelWindow{0, 0, 1, 1};
-    EXPECT_EQ(render_settings(a, 64, 36), render_settings(b, 64, 36));
-    const ImageAttributes s = render_settings(a, 64, 36);
-    auto value = [&](const std::string& key) {
-        for (const auto& [k, v] : s)
-            if (k == key) return v;
-        return std::string("(none)");
-    };
-    EXPECT_EQ(value("glint:spp"), "5");
-    EXPECT_EQ(value("glint:resolution"), "64x36");
-    EXPECT_EQ(value("glint:exposure"), "-1.5");
-    EXPECT_EQ(value("glint:env"), "default");
-    b.seed = 2;
-    EXPECT_NE(render_settings(b, 64, 36), s);
-    EXPECT_NE(render_settings(a, 64, 37), s);
 }
 
 }  // namespace

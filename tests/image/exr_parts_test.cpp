@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "image/image_io.h"
+#include "test_output_dir.h"
 
 namespace glint {
 namespace {
@@ -14,9 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-    const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test_output" / "exr_parts";
-    fs::create_directories(dir);
-    return dir;
+    return test_output_dir("exr_parts");
 }
 
 /// A film for window w of a frame whose pixel (x, y) has red x and green y (frame coordinates).
