@@ -5,6 +5,9 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "image/pixel_window.h"
 
 namespace glint {
 
@@ -17,6 +20,11 @@ struct EnvironmentArgs {
     float intensity = 1.0f;       ///< --env-intensity: multiplies whichever environment is used.
     float rotate_degrees = 0.0f;  ///< --env-rotate: about +Y, right-handed.
     float sun_elevation_degrees = 35.0f;  ///< --sun-elevation, for Kind::sky.
+};
+
+/// `glint render --tile I/N`: the index-th (0-based) of count tiles of the frame.
+struct TileChoice {
+    int index = 0, count = 1;
 };
 
 /// `glint render` arguments.
@@ -32,10 +40,12 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string tonemap = "neutral";
     bool quiet = false;
-    bool save_partial = false;        ///< On SIGINT/SIGTERM, write what was rendered so far.
-    std::string integrator = "path";  ///< path, direct, ao, normals, albedo or depth.
-    int max_depth = 64;               ///< Path tracer bounces after the first hit.
-    EnvironmentArgs environment;
+    bool save_partial = false;          ///< On SIGINT/SIGTERM, write what was rendered so far.
+    std::string integrator = "path";    ///< path, direct, ao, normals, albedo or depth.
+    int max_depth = 64;                 ///< Path tracer bounces after the first hit.
+    EnvironmentArgs environment;        ///< --env and its companions.
+    std::optional<PixelWindow> region;  ///< --region X0,Y0,X1,Y1; unset = the whole frame.
+    std::optional<TileChoice> tile;     ///< --tile I/N, the alternative to --region.
 };
 
 /// `glint info` arguments.
@@ -54,12 +64,20 @@ struct BenchArgs {
     bool json = false;
 };
 
+/// `glint merge` arguments.
+struct MergeArgs {
+    std::vector<std::filesystem::path> parts;
+    std::filesystem::path output;
+    bool quiet = false;
+};
+
 /// The parsed command line: exactly one of the commands, or an exit code when parsing already
 /// finished the job (--help, --version: 0; a usage error: 2, with the message printed).
 struct CommandLine {
     std::optional<RenderArgs> render;
     std::optional<InfoArgs> info;
     std::optional<BenchArgs> bench;
+    std::optional<MergeArgs> merge;
     std::optional<int> exit_code;
 };
 

@@ -27,3 +27,9 @@ expect() {
     pass
   fi
 }
+
+# The closing line and exit status of a test script.
+finish() {
+  echo "$passed passed, $failed failed"
+  [ "$failed" -eq 0 ]
+}

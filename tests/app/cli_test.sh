@@ -111,5 +111,4 @@ recoverable bad/warn_nan_positions.gltf 3 'mesh 0 primitive 1: 3 triangles with 
 recoverable bad/warn_camera_xmag_negative.gltf 2 'camera 0: orthographic xmag -2 is negative'
 recoverable bad/degenerate_triangles.gltf 6
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -53,5 +53,4 @@ grep -qE "0\.4(0*)? 0\.8(0*)? 1\.6" <<<"$corner" && pass || fail "background pix
   "$glint" render "$lit" -o t2.exr "${small[@]}" --env sky --integrator path --threads 2 -q &&
   idiff -a t1.exr t2.exr >/dev/null 2>&1 && pass || fail "sky renders with 1 and 2 threads differ"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

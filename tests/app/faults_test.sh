@@ -50,5 +50,4 @@ check "grep -q 'full.exr: cannot write image' <<<\"\$msg\"" "failed write messag
 check "[ \"\$(cat full.exr)\" = previous ]" "failed write clobbered the previous file"
 check "[ -z \"\$(ls -A | grep tmp)\" ]" "failed write left a temporary: $(ls -A)"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
