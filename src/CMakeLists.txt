@@ -12,12 +12,13 @@ target_link_libraries(glint_geometry PUBLIC glint_base)
 add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 
-add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)
+add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
+  image/mipmap.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 add_library(glint_scene
   scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_file.cpp
-  scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp)
+  scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp scene/tangents.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image PRIVATE TinyGLTF::TinyGLTF)
 
 add_library(glint_render

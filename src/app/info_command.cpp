@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "scene/gltf_loader.h"
@@ -17,6 +19,59 @@ const char* light_type(LightType t) {
     }
 }
 
+const char* alpha_mode(AlphaMode m) {
+    switch (m) {
+        case AlphaMode::mask:
+            return "MASK";
+        case AlphaMode::blend:
+            return "BLEND";
+        default:
+            return "OPAQUE";
+    }
+}
+
+/// One line of what a material uses beyond constant factors, e.g.
+/// "base colour tex, normal map (scale 1), ior 1.45, transmission 1 (thin-walled), double-sided".
+std::string material_features(const Material& m) {
+    std::vector<std::string> f;
+    char buf[96];
+    auto add = [&](const char* fmt, auto... args) {
+        std::snprintf(buf, sizeof buf, fmt, args...);
+        f.emplace_back(buf);
+    };
+    add("metallic %g, roughness %g", m.metallic_factor, m.roughness_factor);
+    if (m.base_color_texture.texture >= 0) add("base colour tex");
+    if (m.metallic_roughness_texture.texture >= 0) add("metallic-roughness tex");
+    if (m.normal_texture.texture >= 0) add("normal map (scale %g)", m.normal_scale);
+    if (m.occlusion_texture.texture >= 0) add("occlusion (strength %g)", m.occlusion_strength);
+    if (m.emissive_factor != glm::vec3(0.0f))
+        add("emissive%s x %g", m.emissive_texture.texture >= 0 ? " tex" : "", m.emissive_strength);
+    if (m.ior != 1.5f) add("ior %g", m.ior);
+    if (m.specular_factor != 1.0f || m.specular_texture.texture >= 0 ||
+        m.specular_color_factor != glm::vec3(1.0f) || m.specular_color_texture.texture >= 0)
+        add("specular %g%s, colour (%g, %g, %g)%s", m.specular_factor,
+            m.specular_texture.texture >= 0 ? " tex" : "", m.specular_color_factor.r,
+            m.specular_color_factor.g, m.specular_color_factor.b,
+            m.specular_color_texture.texture >= 0 ? " tex" : "");
+    if (m.transmission_factor > 0.0f)
+        add("transmission %g%s (%s)", m.transmission_factor,
+            m.transmission_texture.texture >= 0 ? " tex" : "",
+            m.thin_walled() ? "thin-walled" : "volume");
+    if (!m.thin_walled()) add("thickness %g", m.thickness_factor);
+    if (m.alpha_mode != AlphaMode::opaque) add("%s", alpha_mode(m.alpha_mode));
+    if (m.double_sided) add("double-sided");
+    if (m.unlit) add("unlit");
+    std::string out;
+    for (const std::string& s : f) out += (out.empty() ? "" : ", ") + s;
+    return out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string out;
+    for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
+    return out.empty() ? "(none)" : out;
+}
+
 }  // namespace
 
 int run_info(const InfoArgs& args) {
@@ -28,7 +83,12 @@ int run_info(const InfoArgs& args) {
                 s.instances);
     std::printf("  triangles   %zu\n", scene.triangles.size());
     std::printf("  vertices    %zu\n", scene.positions.size());
+    std::printf("  extensions  %s\n", joined(s.extensions).c_str());
     std::printf("  materials   %zu\n", scene.materials.size() - 1);
+    for (std::size_t i = 0; i + 1 < scene.materials.size(); ++i) {
+        const Material& m = scene.materials[i];
+        std::printf("    %zu: '%s' %s\n", i, m.name.c_str(), material_features(m).c_str());
+    }
     std::printf("  textures    %zu (%zu images decoded)\n", scene.textures.size(),
                 scene.images.size());
     std::printf("  cameras     %zu\n", scene.cameras.size());

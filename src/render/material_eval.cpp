@@ -1,44 +1,99 @@
 #include "render/material_eval.h"
 
+#include <cmath>
+#include <glm/geometric.hpp>
+
 #include "scene/texture.h"
 
 namespace glint {
 namespace {
 
-/// The texture's value, or `fallback` when the slot has no (usable) texture.
+/// How far above the geometric surface a bent-back mapped normal ends up (cosine).
+constexpr float min_normal_elevation = 0.01f;
+
+/// The texture's value, or `fallback` when the slot has no (usable) texture. `footprint` is
+/// the ray footprint's world-space width at the hit (0 = level 0).
 glm::vec4 lookup(const Scene& scene, const TextureRef& ref, const SurfacePoint& s,
-                 glm::vec4 fallback) {
+                 glm::vec4 fallback, float footprint) {
     if (ref.texture < 0) return fallback;
     const Texture& tex = scene.textures[ref.texture];
-    const glm::vec2 uv = ref.transform(s.texcoords[ref.texcoord == 1 ? 1 : 0]);
-    return sample_texture(scene.images[tex.image], tex.sampler, uv);
+    const int set = ref.texcoord == 1 ? 1 : 0;
+    const glm::vec2 uv = ref.transform(s.texcoords[set]);
+    const RgbaImage& level0 = scene.images[tex.image];
+    if (!(footprint > 0.0f) || tex.image >= scene.mip_levels.size())
+        return sample_texture(level0, tex.sampler, uv);
+    const float lod = texture_lod(footprint, s.uv_density[set], ref.uv_scale(), level0);
+    return sample_texture(level0, scene.mip_levels[tex.image], tex.sampler, uv, lod);
+}
+
+/// The normal-mapped shading normal (glTF 3.9.3): normalize(TBN * ((2 tex - 1) * (scale,
+/// scale, 1))), with T the surface tangent, B = cross(N, T) * w and N the shading normal.
+glm::vec3 mapped_normal(const Scene& scene, const Material& m, const SurfacePoint& s,
+                        float footprint) {
+    const glm::vec3& n = s.shading_normal;
+    if (m.normal_texture.texture < 0) return n;
+    const glm::vec3 tex =
+        glm::vec3(lookup(scene, m.normal_texture, s, glm::vec4(0.5f, 0.5f, 1, 1), footprint));
+    const glm::vec3 c = (2.0f * tex - 1.0f) * glm::vec3(m.normal_scale, m.normal_scale, 1.0f);
+    const glm::vec3 t = glm::vec3(s.tangent);
+    const glm::vec3 b = glm::cross(n, t) * s.tangent.w;
+    glm::vec3 mapped = c.x * t + c.y * b + c.z * n;
+    float len = glm::length(mapped);
+    if (!(len > 1e-12f) || !std::isfinite(len)) return n;
+    mapped /= len;
+    // A mapped normal below the geometric surface (steep texels on a curved or tilted
+    // interpolated normal, or a large scale) would make the BSDF shade the inside: clamp it to
+    // just above the geometric tangent plane, keeping its azimuth. Flipping it would turn a
+    // slightly-too-steep texel into a mirror-image slope, a visible discontinuity.
+    const glm::vec3& ng = s.geometric_normal;
+    const float elevation = glm::dot(mapped, ng);
+    if (elevation < min_normal_elevation) {
+        mapped += (min_normal_elevation - elevation) * ng;
+        len = glm::length(mapped);
+        mapped = len > 1e-12f ? mapped / len : n;
+    }
+    return mapped;
 }
 
 }  // namespace
 
-glm::vec4 base_color(const Scene& scene, const SurfacePoint& s) {
+glm::vec4 base_color(const Scene& scene, const SurfacePoint& s, float footprint) {
     const Material& m = scene.materials[s.material];
-    return m.base_color_factor * lookup(scene, m.base_color_texture, s, glm::vec4(1.0f)) * s.color;
+    return m.base_color_factor *
+           lookup(scene, m.base_color_texture, s, glm::vec4(1.0f), footprint) * s.color;
 }
 
-glm::vec3 emission(const Scene& scene, const SurfacePoint& s) {
+glm::vec3 emission(const Scene& scene, const SurfacePoint& s, float footprint) {
     const Material& m = scene.materials[s.material];
     if (!s.front_face && !m.double_sided) return glm::vec3(0.0f);
     if (m.emissive_factor == glm::vec3(0.0f)) return glm::vec3(0.0f);
-    const glm::vec3 tex = glm::vec3(lookup(scene, m.emissive_texture, s, glm::vec4(1.0f)));
+    const glm::vec3 tex =
+        glm::vec3(lookup(scene, m.emissive_texture, s, glm::vec4(1.0f), footprint));
     return m.emissive_factor * tex * m.emissive_strength;
 }
 
-ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float /*footprint*/) {
+ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float footprint) {
     const Material& m = scene.materials[s.material];
+    const glm::vec4 one(1.0f);
     ShadingParams p;
-    const glm::vec4 color = base_color(scene, s);
+    const glm::vec4 color = base_color(scene, s, footprint);
     p.base_color = glm::vec3(color);
     p.alpha = color.a;
-    p.metallic = m.metallic_factor;
-    p.roughness = m.roughness_factor;
-    p.emission = emission(scene, s);
-    p.normal = s.shading_normal;
+    // glTF 3.9.2: roughness in G, metalness in B, both linear.
+    const glm::vec4 mr = lookup(scene, m.metallic_roughness_texture, s, one, footprint);
+    p.metallic = m.metallic_factor * mr.b;
+    p.roughness = m.roughness_factor * mr.g;
+    p.emission = emission(scene, s, footprint);
+    const float ao = lookup(scene, m.occlusion_texture, s, one, footprint).r;
+    p.occlusion = 1.0f + m.occlusion_strength * (ao - 1.0f);
+    p.ior = m.ior;
+    p.specular = m.specular_factor * lookup(scene, m.specular_texture, s, one, footprint).a;
+    p.specular_color = m.specular_color_factor *
+                       glm::vec3(lookup(scene, m.specular_color_texture, s, one, footprint));
+    p.transmission =
+        m.transmission_factor * lookup(scene, m.transmission_texture, s, one, footprint).r;
+    p.thin_walled = m.thin_walled();
+    p.normal = mapped_normal(scene, m, s, footprint);
     p.unlit = m.unlit;
     return p;
 }

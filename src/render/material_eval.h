@@ -21,6 +21,9 @@ struct ShadingParams {
     float specular = 1.0f;   ///< KHR_materials_specular: strength of the dielectric F0.
     glm::vec3 specular_color{1.0f};
     float transmission = 0.0f;  ///< KHR_materials_transmission.
+    /// Transmission through an infinitely thin wall (no refraction): true unless the material
+    /// has KHR_materials_volume with thicknessFactor > 0 (Material has thickness and attenuation).
+    bool thin_walled = true;
     /// Unit world-space shading normal after normal mapping, on the same side as
     /// SurfacePoint::shading_normal (the integrator flips both for back faces).
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
@@ -32,11 +35,11 @@ struct ShadingParams {
 ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float footprint = 0.0f);
 
 /// Base colour and alpha: factor x texture x vertex colour (glTF 3.9.2), linear.
-glm::vec4 base_color(const Scene& scene, const SurfacePoint& s);
+glm::vec4 base_color(const Scene& scene, const SurfacePoint& s, float footprint = 0.0f);
 
 /// Emitted radiance towards the viewer: emissiveFactor x emissiveTexture x strength, from the
 /// front face only unless the material is double-sided.
-glm::vec3 emission(const Scene& scene, const SurfacePoint& s);
+glm::vec3 emission(const Scene& scene, const SurfacePoint& s, float footprint = 0.0f);
 
 /// Whether the hit is cut away by alphaMode MASK (alpha below the cutoff).
 bool alpha_masked(const Scene& scene, const SurfacePoint& s);

@@ -5,8 +5,32 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/ray_offset.h"
+#include "render/sampling.h"
 
 namespace glint {
+namespace {
+
+/// The interpolated vertex tangent, Gram-Schmidt-orthogonalised against the unit shading normal
+/// n. When n was flipped onto the geometric side, the bitangent sign flips too, so that the
+/// bitangent keeps its world direction. Falls back to Frame's tangent.
+glm::vec4 shading_tangent(const Scene& scene, const glm::uvec3& t, const glm::vec3& b,
+                          const glm::vec3& n, bool flipped) {
+    // Hand-built scenes may leave the optional tangents out.
+    if (scene.tangents.size() != scene.positions.size()) return glm::vec4(Frame(n).t, 1.0f);
+    const glm::vec4& t0 = scene.tangents[t.x];
+    const glm::vec4& t1 = scene.tangents[t.y];
+    const glm::vec4& t2 = scene.tangents[t.z];
+    glm::vec3 d = b.x * glm::vec3(t0) + b.y * glm::vec3(t1) + b.z * glm::vec3(t2);
+    d -= n * glm::dot(n, d);
+    const float len = glm::length(d);
+    // Corners of one triangle normally share a handedness; if not, the weighted majority wins.
+    float w = b.x * t0.w + b.y * t1.w + b.z * t2.w < 0.0f ? -1.0f : 1.0f;
+    if (flipped) w = -w;
+    if (len > 1e-12f && std::isfinite(len)) return glm::vec4(d / len, w);
+    return glm::vec4(Frame(n).t, 1.0f);
+}
+
+}  // namespace
 
 SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit) {
     const glm::uvec3 t = scene.triangles[hit.prim];
@@ -26,11 +50,15 @@ SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit) {
     ns = ns_len > 1e-20f && std::isfinite(ns_len) ? ns / ns_len : ng;
     // Keep the shading normal in the geometric normal's hemisphere (files with inverted vertex
     // normals would otherwise shade inside out).
-    s.shading_normal = glm::dot(ns, ng) < 0.0f ? -ns : ns;
+    const bool flipped = glm::dot(ns, ng) < 0.0f;
+    s.shading_normal = flipped ? -ns : ns;
+    s.tangent = shading_tangent(scene, t, {b0, b1, b2}, s.shading_normal, flipped);
     s.texcoords[0] =
         b0 * scene.texcoords0[t.x] + b1 * scene.texcoords0[t.y] + b2 * scene.texcoords0[t.z];
     s.texcoords[1] =
         b0 * scene.texcoords1[t.x] + b1 * scene.texcoords1[t.y] + b2 * scene.texcoords1[t.z];
+    s.uv_density = hit.prim < scene.triangle_uv_density.size() ? scene.triangle_uv_density[hit.prim]
+                                                               : glm::vec2(0.0f);
     s.color = b0 * scene.colors[t.x] + b1 * scene.colors[t.y] + b2 * scene.colors[t.z];
     s.material = scene.triangle_materials[hit.prim];
     s.front_face = glm::dot(ray.dir, ng) < 0.0f;

@@ -19,8 +19,13 @@ struct SurfacePoint {
     glm::vec3 shading_position;
     glm::vec3 geometric_normal;  ///< Unit; the side the corners wind counter-clockwise around.
     glm::vec3 shading_normal;    ///< Unit; interpolated vertex normal, on the geometric side.
+    /// xyz: unit tangent, orthogonal to shading_normal; w = +-1: the normal map's bitangent is
+    /// cross(shading_normal, xyz) * w. Interpolated from the vertex tangents, or any tangent
+    /// when those are missing or degenerate.
+    glm::vec4 tangent;
     glm::vec2 texcoords[2];
-    glm::vec4 color;  ///< Interpolated COLOR_0.
+    glm::vec2 uv_density;  ///< The triangle's UV units per world unit, per UV set (texture LOD).
+    glm::vec4 color;       ///< Interpolated COLOR_0.
     uint32_t material;
     bool front_face;  ///< The ray arrived from the geometric normal's side.
 };

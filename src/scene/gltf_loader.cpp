@@ -21,19 +21,27 @@ namespace {
 namespace fs = std::filesystem;
 using gltf::Context;
 
-/// Extensions glint understands; any other in extensionsRequired is an error.
-/// KHR_materials_specular is accepted because the direct shader is purely diffuse anyway.
+/// Extensions glint reads; any other in extensionsRequired is an error, and in extensionsUsed
+/// only a warning (the file then renders without it, as glTF allows).
 const std::set<std::string> supported_extensions = {
-    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_specular",
-    "KHR_mesh_quantization", "KHR_texture_transform", "KHR_materials_unlit"};
+    "KHR_lights_punctual",    "KHR_materials_emissive_strength", "KHR_materials_ior",
+    "KHR_materials_specular", "KHR_materials_transmission",      "KHR_materials_unlit",
+    "KHR_materials_volume",   "KHR_mesh_quantization",           "KHR_texture_transform"};
 
-void check_extensions(const Context& ctx) {
+/// Fails on the first unsupported required extension, warns once about each unsupported used
+/// one, and records the supported ones used in stats.
+void check_extensions(const Context& ctx, SceneStats& stats) {
     for (const std::string& ext : ctx.model.extensionsRequired)
         if (!supported_extensions.count(ext))
             ctx.fail("required extension " + ext + " is not supported");
-    for (const std::string& ext : ctx.model.extensionsUsed)
-        if (!supported_extensions.count(ext))
+    std::set<std::string> seen;
+    for (const std::string& ext : ctx.model.extensionsUsed) {
+        if (!seen.insert(ext).second) continue;
+        if (supported_extensions.count(ext))
+            stats.extensions.push_back(ext);
+        else
             ctx.warn("extension " + ext + " is not supported; ignored");
+    }
 }
 
 /// The node's local transform: its matrix, or T * R * S.
@@ -133,6 +141,16 @@ Light make_light(const Context& ctx, const tinygltf::Value& ref, const glm::mat4
     return out;
 }
 
+/// A mesh-space tangent in world space: a direction on the surface, so transformed by the
+/// linear part itself (the normal takes the inverse transpose) and re-normalised. A mirroring
+/// transform flips the bitangent sign: cross(M^-T n, M t) turns against M b when det M < 0.
+glm::vec4 world_tangent(const glm::mat3& linear, const glm::vec4& t, bool mirrored) {
+    const glm::vec3 d = linear * glm::vec3(t);
+    const float len = glm::length(d);
+    if (!(len > 0.0f) || !std::isfinite(len)) return glm::vec4(0, 0, 0, 1);
+    return glm::vec4(d / len, mirrored ? -t.w : t.w);
+}
+
 /// Appends one instance of a decoded mesh, transformed to world space.
 void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                   const glm::mat4& world) {
@@ -152,6 +170,9 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                                                             : p.texcoords1[i]);
             scene.colors.push_back(p.colors.empty() ? glm::vec4(1) : p.colors[i]);
             scene.normals.push_back(p.has_normals ? normal_matrix * p.normals[i] : glm::vec3(0));
+            scene.tangents.push_back(p.tangents.empty()
+                                         ? glm::vec4(0, 0, 0, 1)
+                                         : world_tangent(linear, p.tangents[i], mirrored));
         }
         const uint32_t material =
             p.material >= 0 && std::size_t(p.material) < scene.materials.size() - 1
@@ -165,6 +186,13 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
             for (int k = 0; k < 3; ++k) scene.bounds.extend(scene.positions[t[k]]);
             scene.triangles.push_back(t);
             scene.triangle_materials.push_back(material);
+            const Triangle corners{scene.positions[t.x], scene.positions[t.y],
+                                   scene.positions[t.z]};
+            const auto& uv0 = scene.texcoords0;
+            const auto& uv1 = scene.texcoords1;
+            scene.triangle_uv_density.push_back(
+                {uv_density(corners, uv0[t.x], uv0[t.y], uv0[t.z]),
+                 uv_density(corners, uv1[t.x], uv1[t.y], uv1[t.z])});
             if (!p.has_normals) {
                 // Flat normals, computed after the transform (glTF 3.7.2.1).
                 const glm::vec3 n = glm::cross(scene.positions[t.y] - scene.positions[t.x],
@@ -292,7 +320,7 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     scene.source = file.string();
     const tinygltf::Model model = gltf::read_model(file, scene.warnings);
     const Context ctx{model, file.string(), scene.warnings};
-    check_extensions(ctx);
+    check_extensions(ctx, scene.stats);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), scene);
     if (scene.triangles.empty()) ctx.warn("the scene has no triangles to render");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scene/gltf_accessors.h"
+#include "scene/tangents.h"
 
 namespace glint::gltf {
 namespace {
@@ -60,6 +61,14 @@ void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t v
                  " values but POSITION has " + std::to_string(vertices));
 }
 
+/// The UV set (0 or 1) the primitive's normal map reads, or -1 when it has none.
+int normal_map_uv_set(const Context& ctx, int material) {
+    if (material < 0 || std::size_t(material) >= ctx.model.materials.size()) return -1;
+    const tinygltf::NormalTextureInfo& info = ctx.model.materials[material].normalTexture;
+    if (info.index < 0) return -1;
+    return info.texCoord == 1 ? 1 : 0;  // Others fall back to TEXCOORD_0, as the lookup does.
+}
+
 /// Replaces the primitive by a triangle soup (three fresh vertices per triangle).
 void unweld(PrimitiveData& p) {
     PrimitiveData soup;
@@ -74,6 +83,7 @@ void unweld(PrimitiveData& p) {
             copy(p.texcoords0, soup.texcoords0, t[k]);
             copy(p.texcoords1, soup.texcoords1, t[k]);
             copy(p.colors, soup.colors, t[k]);
+            copy(p.tangents, soup.tangents, t[k]);
         }
         soup.triangles.push_back({base, base + 1, base + 2});
     }
@@ -128,6 +138,12 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
         check_count(ctx, p.texcoords1, vertices, who, "TEXCOORD_1");
         check_count(ctx, p.colors, vertices, who, "COLOR_0");
         p.has_normals = !p.normals.empty();
+        // glTF 3.7.2.1: without normals, the file's tangents must be ignored.
+        if (int a = attribute("TANGENT"); a >= 0 && p.has_normals) {
+            p.tangents = to_vectors<glm::vec4, 4>(read_floats(ctx, a, 4));
+            check_count(ctx, p.tangents, vertices, who, "TANGENT");
+            for (glm::vec4& t : p.tangents) t.w = t.w < 0.0f ? -1.0f : 1.0f;
+        }
 
         std::vector<uint32_t> indices;
         if (prim.indices >= 0) {
@@ -155,6 +171,13 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
             ctx.warn(who + ": " + std::to_string(dropped) +
                      " triangles with NaN or infinite positions skipped");
         if (!p.has_normals) unweld(p);
+        // Tangents from the normal map's UVs, in mesh space like the file's own would be;
+        // after unwelding, so that flat-shaded triangles get their face's tangent.
+        if (const int set = normal_map_uv_set(ctx, p.material); set >= 0 && p.tangents.empty()) {
+            const auto& uvs = set == 1 && !p.texcoords1.empty() ? p.texcoords1 : p.texcoords0;
+            if (!uvs.empty())
+                p.tangents = generate_tangents(p.positions, p.normals, uvs, p.triangles);
+        }
         if (!p.triangles.empty()) out.push_back(std::move(p));
     }
     return out;

@@ -17,6 +17,7 @@ namespace glint::gltf {
 struct PrimitiveData {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
+    std::vector<glm::vec4> tangents;  ///< TANGENT or generated; empty = none (see Scene).
     std::vector<glm::vec2> texcoords0, texcoords1;
     std::vector<glm::vec4> colors;
     std::vector<glm::uvec3> triangles;

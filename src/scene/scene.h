@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -29,6 +30,11 @@ struct TextureRef {
         return {uv_row0.x * h.x + uv_row0.y * h.y + uv_row0.z,
                 uv_row1.x * h.x + uv_row1.y * h.y + uv_row1.z};
     }
+
+    /// How much the transform stretches UV lengths: sqrt |det| of its linear part.
+    float uv_scale() const {
+        return std::sqrt(std::abs(uv_row0.x * uv_row1.y - uv_row0.y * uv_row1.x));
+    }
 };
 
 enum class AlphaMode { opaque, mask, blend };
@@ -47,6 +53,35 @@ struct Material {
     float alpha_cutoff = 0.5f;
     bool double_sided = false;
     bool unlit = false;  ///< KHR_materials_unlit: shows its base colour, ignores lighting.
+
+    TextureRef metallic_roughness_texture;  ///< Linear; G = roughness, B = metallic.
+    TextureRef normal_texture;              ///< Linear tangent-space normal map.
+    float normal_scale = 1.0f;              ///< Scales the map's X and Y.
+    TextureRef occlusion_texture;           ///< Linear; R = ambient occlusion.
+    float occlusion_strength = 1.0f;        ///< occlusion = 1 + strength * (R - 1).
+
+    float ior = 1.5f;  ///< KHR_materials_ior.
+
+    // KHR_materials_specular.
+    float specular_factor = 1.0f;
+    TextureRef specular_texture;  ///< Linear; A = specular strength.
+    glm::vec3 specular_color_factor{1.0f};
+    TextureRef specular_color_texture;  ///< sRGB, decoded to linear.
+
+    // KHR_materials_transmission.
+    float transmission_factor = 0.0f;
+    TextureRef transmission_texture;  ///< Linear; R = transmission.
+
+    // KHR_materials_volume (only what tells a thin wall from a solid; no thickness texture).
+    float thickness_factor = 0.0f;      ///< Mesh-space thickness; 0 = thin-walled.
+    float attenuation_distance = 0.0f;  ///< 0 = infinite (no absorption).
+    glm::vec3 attenuation_color{1.0f};
+    /// True unless KHR_materials_volume gives a thickness above 0: transmission then passes
+    /// through an infinitely thin wall, with no refraction of the ray.
+    bool thin_walled() const { return !(thickness_factor > 0.0f); }
+
+    /// The KHR_* extensions this material uses that glint reads, for `glint info`.
+    std::vector<std::string> extensions;
 };
 
 enum class Projection { perspective, orthographic };
@@ -85,6 +120,8 @@ struct SceneStats {
     std::size_t meshes = 0;
     std::size_t primitives = 0;
     std::size_t instances = 0;  ///< Mesh references by nodes.
+    /// Extensions in extensionsUsed that glint reads (the others are in Scene::warnings).
+    std::vector<std::string> extensions;
 };
 
 /// A scene flattened to world space: one vertex array and one triangle array for all mesh
@@ -95,6 +132,11 @@ struct Scene {
     // Per vertex, world space.
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  ///< Unit length.
+    /// xyz: unit tangent along increasing u of the normal map's UV set; w = +-1, the bitangent
+    /// being cross(normal, xyz) * w (glTF's convention). From TANGENT, else generated when the
+    /// material has a normal map, else (0, 0, 0, 1): surface_at then picks any tangent (as it
+    /// does when a hand-built scene leaves the array empty).
+    std::vector<glm::vec4> tangents;
     std::vector<glm::vec2> texcoords0;
     std::vector<glm::vec2> texcoords1;
     std::vector<glm::vec4> colors;  ///< COLOR_0, linear RGBA; white when absent.
@@ -102,10 +144,16 @@ struct Scene {
     // Per triangle.
     std::vector<glm::uvec3> triangles;  ///< Vertex indices, counter-clockwise = front.
     std::vector<uint32_t> triangle_materials;
+    /// sqrt(UV area / world area) for TEXCOORD_0 (x) and TEXCOORD_1 (y): UV units per world
+    /// unit, for the ray-cone texture level of detail. 0 for degenerate triangles; may be left
+    /// empty by hand-built scenes (level 0 is used then).
+    std::vector<glm::vec2> triangle_uv_density;
 
     std::vector<Material> materials;  ///< The last one is the default material.
     std::vector<Texture> textures;
-    std::vector<RgbaImage> images;
+    std::vector<RgbaImage> images;  ///< Level 0 of each texture image, linear.
+    /// Per image: mipmap levels 1, 2, ... down to 1x1, built at load (see image/mipmap.h).
+    std::vector<std::vector<RgbaImage>> mip_levels;
     std::vector<CameraSpec> cameras;  ///< Depth-first order of the node graph.
     std::vector<Light> lights;
 

@@ -45,16 +45,22 @@ void remove_work_dir() {
 void check_consistent(const glint::Scene& s) {
     const std::size_t n = s.positions.size();
     if (s.normals.size() != n || s.texcoords0.size() != n || s.texcoords1.size() != n ||
-        s.colors.size() != n)
+        s.colors.size() != n || s.tangents.size() != n)
         bug("Scene: per-vertex arrays differ in length");
-    if (s.triangle_materials.size() != s.triangles.size()) bug("Scene: one material per triangle");
+    if (s.triangle_materials.size() != s.triangles.size() ||
+        s.triangle_uv_density.size() != s.triangles.size())
+        bug("Scene: per-triangle arrays differ in length");
+    if (s.mip_levels.size() != s.images.size()) bug("Scene: one mipmap chain per image");
     if (s.materials.empty()) bug("Scene: no default material");
     for (const glm::uvec3& t : s.triangles)
         if (t.x >= n || t.y >= n || t.z >= n) bug("Scene: triangle index out of range");
     for (uint32_t m : s.triangle_materials)
         if (m >= s.materials.size()) bug("Scene: material index out of range");
     for (const glint::Material& m : s.materials)
-        for (int t : {m.base_color_texture.texture, m.emissive_texture.texture})
+        for (int t : {m.base_color_texture.texture, m.emissive_texture.texture,
+                      m.metallic_roughness_texture.texture, m.normal_texture.texture,
+                      m.occlusion_texture.texture, m.specular_texture.texture,
+                      m.specular_color_texture.texture, m.transmission_texture.texture})
             if (t >= int(s.textures.size())) bug("Scene: texture index out of range");
     for (const glint::Texture& t : s.textures)
         if (t.image >= s.images.size()) bug("Scene: image index out of range");
@@ -101,7 +107,9 @@ void sample(const glint::Scene& scene) {
     for (const glint::Texture& t : scene.textures)
         for (const glm::vec2 uv :
              {glm::vec2(0.3f, 0.7f), glm::vec2(-1.25f, 2.5f), glm::vec2(1e9f, -1e9f)})
-            glint::sample_texture(scene.images[t.image], t.sampler, uv);
+            for (const float lod : {0.0f, 0.5f, 3.7f, 1e30f})
+                glint::sample_texture(scene.images[t.image], scene.mip_levels[t.image], t.sampler,
+                                      uv, lod);
 }
 
 }  // namespace
