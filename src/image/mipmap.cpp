@@ -3,8 +3,6 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include <algorithm>
-
 #include "base/error.h"
 
 namespace glint {
@@ -36,9 +34,9 @@ std::vector<RgbaImage> mip_levels(const RgbaImage& level0) {
     if (level0.width <= 0 || level0.height <= 0) return levels;
     ImageBuf prev = to_buf(level0);
     int w = level0.width, h = level0.height;
-    while (w > 1 || h > 1) {
-        w = std::max(1, w / 2);
-        h = std::max(1, h / 2);
+    while (w > 1 && h > 1) {
+        w /= 2;
+        h /= 2;
         ImageBuf next;
         // The box filter, widened by OIIO to the size ratio, averages each output texel's area
         // of the level above (2x2 texels for even sizes). One thread: glint starts its threads

@@ -3,12 +3,20 @@
 // Internal to the glTF loader: the parsed model and where diagnostics go.
 
 #include <tiny_gltf.h>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "base/error.h"
 
 namespace glint::gltf {
+
+/// A number as "%g" prints it, for messages: 0.5, -2, 1e+30.
+inline std::string number(double v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%g", v);
+    return s;
+}
 
 /// The parsed document plus the file name and warning list every diagnostic needs.
 struct Context {

@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using gltf::Context;
+using gltf::number;
 
 /// Extensions glint reads; any other in extensionsRequired is an error, and in extensionsUsed
 /// only a warning (the file then renders without it, as glTF allows).
@@ -69,13 +70,6 @@ glm::mat4 rigid(const glm::mat4& m) {
     up = glm::normalize(up - glm::dot(up, back) * back);
     const glm::vec3 right = glm::cross(up, back);
     return glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0), m[3]);
-}
-
-/// A number as "%g" prints it: 0.5, -2, 1e+30.
-std::string number(double v) {
-    char s[32];
-    std::snprintf(s, sizeof s, "%g", v);
-    return s;
 }
 
 CameraSpec make_camera(const Context& ctx, const tinygltf::Node& node, const glm::mat4& world) {

@@ -208,7 +208,7 @@ float checked_factor(const Context& ctx, const tinygltf::Value& ext, const char*
     if (v.Type() == tinygltf::NULL_TYPE) return fallback;
     const float f = number_or(v, -1.0f);
     if (f >= 0.0f && std::isfinite(f)) return f;
-    ctx.warn(who + ": " + key + " must be a number >= 0; " + std::to_string(fallback) + " used");
+    ctx.warn(who + ": " + key + " must be a number >= 0; " + number(fallback) + " used");
     return fallback;
 }
 
@@ -226,7 +226,7 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
             // The extension allows ior >= 1 and, for compatibility, 0; neither 0 nor anything
             // below 1 is a physical dielectric here.
             if (!(out.ior >= 1.0f) || !std::isfinite(out.ior)) {
-                ctx.warn(who + ": KHR_materials_ior ior " + std::to_string(out.ior) +
+                ctx.warn(who + ": KHR_materials_ior ior " + number(out.ior) +
                          " is not >= 1; 1.5 used");
                 out.ior = 1.5f;
             }

@@ -478,6 +478,131 @@ def materials():
     g.write_datauri("materials.gltf")
 
 
+LINEAR_MIPMAP_LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST = 9987, 9984, 9985
+
+
+def material_extensions():
+    # One 2x2 RGBA image read as data by every slot but specularColorTexture (sRGB): R =
+    # occlusion and transmission, G = roughness, B = metallic, A = specular.
+    write_png("material_ext_2x2.png", 2, 2,
+              [[(51, 102, 153, 204), (255, 255, 255, 255)], [(0, 0, 0, 0), (128, 128, 128, 128)]])
+    g = Gltf()
+    g.doc["extensionsUsed"] = ["KHR_materials_ior", "KHR_materials_specular",
+                               "KHR_materials_transmission", "KHR_materials_volume",
+                               "EXT_glint_unknown", "KHR_materials_ior"]
+    g.doc["extensionsRequired"] = ["KHR_materials_transmission"]
+    g.doc["images"] = [{"uri": "material_ext_2x2.png"}]
+    # Samplers: no minFilter (trilinear), each mipmap mode, and the two without mipmaps.
+    g.doc["samplers"] = [{"magFilter": NEAREST}, {"minFilter": NEAREST},
+                         {"minFilter": LINEAR}, {"minFilter": NEAREST_MIPMAP_NEAREST},
+                         {"minFilter": LINEAR_MIPMAP_NEAREST}, {"minFilter": LINEAR_MIPMAP_LINEAR}]
+    g.doc["textures"] = [{"sampler": i, "source": 0} for i in range(6)]
+
+    def tex(i, **extra):
+        return dict({"index": i}, **extra)
+
+    g.doc["materials"] = [
+        {"name": "everything",
+         "pbrMetallicRoughness": {"metallicFactor": 0.5, "roughnessFactor": 0.8,
+                                  "metallicRoughnessTexture": tex(0)},
+         "normalTexture": tex(0, scale=0.5, texCoord=1),
+         "occlusionTexture": tex(0, strength=0.25),
+         "extensions": {
+             "KHR_materials_ior": {"ior": 1.33},
+             "KHR_materials_specular": {
+                 "specularFactor": 0.5, "specularTexture": tex(0),
+                 "specularColorFactor": [1, 0.5, 0.25], "specularColorTexture": tex(0)},
+             "KHR_materials_transmission": {"transmissionFactor": 0.75,
+                                            "transmissionTexture": tex(0)},
+             "KHR_materials_volume": {"thicknessFactor": 0.2, "attenuationDistance": 3,
+                                      "attenuationColor": [0.9, 0.8, 0.7]}}},
+        {"name": "thin_glass",
+         "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
+                        "KHR_materials_ior": {"ior": 1.5}}},
+        {"name": "bad_values",
+         "extensions": {"KHR_materials_ior": {"ior": 0.5},
+                        "KHR_materials_specular": {"specularFactor": -1},
+                        "KHR_materials_volume": "not an object"}},
+        {"name": "samplers",
+         "pbrMetallicRoughness": {"baseColorTexture": tex(1)},
+         "emissiveFactor": [1, 1, 1], "emissiveTexture": tex(2),
+         "normalTexture": tex(3), "occlusionTexture": tex(4),
+         "extensions": {"KHR_materials_transmission": {"transmissionTexture": tex(5)}}}]
+    uv0 = g.data(FLOAT, "VEC2", [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75]])
+    uv1 = g.data(FLOAT, "VEC2", [[0.75, 0.75]] * 3)
+    prims = []
+    for m in range(4):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows),
+                                     "NORMAL": g.data(FLOAT, "VEC3", UP),
+                                     "TEXCOORD_0": uv0, "TEXCOORD_1": uv1}, "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("material_extensions.gltf")
+
+
+# Tangent-space normal map texels: tilted towards +X and +Y, and one that points below the
+# surface (Z < 0), both 8-bit so that tests can decode them exactly.
+NORMAL_TILTED = (204, 166, 230, 255)
+NORMAL_BELOW = (255, 128, 0, 255)
+
+
+def normal_map():
+    write_png("normal_tilted_1x1.png", 1, 1, [[NORMAL_TILTED]])
+    write_png("normal_below_1x1.png", 1, 1, [[NORMAL_BELOW]])
+    g = Gltf()
+    g.doc["images"] = [{"uri": "normal_tilted_1x1.png"}, {"uri": "normal_below_1x1.png"}]
+    g.doc["textures"] = [{"source": 0}, {"source": 1}]
+    g.doc["materials"] = [{"name": "tilted", "normalTexture": {"index": 0, "scale": 0.8}},
+                          {"name": "below", "normalTexture": {"index": 1, "scale": 2}}]
+    # The unit quad facing +Z, its image upright: u along +X, v running down (-Y).
+    uv = [[0, 1], [1, 1], [1, 0], [0, 0]]
+    idx = g.indices(UNSIGNED_SHORT, [0, 1, 2, 0, 2, 3])
+    pos = g.positions(QUAD)
+    nrm = g.data(FLOAT, "VEC3", [[0, 0, 1]] * 4)
+    tc = g.data(FLOAT, "VEC2", uv)
+    # Mesh 0: tangents generated. Mesh 1: TANGENT along +Y with w = +1, so the bitangent is -X.
+    # Mesh 2: no normals (flat, and generated tangents). Mesh 3: the texel below the surface.
+    g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": tc}, "indices": idx,
+             "material": 0}], "generated")
+    tan = g.data(FLOAT, "VEC4", [[0, 1, 0, 1]] * 4)
+    g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": tc, "TANGENT": tan},
+             "indices": idx, "material": 0}], "given")
+    g.mesh([{"attributes": {"POSITION": pos, "TEXCOORD_0": tc}, "indices": idx, "material": 0}],
+           "flat")
+    g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": tc}, "indices": idx,
+             "material": 1}], "below")
+    nodes = [g.node(name="plain", mesh=0),
+             g.node(name="rotated", mesh=0, translation=[5, 0, 0], rotation=quat([0, 0, 1], 90)),
+             g.node(name="mirrored", mesh=0, translation=[10, 0, 0], scale=[-1, 1, 1]),
+             g.node(name="given", mesh=1, translation=[0, 5, 0]),
+             g.node(name="given_mirrored", mesh=1, translation=[5, 5, 0], scale=[1, -1, 1]),
+             g.node(name="flat_stretched", mesh=2, translation=[0, 10, 0], scale=[2, 1, 1]),
+             g.node(name="below", mesh=3, translation=[0, 15, 0])]
+    g.scene(nodes)
+    g.write_datauri("normal_map.gltf")
+
+
+def checker():
+    # 8x8 one-texel black and white checks on the unit quad (uv 0..1): 8 texels per world unit.
+    # Texture 0 has default filtering (trilinear), texture 1 minFilter LINEAR (no mipmaps).
+    write_png("checker_8x8.png", 8, 8,
+              [[(255, 255, 255, 255) if (x + y) % 2 else (0, 0, 0, 255) for x in range(8)]
+               for y in range(8)])
+    g = Gltf()
+    g.doc["images"] = [{"uri": "checker_8x8.png"}]
+    g.doc["samplers"] = [{"magFilter": NEAREST}, {"magFilter": NEAREST, "minFilter": LINEAR}]
+    g.doc["textures"] = [{"sampler": 0, "source": 0}, {"sampler": 1, "source": 0}]
+    g.doc["materials"] = [{"name": "mipmapped",
+                           "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}},
+                          {"name": "level0_only",
+                           "pbrMetallicRoughness": {"baseColorTexture": {"index": 1}}}]
+    prim = quad_primitive(g, with_uv=True)
+    g.mesh([dict(prim, material=0), dict(prim, material=1)])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("checker.gltf")
+
+
 def scene_select():
     g = Gltf()
     g.mesh([unit_triangle(g)])
@@ -658,6 +783,14 @@ def bad_files():
                         ("huge.png", "warn_huge_image.gltf")]:
         g.doc["images"][0]["uri"] = image
         g.write_datauri(bad(case))
+    # A texture index in a material extension far beyond the int range (1e10).
+    g = quad_document(with_uv=True)
+    g.doc["extensionsUsed"] = ["KHR_materials_transmission"]
+    g.doc["materials"] = [{"extensions": {"KHR_materials_transmission": {
+        "transmissionFactor": 1, "transmissionTexture": {"index": 1e10}}}}]
+    g.doc["meshes"][0]["primitives"][0]["material"] = 0
+    g.write_datauri(bad("extension_texture_index_huge.gltf"))
+
     # Bytes that are no image at all; a PNG whose pixel data is not zlib; a PNG that declares
     # 10^6 x 10^6 pixels (16 TB as float RGBA) in a few bytes.
     write_bytes(bad("garbage.png"), bytes((i * 37 + 11) % 256 for i in range(256)))
@@ -771,6 +904,9 @@ def main():
     cameras()
     lights()
     materials()
+    material_extensions()
+    normal_map()
+    checker()
     scene_select()
     mesh_glb()
     errors()

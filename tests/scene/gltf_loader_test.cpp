@@ -575,6 +575,134 @@ TEST(GltfLoader, Materials) {
     EXPECT_TRUE(near(s.texcoords0[2], glm::vec2(0, 1)));
 }
 
+TEST(GltfLoader, MaterialExtensionsAndCoreTextures) {
+    const Scene s = load("material_extensions.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.materials.size(), 5u);
+    // extensionsUsed: the supported ones once each, in file order; the unknown one warns.
+    EXPECT_EQ(s.stats.extensions,
+              (std::vector<std::string>{"KHR_materials_ior", "KHR_materials_specular",
+                                        "KHR_materials_transmission", "KHR_materials_volume"}));
+
+    const Material& e = s.materials[0];
+    EXPECT_EQ(e.name, "everything");
+    EXPECT_FLOAT_EQ(e.metallic_factor, 0.5f);
+    EXPECT_FLOAT_EQ(e.roughness_factor, 0.8f);
+    // Every data slot shares the linear decoding of glTF texture 0; the specular colour is sRGB.
+    for (const TextureRef* t : {&e.metallic_roughness_texture, &e.normal_texture,
+                                &e.occlusion_texture, &e.specular_texture, &e.transmission_texture})
+        EXPECT_EQ(t->texture, 0);
+    EXPECT_EQ(e.specular_color_texture.texture, 1);
+    EXPECT_EQ(e.normal_texture.texcoord, 1);
+    EXPECT_FLOAT_EQ(e.normal_scale, 0.5f);
+    EXPECT_FLOAT_EQ(e.occlusion_strength, 0.25f);
+    EXPECT_FLOAT_EQ(e.ior, 1.33f);
+    EXPECT_FLOAT_EQ(e.specular_factor, 0.5f);
+    EXPECT_TRUE(near(e.specular_color_factor, glm::vec3(1, 0.5f, 0.25f)));
+    EXPECT_FLOAT_EQ(e.transmission_factor, 0.75f);
+    EXPECT_FLOAT_EQ(e.thickness_factor, 0.2f);
+    EXPECT_FALSE(e.thin_walled());
+    EXPECT_FLOAT_EQ(e.attenuation_distance, 3.0f);
+    EXPECT_TRUE(near(e.attenuation_color, glm::vec3(0.9f, 0.8f, 0.7f)));
+    EXPECT_EQ(e.extensions,
+              (std::vector<std::string>{"KHR_materials_ior", "KHR_materials_specular",
+                                        "KHR_materials_transmission", "KHR_materials_volume"}));
+
+    const Material& thin = s.materials[1];
+    EXPECT_FLOAT_EQ(thin.transmission_factor, 1.0f);
+    EXPECT_EQ(thin.transmission_texture.texture, -1);
+    EXPECT_TRUE(thin.thin_walled());  // No KHR_materials_volume: a thin wall.
+    EXPECT_FLOAT_EQ(thin.ior, 1.5f);
+    EXPECT_FLOAT_EQ(thin.specular_factor, 1.0f);
+    EXPECT_EQ(thin.metallic_roughness_texture.texture, -1);
+    EXPECT_EQ(thin.normal_texture.texture, -1);
+    EXPECT_FLOAT_EQ(thin.normal_scale, 1.0f);
+    EXPECT_FLOAT_EQ(thin.occlusion_strength, 1.0f);
+
+    // Out-of-range values fall back to the defaults, each with one warning.
+    const Material& bad = s.materials[2];
+    EXPECT_FLOAT_EQ(bad.ior, 1.5f);
+    EXPECT_FLOAT_EQ(bad.specular_factor, 1.0f);
+    EXPECT_TRUE(bad.thin_walled());
+    const std::string file = fixture("material_extensions.gltf").string();
+    EXPECT_EQ(s.warnings,
+              (std::vector<std::string>{
+                  file + ": extension EXT_glint_unknown is not supported; ignored",
+                  file + ": material 2 'bad_values': KHR_materials_ior ior 0.5 is not >= 1; 1.5 "
+                         "used",
+                  file + ": material 2 'bad_values': specularFactor must be a number >= 0; 1 "
+                         "used"}));
+
+    // The samplers' minFilters: unset = trilinear, then NEAREST, LINEAR (no mipmaps) and the
+    // three mipmap modes.
+    const Material& m = s.materials[3];
+    auto sampler = [&](const TextureRef& r) { return s.textures.at(r.texture).sampler; };
+    EXPECT_EQ(sampler(e.normal_texture).min_filter, Filter::linear);
+    EXPECT_EQ(sampler(e.normal_texture).mip_filter, MipFilter::linear);
+    EXPECT_EQ(sampler(e.normal_texture).mag_filter, Filter::nearest);
+    EXPECT_EQ(sampler(m.base_color_texture).min_filter, Filter::nearest);
+    EXPECT_EQ(sampler(m.base_color_texture).mip_filter, MipFilter::none);
+    EXPECT_EQ(sampler(m.emissive_texture).min_filter, Filter::linear);
+    EXPECT_EQ(sampler(m.emissive_texture).mip_filter, MipFilter::none);
+    EXPECT_EQ(sampler(m.normal_texture).min_filter, Filter::nearest);
+    EXPECT_EQ(sampler(m.normal_texture).mip_filter, MipFilter::nearest);
+    EXPECT_EQ(sampler(m.occlusion_texture).min_filter, Filter::linear);
+    EXPECT_EQ(sampler(m.occlusion_texture).mip_filter, MipFilter::nearest);
+    EXPECT_EQ(sampler(m.transmission_texture).min_filter, Filter::linear);
+    EXPECT_EQ(sampler(m.transmission_texture).mip_filter, MipFilter::linear);
+
+    // Two decodings of the one 2x2 image (linear and sRGB), each with its 1x1 mipmap level.
+    ASSERT_EQ(s.images.size(), 2u);
+    ASSERT_EQ(s.mip_levels.size(), 2u);
+    EXPECT_TRUE(near(s.images[0].at(0, 0), glm::vec4(0.2f, 0.4f, 0.6f, 0.8f), 1e-6f));
+    EXPECT_TRUE(near(s.images[1].at(0, 0),
+                     glm::vec4(srgb_to_linear(51), srgb_to_linear(102), srgb_to_linear(153), 0.8f),
+                     1e-5f));
+    for (const auto& levels : s.mip_levels) {
+        ASSERT_EQ(levels.size(), 1u);
+        EXPECT_EQ(levels[0].width, 1);
+        EXPECT_EQ(levels[0].height, 1);
+    }
+    // Texels (0,0) .. (1,1) of the linear image are 0.2/0.4/0.6/0.8, 1, 0 and 128/255.
+    const float mean_r = (0.2f + 1.0f + 0.0f + 128 / 255.0f) / 4;
+    EXPECT_NEAR(s.mip_levels[0][0].pixels[0].r, mean_r, 1e-5f);
+}
+
+TEST(GltfLoader, TangentsFromTheFileOrGeneratedAndTransformed) {
+    const Scene s = load("normal_map.gltf");
+    expect_consistent(s);
+    EXPECT_TRUE(s.warnings.empty());
+    ASSERT_EQ(s.tangents.size(), s.positions.size());
+    ASSERT_EQ(s.triangle_uv_density.size(), s.triangles.size());
+    // Vertices in node order: plain, rotated, mirrored, given, given_mirrored (4 each), then
+    // flat_stretched (6, unwelded), then below (4).
+    ASSERT_EQ(s.positions.size(), 5 * 4 + 6 + 4u);
+    auto tangents = [&](std::size_t first, std::size_t count, glm::vec4 expected) {
+        for (std::size_t i = first; i < first + count; ++i)
+            EXPECT_TRUE(near(s.tangents[i], expected, 1e-6f)) << "vertex " << i;
+    };
+    // Generated: u runs along +X and v down the image (-Y), so the bitangent cross(n, t) = +Y
+    // points up the image: w = +1, as MikkTSpace exporters write for an upright image.
+    tangents(0, 4, {1, 0, 0, 1});
+    tangents(4, 4, {0, 1, 0, 1});     // A quarter turn about Z turns the tangent with it.
+    tangents(8, 4, {-1, 0, 0, -1});   // Mirrored in X: tangent mirrored, handedness flipped.
+    tangents(12, 4, {0, 1, 0, 1});    // TANGENT as given.
+    tangents(16, 4, {0, -1, 0, -1});  // Given, mirrored in Y.
+    tangents(20, 6, {1, 0, 0, 1});    // No normals: face normals, tangents per face.
+    tangents(26, 4, {1, 0, 0, 1});
+    // The UV density: the unit quad maps to the unit square, the stretched one to half of it
+    // per unit of area.
+    EXPECT_NEAR(s.triangle_uv_density[0].x, 1.0f, 1e-6f);
+    EXPECT_NEAR(s.triangle_uv_density[10].x, std::sqrt(0.5f), 1e-6f);
+    // TEXCOORD_1 is absent, so it repeats TEXCOORD_0.
+    EXPECT_NEAR(s.triangle_uv_density[0].y, 1.0f, 1e-6f);
+
+    // Without a normal map no tangents are made: surface_at picks one.
+    const Scene plain = load("materials.gltf");
+    ASSERT_EQ(plain.tangents.size(), plain.positions.size());
+    for (const glm::vec4& t : plain.tangents) EXPECT_EQ(t, glm::vec4(0, 0, 0, 1));
+}
+
 // --- Scene selection --------------------------------------------------------------------------
 
 TEST(GltfLoader, DefaultSceneAndExplicitScene) {
@@ -898,6 +1026,11 @@ TEST(GltfBadInput, HugeImageIsNotAllocated) {
 }
 
 // --- Geometry that cannot be rendered as is ---
+
+TEST(GltfBadInput, TextureIndexBeyondIntInAMaterialExtension) {
+    expect_load_error("bad/extension_texture_index_huge.gltf",
+                      "material 0: texture 2147483647 does not exist");
+}
 
 TEST(GltfBadInput, NonFinitePositionsSkipThoseTrianglesOnce) {
     const Scene s = load("bad/warn_nan_positions.gltf");

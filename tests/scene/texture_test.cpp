@@ -2,6 +2,7 @@
 // corner of the first row; texel centres sit at half-integers of uv * size).
 
 #include "scene/texture.h"
+#include "image/mipmap.h"
 #include "scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -209,6 +210,122 @@ TEST(TextureTransform, TranslationTimesRotationTimesScale) {
     const glm::vec2 b = ref.transform({0.0f, 1.0f});
     EXPECT_NEAR(b.x, 0.5f + 3.0f, 1e-6f);
     EXPECT_NEAR(b.y, 0.25f, 1e-6f);
+}
+
+// --- Mipmaps and the level of detail ----------------------------------------------------------
+
+/// A w x h checkerboard of one-texel black and white squares, (0, 0) black.
+RgbaImage checkerboard(int w, int h) {
+    RgbaImage img;
+    img.width = w;
+    img.height = h;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) img.pixels.push_back(glm::vec4(float((x + y) % 2)));
+    return img;
+}
+
+TEST(Mipmap, HalvesDownToOneTexelAndAveragesAreas) {
+    const RgbaImage img = checkerboard(8, 8);
+    const std::vector<RgbaImage> levels = mip_levels(img);
+    ASSERT_EQ(levels.size(), 3u);  // 4x4, 2x2, 1x1.
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        EXPECT_EQ(levels[i].width, 8 >> (i + 1));
+        EXPECT_EQ(levels[i].height, 8 >> (i + 1));
+        for (const glm::vec4& p : levels[i].pixels) EXPECT_TRUE(near(p, glm::vec4(0.5f), 1e-6f));
+    }
+    // A ramp's 2x2 averages: level 1 texel (0, 0) is the mean of texels (0..1, 0..1).
+    const std::vector<RgbaImage> ramps = mip_levels(ramp(4, 4));
+    ASSERT_EQ(ramps.size(), 2u);
+    EXPECT_EQ(ramps[0].width, 2);
+    EXPECT_EQ(ramps[0].height, 2);
+    EXPECT_TRUE(near(ramps[0].at(0, 0), glm::vec4(0.5f, 0.5f, 5.5f, 1), 1e-5f));
+    EXPECT_TRUE(near(ramps[0].at(1, 0), glm::vec4(2.5f, 0.5f, 7.5f, 1), 1e-5f));
+    EXPECT_TRUE(near(ramps[0].at(0, 1), glm::vec4(0.5f, 2.5f, 25.5f, 1), 1e-5f));
+    EXPECT_TRUE(near(ramps[1].at(0, 0), glm::vec4(1.5f, 1.5f, 16.5f, 1), 1e-5f));
+    // Nothing below a single texel or an empty image.
+    EXPECT_TRUE(mip_levels(checkerboard(1, 1)).empty());
+    EXPECT_TRUE(mip_levels(RgbaImage{}).empty());
+}
+
+TEST(Mipmap, PyramidCostsAtMostAThirdMoreThanLevel0) {
+    // Square, odd, elongated and thin sizes: halving until the short side is one texel.
+    struct Case {
+        glm::ivec2 size, last;
+    };
+    for (const Case& c : {Case{{64, 64}, {1, 1}}, Case{{37, 21}, {2, 1}}, Case{{64, 2}, {32, 1}},
+                          Case{{300, 1}, {300, 1}}, Case{{1, 5}, {1, 5}}, Case{{2, 3}, {1, 1}}}) {
+        const RgbaImage img = checkerboard(c.size.x, c.size.y);
+        std::size_t texels = 0;
+        glm::ivec2 size = c.size;
+        for (const RgbaImage& level : mip_levels(img)) {
+            size /= 2;
+            EXPECT_EQ(level.width, size.x);
+            EXPECT_EQ(level.height, size.y);
+            EXPECT_EQ(level.pixels.size(), std::size_t(size.x) * size.y);
+            texels += level.pixels.size();
+        }
+        EXPECT_EQ(size, c.last) << c.size.x << "x" << c.size.y;
+        EXPECT_LE(3 * texels, img.pixels.size()) << c.size.x << "x" << c.size.y;
+    }
+}
+
+TEST(Mipmap, TrilinearLookupFollowsTheLevelOfDetail) {
+    const RgbaImage img = checkerboard(8, 8);
+    const std::vector<RgbaImage> levels = mip_levels(img);
+    TextureSampler s = sampler(Filter::nearest);
+    s.min_filter = Filter::linear;
+    s.mip_filter = MipFilter::linear;
+    const glm::vec2 uv{1.5f / 8, 0.5f / 8};  // Texel (1, 0): white.
+    // lod <= 0 magnifies: level 0 through the (nearest) magFilter, exactly the texel.
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, 0.0f), glm::vec4(1)));
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, -3.0f), glm::vec4(1)));
+    EXPECT_TRUE(near(sample_texture(img, levels, s, {0.5f / 8, 0.5f / 8}, 0.0f), glm::vec4(0)));
+    // Half-way to level 1 (all 0.5): the bilinear level-0 value (white at its centre) blended
+    // half with 0.5.
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, 0.5f), glm::vec4(0.75f)));
+    // Level 1 and beyond, and far past the coarsest level: the average.
+    for (float lod : {1.0f, 2.5f, 3.0f, 40.0f, std::numeric_limits<float>::infinity()})
+        EXPECT_TRUE(near(sample_texture(img, levels, s, uv, lod), glm::vec4(0.5f))) << lod;
+    // NaN falls back to level 0.
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, std::nanf("")), glm::vec4(1)));
+}
+
+TEST(Mipmap, MinFilterWithoutMipmapsReadsLevel0) {
+    const RgbaImage img = checkerboard(8, 8);
+    const std::vector<RgbaImage> levels = mip_levels(img);
+    TextureSampler s = sampler(Filter::linear);
+    s.min_filter = Filter::nearest;
+    s.mip_filter = MipFilter::none;  // glTF minFilter NEAREST.
+    const glm::vec2 uv{1.4f / 8, 0.5f / 8};
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, 5.0f), glm::vec4(1)));
+    // Magnified, the magFilter (linear) blends towards the black neighbour instead.
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, 0.0f), glm::vec4(0.9f), 1e-5f));
+    // *_MIPMAP_NEAREST: the nearest level, no blending between levels.
+    s.mip_filter = MipFilter::nearest;
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, 0.4f), glm::vec4(1)));
+    EXPECT_TRUE(near(sample_texture(img, levels, s, uv, 0.6f), glm::vec4(0.5f)));
+}
+
+TEST(Mipmap, RayConeLevelOfDetail) {
+    const RgbaImage img = checkerboard(8, 8);
+    // A footprint of one texel (1/8 world unit at 1 UV unit per world unit) is level 0; each
+    // doubling of the footprint, of the UV density or of the transform's scale adds a level.
+    EXPECT_NEAR(texture_lod(0.125f, 1.0f, 1.0f, img), 0.0f, 1e-6f);
+    EXPECT_NEAR(texture_lod(0.25f, 1.0f, 1.0f, img), 1.0f, 1e-6f);
+    EXPECT_NEAR(texture_lod(0.125f, 2.0f, 1.0f, img), 1.0f, 1e-6f);
+    EXPECT_NEAR(texture_lod(0.125f, 1.0f, 4.0f, img), 2.0f, 1e-6f);
+    // A non-square texture counts its geometric mean size: 32 x 2 texels is 8 per UV unit.
+    EXPECT_NEAR(texture_lod(0.125f, 1.0f, 1.0f, checkerboard(32, 2)), 0.0f, 1e-6f);
+    EXPECT_EQ(texture_lod(0.0f, 1.0f, 1.0f, img), -std::numeric_limits<float>::infinity());
+    EXPECT_EQ(texture_lod(1.0f, 0.0f, 1.0f, img), -std::numeric_limits<float>::infinity());
+}
+
+TEST(Mipmap, UvDensityIsTheRootOfTheAreaRatio) {
+    const Triangle t{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};                // World area 2.
+    EXPECT_NEAR(uv_density(t, {0, 0}, {1, 0}, {0, 1}), 0.5f, 1e-6f);  // UV area 1/2.
+    EXPECT_NEAR(uv_density(t, {0, 0}, {0, 4}, {4, 0}), 2.0f, 1e-6f);  // Mirrored UVs count too.
+    EXPECT_EQ(uv_density(t, {0.5f, 0.5f}, {0.5f, 0.5f}, {0.5f, 0.5f}), 0.0f);
+    EXPECT_EQ(uv_density(Triangle{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {0, 0}, {1, 0}, {0, 1}), 0.0f);
 }
 
 }  // namespace
