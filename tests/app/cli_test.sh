@@ -76,6 +76,11 @@ expect 0 'triangles +36' -- info "$scene"
 expect 0 'cameras +3' -- info "$src/scenes/multi_camera.gltf"
 expect 0 'mode (POINTS|LINES) skipped' -- info "$data/points_lines.gltf"
 expect 1 'no such file' -- info nope.gltf
+# The supported extensions a file uses and each material's features.
+expect 0 '^  extensions  KHR_materials_ior, KHR_materials_specular, KHR_materials_transmission, KHR_materials_volume$' -- info "$data/material_extensions.gltf"
+expect 0 "^    0: 'everything' metallic 0.5, roughness 0.8, metallic-roughness tex, normal map \(scale 0.5\), occlusion \(strength 0.25\), ior 1.33, specular 0.5 tex, colour \(1, 0.5, 0.25\) tex, transmission 0.75 tex \(volume\), thickness 0.2$" -- info "$data/material_extensions.gltf"
+expect 0 "^    1: 'thin_glass' .*transmission 1 \(thin-walled\)$" -- info "$data/material_extensions.gltf"
+expect 0 '^  extensions  \(none\)$' -- info "$data/triangle_datauri.gltf"
 
 # The bad-input corpus (tests/data/gltf/bad/), a representative subset; the GoogleTest suite
 # GltfBadInput covers every file. A fatal case exits 1 with exactly one line, "glint: error:
@@ -135,6 +140,8 @@ recoverable bad/warn_huge_image.gltf 2 "image 0 'huge.png': image size 1000000x1
 recoverable bad/warn_nan_positions.gltf 3 'mesh 0 primitive 1: 3 triangles with NaN or infinite positions skipped'
 recoverable bad/warn_camera_xmag_negative.gltf 2 'camera 0: orthographic xmag -2 is negative'
 recoverable bad/degenerate_triangles.gltf 6
+# An unsupported extension that is used but not required: one warning, and the file renders.
+recoverable material_extensions.gltf 4 'extension EXT_glint_unknown is not supported; ignored'
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
