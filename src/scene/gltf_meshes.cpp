@@ -66,7 +66,13 @@ int normal_map_uv_set(const Context& ctx, int material) {
     if (material < 0 || std::size_t(material) >= ctx.model.materials.size()) return -1;
     const tinygltf::NormalTextureInfo& info = ctx.model.materials[material].normalTexture;
     if (info.index < 0) return -1;
-    return info.texCoord == 1 ? 1 : 0;  // Others fall back to TEXCOORD_0, as the lookup does.
+    int set = info.texCoord;
+    // KHR_texture_transform may override the set, as it does for the lookup.
+    if (auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end() &&
+                                                                 it->second.Has("texCoord") &&
+                                                                 it->second.Get("texCoord").IsInt())
+        set = it->second.Get("texCoord").GetNumberAsInt();
+    return set == 1 ? 1 : 0;  // Others fall back to TEXCOORD_0, as the lookup does.
 }
 
 /// Replaces the primitive by a triangle soup (three fresh vertices per triangle).

@@ -636,20 +636,23 @@ TEST(GltfLoader, MaterialExtensionsAndCoreTextures) {
     // The samplers' minFilters: unset = trilinear, then NEAREST, LINEAR (no mipmaps) and the
     // three mipmap modes.
     const Material& m = s.materials[3];
-    auto sampler = [&](const TextureRef& r) { return s.textures.at(r.texture).sampler; };
-    EXPECT_EQ(sampler(e.normal_texture).min_filter, Filter::linear);
-    EXPECT_EQ(sampler(e.normal_texture).mip_filter, MipFilter::linear);
-    EXPECT_EQ(sampler(e.normal_texture).mag_filter, Filter::nearest);
-    EXPECT_EQ(sampler(m.base_color_texture).min_filter, Filter::nearest);
-    EXPECT_EQ(sampler(m.base_color_texture).mip_filter, MipFilter::none);
-    EXPECT_EQ(sampler(m.emissive_texture).min_filter, Filter::linear);
-    EXPECT_EQ(sampler(m.emissive_texture).mip_filter, MipFilter::none);
-    EXPECT_EQ(sampler(m.normal_texture).min_filter, Filter::nearest);
-    EXPECT_EQ(sampler(m.normal_texture).mip_filter, MipFilter::nearest);
-    EXPECT_EQ(sampler(m.occlusion_texture).min_filter, Filter::linear);
-    EXPECT_EQ(sampler(m.occlusion_texture).mip_filter, MipFilter::nearest);
-    EXPECT_EQ(sampler(m.transmission_texture).min_filter, Filter::linear);
-    EXPECT_EQ(sampler(m.transmission_texture).mip_filter, MipFilter::linear);
+    struct Expected {
+        const TextureRef& ref;
+        Filter min;
+        MipFilter mip;
+    };
+    for (const Expected& x :
+         {Expected{e.normal_texture, Filter::linear, MipFilter::linear},
+          Expected{m.base_color_texture, Filter::nearest, MipFilter::none},
+          Expected{m.emissive_texture, Filter::linear, MipFilter::none},
+          Expected{m.normal_texture, Filter::nearest, MipFilter::nearest},
+          Expected{m.occlusion_texture, Filter::linear, MipFilter::nearest},
+          Expected{m.transmission_texture, Filter::linear, MipFilter::linear}}) {
+        const TextureSampler& sampler = s.textures.at(x.ref.texture).sampler;
+        EXPECT_EQ(sampler.min_filter, x.min) << "texture " << x.ref.texture;
+        EXPECT_EQ(sampler.mip_filter, x.mip) << "texture " << x.ref.texture;
+    }
+    EXPECT_EQ(s.textures.at(e.normal_texture.texture).sampler.mag_filter, Filter::nearest);
 
     // Two decodings of the one 2x2 image (linear and sRGB), each with its 1x1 mipmap level.
     ASSERT_EQ(s.images.size(), 2u);
@@ -675,8 +678,8 @@ TEST(GltfLoader, TangentsFromTheFileOrGeneratedAndTransformed) {
     ASSERT_EQ(s.tangents.size(), s.positions.size());
     ASSERT_EQ(s.triangle_uv_density.size(), s.triangles.size());
     // Vertices in node order: plain, rotated, mirrored, given, given_mirrored (4 each), then
-    // flat_stretched (6, unwelded), then below (4).
-    ASSERT_EQ(s.positions.size(), 5 * 4 + 6 + 4u);
+    // flat_stretched (6, unwelded), then below and set_by_transform (4 each).
+    ASSERT_EQ(s.positions.size(), 5 * 4 + 6 + 4 + 4u);
     auto tangents = [&](std::size_t first, std::size_t count, glm::vec4 expected) {
         for (std::size_t i = first; i < first + count; ++i)
             EXPECT_TRUE(near(s.tangents[i], expected, 1e-6f)) << "vertex " << i;
@@ -690,6 +693,7 @@ TEST(GltfLoader, TangentsFromTheFileOrGeneratedAndTransformed) {
     tangents(16, 4, {0, -1, 0, -1});  // Given, mirrored in Y.
     tangents(20, 6, {1, 0, 0, 1});    // No normals: face normals, tangents per face.
     tangents(26, 4, {1, 0, 0, 1});
+    tangents(30, 4, {1, 0, 0, 1});  // From TEXCOORD_1, named by KHR_texture_transform.
     // The UV density: the unit quad maps to the unit square, the stretched one to half of it
     // per unit of area.
     EXPECT_NEAR(s.triangle_uv_density[0].x, 1.0f, 1e-6f);
