@@ -258,7 +258,7 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
                 ctx.fail("node " + std::to_string(item.node) + ": mesh " +
                          std::to_string(node.mesh) + " does not exist");
             if (!decoded[node.mesh]) {
-                meshes[node.mesh] = gltf::decode_mesh(ctx, node.mesh);
+                meshes[node.mesh] = gltf::decode_mesh(ctx, node.mesh, scene.materials);
                 decoded[node.mesh] = true;
                 scene.stats.primitives += meshes[node.mesh].size();
             }

@@ -61,18 +61,22 @@ void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t v
                  " values but POSITION has " + std::to_string(vertices));
 }
 
-/// The UV set (0 or 1) the primitive's normal map reads, or -1 when it has none.
-int normal_map_uv_set(const Context& ctx, int material) {
-    if (material < 0 || std::size_t(material) >= ctx.model.materials.size()) return -1;
-    const tinygltf::NormalTextureInfo& info = ctx.model.materials[material].normalTexture;
-    if (info.index < 0) return -1;
-    int set = info.texCoord;
-    // KHR_texture_transform may override the set, as it does for the lookup.
-    if (auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end() &&
-                                                                 it->second.Has("texCoord") &&
-                                                                 it->second.Get("texCoord").IsInt())
-        set = it->second.Get("texCoord").GetNumberAsInt();
-    return set == 1 ? 1 : 0;  // Others fall back to TEXCOORD_0, as the lookup does.
+/// The normal map of glTF material `material`, or none (also for the default material).
+const TextureRef* normal_map(const std::vector<Material>& materials, int material) {
+    if (material < 0 || std::size_t(material) + 1 >= materials.size()) return nullptr;
+    const TextureRef& ref = materials[material].normal_texture;
+    return ref.texture >= 0 ? &ref : nullptr;
+}
+
+/// Per-vertex tangents for the normal map's UVs as the lookup sees them, after
+/// KHR_texture_transform (so a rotated normal map gets a rotated frame, as in the Khronos
+/// sample viewer's generated tangents); empty when the primitive lacks those UVs.
+std::vector<glm::vec4> tangents_for(const PrimitiveData& p, const TextureRef& map) {
+    const auto& raw = map.texcoord == 1 && !p.texcoords1.empty() ? p.texcoords1 : p.texcoords0;
+    if (raw.empty()) return {};
+    std::vector<glm::vec2> uvs(raw.size());
+    for (std::size_t i = 0; i < raw.size(); ++i) uvs[i] = map.transform(raw[i]);
+    return generate_tangents(p.positions, p.normals, uvs, p.triangles);
 }
 
 /// Replaces the primitive by a triangle soup (three fresh vertices per triangle).
@@ -98,7 +102,8 @@ void unweld(PrimitiveData& p) {
 
 }  // namespace
 
-std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
+std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
+                                       const std::vector<Material>& materials) {
     const tinygltf::Mesh& mesh = ctx.model.meshes[index];
     const std::string mesh_who =
         "mesh " + std::to_string(index) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
@@ -179,11 +184,8 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
         if (!p.has_normals) unweld(p);
         // Tangents from the normal map's UVs, in mesh space like the file's own would be;
         // after unwelding, so that flat-shaded triangles get their face's tangent.
-        if (const int set = normal_map_uv_set(ctx, p.material); set >= 0 && p.tangents.empty()) {
-            const auto& uvs = set == 1 && !p.texcoords1.empty() ? p.texcoords1 : p.texcoords0;
-            if (!uvs.empty())
-                p.tangents = generate_tangents(p.positions, p.normals, uvs, p.triangles);
-        }
+        if (const TextureRef* map = normal_map(materials, p.material); map && p.tangents.empty())
+            p.tangents = tangents_for(p, *map);
         if (!p.triangles.empty()) out.push_back(std::move(p));
     }
     return out;

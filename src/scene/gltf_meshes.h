@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/gltf_context.h"
+#include "scene/scene.h"
 
 namespace glint::gltf {
 
@@ -26,7 +27,9 @@ struct PrimitiveData {
 };
 
 /// Decodes every triangle primitive of mesh `index`; points and lines are skipped with a
-/// warning, as are triangles with non-finite corners. Throws on malformed data.
-std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index);
+/// warning, as are triangles with non-finite corners. `materials` (the loaded ones, default
+/// last) tell which primitives need tangents for a normal map. Throws on malformed data.
+std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
+                                       const std::vector<Material>& materials);
 
 }  // namespace glint::gltf

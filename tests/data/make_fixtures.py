@@ -556,7 +556,10 @@ def normal_map():
     g.doc["materials"] = [{"name": "tilted", "normalTexture": {"index": 0, "scale": 0.8}},
                           {"name": "below", "normalTexture": {"index": 1, "scale": 2}},
                           {"name": "set_by_transform", "normalTexture": {
-                              "index": 0, "extensions": {"KHR_texture_transform": {"texCoord": 1}}}}]
+                              "index": 0, "extensions": {"KHR_texture_transform": {"texCoord": 1}}}},
+                          {"name": "rotated_map", "normalTexture": {
+                              "index": 0, "scale": 0.8, "extensions": {"KHR_texture_transform": {
+                                  "rotation": math.pi / 2}}}}]
     g.doc["extensionsUsed"] = ["KHR_texture_transform"]
     # The unit quad facing +Z, its image upright: u along +X, v running down (-Y).
     uv = [[0, 1], [1, 1], [1, 0], [0, 0]]
@@ -579,6 +582,9 @@ def normal_map():
     zero = g.data(FLOAT, "VEC2", [[0, 0]] * 4)
     g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": zero, "TEXCOORD_1": tc},
              "indices": idx, "material": 2}], "set_by_transform")
+    # Mesh 5: the normal map's UVs turned a quarter by KHR_texture_transform.
+    g.mesh([{"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": tc}, "indices": idx,
+             "material": 3}], "rotated_map")
     nodes = [g.node(name="plain", mesh=0),
              g.node(name="rotated", mesh=0, translation=[5, 0, 0], rotation=quat([0, 0, 1], 90)),
              g.node(name="mirrored", mesh=0, translation=[10, 0, 0], scale=[-1, 1, 1]),
@@ -586,7 +592,8 @@ def normal_map():
              g.node(name="given_mirrored", mesh=1, translation=[5, 5, 0], scale=[1, -1, 1]),
              g.node(name="flat_stretched", mesh=2, translation=[0, 10, 0], scale=[2, 1, 1]),
              g.node(name="below", mesh=3, translation=[0, 15, 0]),
-             g.node(name="set_by_transform", mesh=4, translation=[0, 20, 0])]
+             g.node(name="set_by_transform", mesh=4, translation=[0, 20, 0]),
+             g.node(name="rotated_map", mesh=5, translation=[0, 25, 0])]
     g.scene(nodes)
     g.write_datauri("normal_map.gltf")
 

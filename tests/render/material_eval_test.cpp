@@ -97,6 +97,8 @@ TEST(ShadingParams, NormalMapUnderRotatedAndMirroredNodes) {
              Case{"given_mirrored", 8, {given.x, -given.y, given.z}},
              // Stretched 2x along X: T, B and N keep their directions.
              Case{"flat_stretched", 10, generated},
+             // The map's UVs turned a quarter: T = -Y, B = +X.
+             Case{"rotated_map", 16, glm::normalize(glm::vec3(c.y, -c.x, c.z))},
          }) {
         for (const glm::vec2 b : {glm::vec2(0.25f, 0.25f), glm::vec2(0.6f, 0.1f)}) {
             const SurfacePoint sp = hit(s, k.triangle, b.x, b.y);

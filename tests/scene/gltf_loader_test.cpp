@@ -678,8 +678,8 @@ TEST(GltfLoader, TangentsFromTheFileOrGeneratedAndTransformed) {
     ASSERT_EQ(s.tangents.size(), s.positions.size());
     ASSERT_EQ(s.triangle_uv_density.size(), s.triangles.size());
     // Vertices in node order: plain, rotated, mirrored, given, given_mirrored (4 each), then
-    // flat_stretched (6, unwelded), then below and set_by_transform (4 each).
-    ASSERT_EQ(s.positions.size(), 5 * 4 + 6 + 4 + 4u);
+    // flat_stretched (6, unwelded), then below, set_by_transform and rotated_map (4 each).
+    ASSERT_EQ(s.positions.size(), 5 * 4 + 6 + 3 * 4u);
     auto tangents = [&](std::size_t first, std::size_t count, glm::vec4 expected) {
         for (std::size_t i = first; i < first + count; ++i)
             EXPECT_TRUE(near(s.tangents[i], expected, 1e-6f)) << "vertex " << i;
@@ -694,6 +694,8 @@ TEST(GltfLoader, TangentsFromTheFileOrGeneratedAndTransformed) {
     tangents(20, 6, {1, 0, 0, 1});    // No normals: face normals, tangents per face.
     tangents(26, 4, {1, 0, 0, 1});
     tangents(30, 4, {1, 0, 0, 1});  // From TEXCOORD_1, named by KHR_texture_transform.
+    // A quarter turn of the map's UVs: u' = v runs along -Y, v' = -u along -X.
+    tangents(34, 4, {0, -1, 0, 1});
     // The UV density: the unit quad maps to the unit square, the stretched one to half of it
     // per unit of area.
     EXPECT_NEAR(s.triangle_uv_density[0].x, 1.0f, 1e-6f);
