@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <string>
+#include <vector>
 
+#include "accel/bvh.h"
 #include "scene/gltf_loader.h"
 
 namespace glint {
@@ -142,6 +144,90 @@ TEST(ShadingParams, TextureLevelFromTheFootprint) {
     // minFilter LINEAR has no mipmaps: level 0 at any footprint.
     EXPECT_FLOAT_EQ(grey(level0, 100.0f), 1.0f);
     EXPECT_FLOAT_EQ(base_color(s, mip, 100.0f).g, grey(mip, 100.0f));
+}
+
+/// Correlation of the mapped normals' tilt with the offset from each bump's centre, per cell of
+/// a glTF sample made of bumps: rays straight down -Z on a grid, hits grouped into connected
+/// cells; a cell's x (y) value is sum(n.x dx) / sqrt(sum n.x^2 sum dx^2). Every bump's normal
+/// leans away from its centre, so both are positive in every cell, real or normal-mapped; a
+/// flipped green channel or handedness makes the normal-mapped cells' y (or x) negative. (The
+/// values stay near 1/3, not 1: a bump's flat surround dilutes them.)
+std::vector<glm::vec2> bump_correlations(const Scene& s) {
+    const std::vector<Triangle> tris = scene_triangles(s);
+    const Bvh bvh(tris);
+    constexpr int n = 200;
+    const glm::vec3 lo = s.bounds.lo, hi = s.bounds.hi;
+    std::vector<int> cell(n * n, -1);
+    std::vector<glm::vec3> normal(n * n), position(n * n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const glm::vec3 o{lo.x + (hi.x - lo.x) * (x + 0.5f) / n,
+                              lo.y + (hi.y - lo.y) * (y + 0.5f) / n, hi.z + 1};
+            const Ray ray{o, {0, 0, -1}};
+            const std::optional<Hit> h = bvh.intersect(ray);
+            if (!h) continue;
+            const SurfacePoint sp = surface_at(s, ray, *h);
+            if (!sp.front_face) continue;
+            cell[y * n + x] = 0;
+            normal[y * n + x] = shading_params(s, sp).normal;
+            position[y * n + x] = sp.position;
+        }
+    // Connected components (4-neighbours) of the hit pixels.
+    int cells = 0;
+    for (int start = 0; start < n * n; ++start) {
+        if (cell[start] != 0) continue;
+        ++cells;
+        std::vector<int> stack{start};
+        cell[start] = cells;
+        while (!stack.empty()) {
+            const int i = stack.back();
+            stack.pop_back();
+            const int x = i % n, y = i / n;
+            for (const glm::ivec2 d :
+                 {glm::ivec2(1, 0), glm::ivec2(-1, 0), glm::ivec2(0, 1), glm::ivec2(0, -1)}) {
+                const int nx = x + d.x, ny = y + d.y;
+                if (nx < 0 || ny < 0 || nx >= n || ny >= n || cell[ny * n + nx] != 0) continue;
+                cell[ny * n + nx] = cells;
+                stack.push_back(ny * n + nx);
+            }
+        }
+    }
+    std::vector<glm::vec2> out;
+    for (int c = 1; c <= cells; ++c) {
+        glm::vec3 centre(0.0f);
+        int count = 0;
+        for (int i = 0; i < n * n; ++i)
+            if (cell[i] == c) centre += position[i], ++count;
+        if (count < 300) continue;  // Labels and glyphs, not bumps.
+        centre /= float(count);
+        glm::dvec2 sum_nd(0.0), sum_nn(0.0), sum_dd(0.0);
+        for (int i = 0; i < n * n; ++i) {
+            if (cell[i] != c) continue;
+            const glm::dvec2 d = glm::dvec2(position[i] - centre), t = glm::dvec2(normal[i]);
+            sum_nd += t * d;
+            sum_nn += t * t;
+            sum_dd += d * d;
+        }
+        // Flat parts (the base plate, labels) have no tilt to correlate.
+        if (sum_nn.x + sum_nn.y < 0.01 * count) continue;
+        out.push_back(glm::vec2(sum_nd / glm::sqrt(sum_nn * sum_dd)));
+    }
+    return out;
+}
+
+TEST(ShadingParams, NormalTangentSamplesLeanEveryBumpOutwards) {
+    for (const char* name : {"NormalTangentTest", "NormalTangentMirrorTest"}) {
+        const std::filesystem::path file = std::filesystem::path("/work/shared/gltf-samples") /
+                                           name / "glTF" / (std::string(name) + ".gltf");
+        if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not available";
+        const Scene s = load_gltf(file);
+        const std::vector<glm::vec2> cells = bump_correlations(s);
+        EXPECT_GE(cells.size(), 30u) << name;  // 15 real and 15 mapped bumps at least.
+        for (const glm::vec2 c : cells) {
+            EXPECT_GT(c.x, 0.2f) << name;
+            EXPECT_GT(c.y, 0.2f) << name;
+        }
+    }
 }
 
 }  // namespace
