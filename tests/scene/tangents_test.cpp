@@ -73,25 +73,29 @@ TEST(Tangents, DegenerateUvsGiveNoTangent) {
 
 TEST(Tangents, AgreeWithTheExportersMikkTSpaceTangents) {
     // NormalTangentMirrorTest (glTF sample models) carries TANGENT from Blender's MikkTSpace,
-    // with mirrored UV islands; regenerating them from the same mesh must agree nearly
-    // everywhere, in direction and above all in handedness.
+    // with mirrored UV islands; regenerating them from the same mesh must agree in handedness
+    // everywhere and in direction nearly everywhere (today: all 2770 vertices within 1 degree).
     const std::filesystem::path file =
         "/work/shared/gltf-samples/NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf";
     if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not available";
     const Scene s = load_gltf(file);
     const auto generated = generate_tangents(s.positions, s.normals, s.texcoords0, s.triangles);
     ASSERT_EQ(generated.size(), s.tangents.size());
-    std::size_t same_sign = 0, within_10_degrees = 0;
+    std::size_t same_sign = 0, within_10_degrees = 0, within_1_degree = 0;
     for (std::size_t i = 0; i < generated.size(); ++i) {
         same_sign += generated[i].w == s.tangents[i].w;
-        within_10_degrees += glm::dot(glm::vec3(generated[i]), glm::vec3(s.tangents[i])) > 0.985f;
+        const float cosine = glm::dot(glm::vec3(generated[i]), glm::vec3(s.tangents[i]));
+        within_10_degrees += cosine > 0.985f;
+        within_1_degree += cosine > 0.99985f;
     }
     const double n = double(generated.size());
     std::printf(
-        "generated vs exported tangents: same handedness %zu of %zu, within 10 degrees %zu\n",
-        same_sign, generated.size(), within_10_degrees);
-    EXPECT_GT(same_sign / n, 0.99) << same_sign << " of " << n;
-    EXPECT_GT(within_10_degrees / n, 0.95) << within_10_degrees << " of " << n;
+        "generated vs exported tangents: same handedness %zu of %zu, within 10 degrees "
+        "%zu, within 1 degree %zu\n",
+        same_sign, generated.size(), within_10_degrees, within_1_degree);
+    EXPECT_EQ(same_sign, generated.size());
+    EXPECT_GT(within_1_degree / n, 0.99) << within_1_degree << " of " << n;
+    EXPECT_GT(within_10_degrees / n, 0.999) << within_10_degrees << " of " << n;
 }
 
 }  // namespace
