@@ -21,12 +21,14 @@ glm::vec4 shading_tangent(const Scene& scene, const glm::uvec3& t, const glm::ve
     const glm::vec4& t1 = scene.tangents[t.y];
     const glm::vec4& t2 = scene.tangents[t.z];
     glm::vec3 d = b.x * glm::vec3(t0) + b.y * glm::vec3(t1) + b.z * glm::vec3(t2);
+    const float before = glm::length(d);
     d -= n * glm::dot(n, d);
+    // What is left of a tangent (nearly) along the normal is rounding noise, not a direction.
     const float len = glm::length(d);
     // Corners of one triangle normally share a handedness; if not, the weighted majority wins.
     float w = b.x * t0.w + b.y * t1.w + b.z * t2.w < 0.0f ? -1.0f : 1.0f;
     if (flipped) w = -w;
-    if (len > 1e-12f && std::isfinite(len)) return glm::vec4(d / len, w);
+    if (len > 1e-3f * before && std::isfinite(len)) return glm::vec4(d / len, w);
     return glm::vec4(Frame(n).t, 1.0f);
 }
 

@@ -11,9 +11,11 @@ glm::vec3 unit_or_zero(const glm::vec3& v) {
     return len > 1e-20f && std::isfinite(len) ? v / len : glm::vec3(0.0f);
 }
 
-/// v without its component along the unit n, normalised; zero when nothing is left.
+/// v without its component along the unit n, normalised; zero when (next to) nothing is left,
+/// since the remainder of a v along n is rounding noise, not a direction.
 glm::vec3 tangential(const glm::vec3& v, const glm::vec3& n) {
-    return unit_or_zero(v - n * glm::dot(n, v));
+    const glm::vec3 t = v - n * glm::dot(n, v);
+    return glm::length(t) > 1e-3f * glm::length(v) ? unit_or_zero(t) : glm::vec3(0.0f);
 }
 
 /// The angle between the unit directions of a and b.
