@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scene/gltf_accessors.h"
+#include "scene/tangents.h"
 
 namespace glint::gltf {
 namespace {
@@ -60,6 +61,24 @@ void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t v
                  " values but POSITION has " + std::to_string(vertices));
 }
 
+/// The normal map of glTF material `material`, or none (also for the default material).
+const TextureRef* normal_map(const std::vector<Material>& materials, int material) {
+    if (material < 0 || std::size_t(material) + 1 >= materials.size()) return nullptr;
+    const TextureRef& ref = materials[material].normal_texture;
+    return ref.texture >= 0 ? &ref : nullptr;
+}
+
+/// Per-vertex tangents for the normal map's UVs as the lookup sees them, after
+/// KHR_texture_transform (so a rotated normal map gets a rotated frame, as in the Khronos
+/// sample viewer's generated tangents); empty when the primitive lacks those UVs.
+std::vector<glm::vec4> tangents_for(const PrimitiveData& p, const TextureRef& map) {
+    const auto& raw = map.texcoord == 1 && !p.texcoords1.empty() ? p.texcoords1 : p.texcoords0;
+    if (raw.empty()) return {};
+    std::vector<glm::vec2> uvs(raw.size());
+    for (std::size_t i = 0; i < raw.size(); ++i) uvs[i] = map.transform(raw[i]);
+    return generate_tangents(p.positions, p.normals, uvs, p.triangles);
+}
+
 /// Replaces the primitive by a triangle soup (three fresh vertices per triangle).
 void unweld(PrimitiveData& p) {
     PrimitiveData soup;
@@ -74,6 +93,7 @@ void unweld(PrimitiveData& p) {
             copy(p.texcoords0, soup.texcoords0, t[k]);
             copy(p.texcoords1, soup.texcoords1, t[k]);
             copy(p.colors, soup.colors, t[k]);
+            copy(p.tangents, soup.tangents, t[k]);
         }
         soup.triangles.push_back({base, base + 1, base + 2});
     }
@@ -82,7 +102,8 @@ void unweld(PrimitiveData& p) {
 
 }  // namespace
 
-std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
+std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
+                                       const std::vector<Material>& materials) {
     const tinygltf::Mesh& mesh = ctx.model.meshes[index];
     const std::string mesh_who =
         "mesh " + std::to_string(index) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
@@ -128,6 +149,12 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
         check_count(ctx, p.texcoords1, vertices, who, "TEXCOORD_1");
         check_count(ctx, p.colors, vertices, who, "COLOR_0");
         p.has_normals = !p.normals.empty();
+        // glTF 3.7.2.1: without normals, the file's tangents must be ignored.
+        if (int a = attribute("TANGENT"); a >= 0 && p.has_normals) {
+            p.tangents = to_vectors<glm::vec4, 4>(read_floats(ctx, a, 4));
+            check_count(ctx, p.tangents, vertices, who, "TANGENT");
+            for (glm::vec4& t : p.tangents) t.w = t.w < 0.0f ? -1.0f : 1.0f;
+        }
 
         std::vector<uint32_t> indices;
         if (prim.indices >= 0) {
@@ -155,6 +182,10 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index) {
             ctx.warn(who + ": " + std::to_string(dropped) +
                      " triangles with NaN or infinite positions skipped");
         if (!p.has_normals) unweld(p);
+        // Tangents from the normal map's UVs, in mesh space like the file's own would be;
+        // after unwelding, so that flat-shaded triangles get their face's tangent.
+        if (const TextureRef* map = normal_map(materials, p.material); map && p.tangents.empty())
+            p.tangents = tangents_for(p, *map);
         if (!p.triangles.empty()) out.push_back(std::move(p));
     }
     return out;
