@@ -12,7 +12,8 @@ target_link_libraries(glint_geometry PUBLIC glint_base)
 add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 
-add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)
+add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
+  image/pixel_accumulator.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 add_library(glint_scene
@@ -23,7 +24,8 @@ target_link_libraries(glint_scene PUBLIC glint_geometry glint_image PRIVATE Tiny
 add_library(glint_render
   render/camera.cpp render/surface.cpp render/material_eval.cpp render/tracer.cpp
   render/punctual_light.cpp render/direct_integrator.cpp render/area_lights.cpp
-  render/path_integrator.cpp render/parallel.cpp render/renderer.cpp)
+  render/path_integrator.cpp render/parallel.cpp render/renderer.cpp
+  render/pixel_filter.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/ray_sets.cpp bench/bench_runner.cpp)

@@ -18,8 +18,9 @@ glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp
 glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp)
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/scale_test.cpp
-           render/nan_test.cpp)
-glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp)
+           render/nan_test.cpp render/pixel_filter_test.cpp render/film_render_test.cpp)
+glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp
+           image/pixel_accumulator_test.cpp)
 glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp)
 glint_test(golden_test golden/golden_test.cpp)
 

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <glm/vec3.hpp>
 #include <iostream>
 
@@ -58,6 +59,22 @@ CLI::Validator resolution_validator() {
                        : "expected WxH with sizes 1 to 32768, got '" + s + "'";
         },
         "WxH");
+}
+
+/// A number in (0, max].
+CLI::Validator positive_up_to(double max) {
+    return CLI::Validator(
+        [max](std::string& s) {
+            double v = 0.0;
+            auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec == std::errc() && end == s.data() + s.size() && v > 0.0 && v <= max)
+                return std::string();
+            char text[96];
+            std::snprintf(text, sizeof text, "expected a number above 0 and at most %g, got '",
+                          max);
+            return text + s + "'";
+        },
+        "X");
 }
 
 /// Usage checks that need more than one argument or the file system.
@@ -124,6 +141,22 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             "none|R,G,B"));
     render->add_flag("--save-partial", r.save_partial,
                      "When interrupted, write the tiles rendered so far (others black)");
+    render
+        ->add_option("--clamp", r.clamp,
+                     "Scale each sample down to a largest component of at most X (biased)")
+        ->check(positive_up_to(1e30));
+    render->add_flag("--transparent", r.transparent,
+                     "Transparent background: alpha = coverage (PNG straight, EXR premultiplied)");
+    render->add_option("--filter", r.filter, "Pixel filter: box (default), gaussian or mitchell")
+        ->check(CLI::IsMember({"box", "gaussian", "mitchell"}));
+    render
+        ->add_option("--noise", r.noise,
+                     "Adaptive sampling: stop a pixel at this relative error (e.g. 0.01)")
+        ->check(positive_up_to(1.0));
+    render
+        ->add_option("--time", r.time,
+                     "Time budget in seconds: render passes until it runs out (--spp caps)")
+        ->check(positive_up_to(1e7));
 
     InfoArgs i;
     CLI::App* info = app.add_subcommand("info", "Print what a glTF scene contains");
@@ -151,6 +184,9 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             if (!resolution.empty()) parse_resolution(resolution, r.width, r.height);
             if (glm::vec3 c; !environment.empty() && parse_environment(environment, c))
                 r.environment = c;
+            // --spp is the cap of an adaptive or budgeted render; unset, it is not the limit.
+            if (render->count("--spp") == 0 && (r.noise > 0.0f || r.time > 0.0))
+                r.spp = uncapped_spp;
             check_render_args(r);
             out.render = r;
         } else if (*info) {

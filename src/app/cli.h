@@ -25,7 +25,15 @@ struct RenderArgs {
     std::string integrator = "direct";     ///< "direct" or "path".
     int max_depth = 64;                    ///< Path tracer bounces after the first hit.
     std::optional<glm::vec3> environment;  ///< --env; unset = the scene's default.
+    float clamp = 0.0f;                    ///< --clamp: largest sample component; 0 = off.
+    bool transparent = false;              ///< --transparent: escaped camera rays are alpha 0.
+    std::string filter = "box";            ///< --filter: box, gaussian or mitchell.
+    float noise = 0.0f;                    ///< --noise: adaptive sampling threshold; 0 = off.
+    double time = 0.0;                     ///< --time: render budget in seconds; 0 = off.
 };
+
+/// The --spp cap when --noise or --time is given without --spp.
+constexpr int uncapped_spp = 65536;
 
 /// `glint info` arguments.
 struct InfoArgs {

@@ -25,10 +25,14 @@ std::string gib(std::size_t bytes) {
 }
 
 /// Refuses a render that would not fit in memory, before the kernel's OOM killer decides.
-void check_memory(const Scene& scene, int width, int height) {
+void check_memory(const Scene& scene, const RenderOptions& options) {
+    const int width = options.width, height = options.height;
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
-    // Film, plus the float copy (11 channels) and OpenImageIO's buffer made when writing.
-    const std::size_t image = pixels * (sizeof(FilmPixel) + 2 * 11 * sizeof(float));
+    // Film and the renderer's scratch, plus the float copy of the channels and OpenImageIO's
+    // buffer made when writing.
+    const std::size_t image =
+        pixels * (sizeof(FilmPixel) + render_scratch_bytes_per_pixel(options) +
+                  2 * linear_channel_count * sizeof(float));
     const std::size_t needed = WideBvh::estimated_build_bytes(scene.triangles.size()) +
                                scene.triangles.size() * sizeof(Triangle) + image;
     const std::size_t available = available_memory();
@@ -47,6 +51,42 @@ CameraSpec camera_or_framing(const Scene& scene, const CameraSpec* selected,
     return framing_camera(scene.bounds, aspect);
 }
 
+RenderOptions render_options(const RenderArgs& args, glm::ivec2 size) {
+    RenderOptions options;
+    options.width = size.x;
+    options.height = size.y;
+    options.spp = args.spp;
+    options.seed = args.seed;
+    options.threads = args.threads;
+    if (args.clamp > 0.0f) options.max_sample_value = args.clamp;
+    options.transparent = args.transparent;
+    parse_filter(args.filter, options.filter);
+    options.noise_threshold = args.noise;
+    options.time_budget = args.time;
+    return options;
+}
+
+/// The closing stats line, and what adaptive sampling and the time budget did.
+void print_stats(const RenderArgs& args, const RenderOptions& options, const RenderStats& stats,
+                 std::size_t triangles) {
+    const double pixels = double(options.width) * double(options.height);
+    std::printf(
+        "%s: %dx%d, %d spp, %zu triangles, %.2f s, %.3f Msamples/s, %.2f Mrays/s, peak memory "
+        "%zu MiB\n",
+        args.output.string().c_str(), options.width, options.height, stats.spp, triangles,
+        stats.seconds, double(stats.samples) / stats.seconds * 1e-6,
+        double(stats.rays) / stats.seconds * 1e-6, peak_memory() >> 20);
+    if (options.time_budget > 0.0)
+        std::printf("time budget %.3g s: %d passes, %d spp (same image as --spp %d)\n",
+                    options.time_budget, stats.passes, stats.spp, stats.spp);
+    if (options.noise_threshold > 0.0f)
+        std::printf("adaptive sampling: %.1f samples per pixel on average (cap %d)\n",
+                    double(stats.samples) / pixels, stats.spp);
+    if (stats.dropped_samples)
+        std::printf("%llu samples were NaN or infinite and were dropped\n",
+                    (unsigned long long)stats.dropped_samples);
+}
+
 }  // namespace
 
 int run_render(const RenderArgs& args) {
@@ -58,7 +98,8 @@ int run_render(const RenderArgs& args) {
         scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
     const glm::ivec2 size =
         args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
-    check_memory(scene, size.x, size.y);
+    const RenderOptions options = render_options(args, size);
+    check_memory(scene, options);
     const Camera camera(
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
@@ -76,12 +117,6 @@ int run_render(const RenderArgs& args) {
     const PathIntegrator path_tracer(tracer, area_lights, environment, args.max_depth);
     const Integrator& integrator = path ? static_cast<const Integrator&>(path_tracer) : direct;
 
-    RenderOptions options;
-    options.width = size.x;
-    options.height = size.y;
-    options.spp = args.spp;
-    options.seed = args.seed;
-    options.threads = args.threads;
     ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
     RenderStats stats;
     const Film film = render(
@@ -91,25 +126,18 @@ int run_render(const RenderArgs& args) {
 
     Tonemap curve = Tonemap::neutral;
     parse_tonemap(args.tonemap, curve);
+    const DisplaySettings display{args.exposure, curve, args.transparent};
     if (!stats.complete) {
         const int sig = interrupt.signal();
-        if (args.save_partial) write_image(film, args.output, {args.exposure, curve});
+        if (args.save_partial) write_image(film, args.output, display);
         std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
                   << (args.save_partial ? "partial image written to " + args.output.string()
                                         : std::string("no image written"))
                   << '\n';
         return 128 + sig;
     }
-    write_image(film, args.output, {args.exposure, curve});
-
-    if (!args.quiet) {
-        std::printf("%s: %dx%d, %d spp, %zu triangles, %.2f s, %.2f Mrays/s, peak memory %zu MiB\n",
-                    args.output.string().c_str(), size.x, size.y, args.spp, scene.triangles.size(),
-                    stats.seconds, double(stats.rays) / stats.seconds * 1e-6, peak_memory() >> 20);
-        if (stats.dropped_samples)
-            std::printf("%llu samples were NaN or infinite and were dropped\n",
-                        (unsigned long long)stats.dropped_samples);
-    }
+    write_image(film, args.output, display);
+    if (!args.quiet) print_stats(args, options, stats, scene.triangles.size());
     return 0;
 }
 

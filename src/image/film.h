@@ -1,17 +1,25 @@
 #pragma once
 
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <vector>
 
 namespace glint {
 
-/// Everything the renderer stores per pixel: the estimate and the first-hit AOVs.
+/// Everything the renderer stores per pixel: the estimate, its noise and the first-hit AOVs.
 struct FilmPixel {
-    glm::vec3 rgb{0.0f};     ///< Scene-linear radiance, averaged over the pixel's samples.
-    float alpha = 0.0f;      ///< Coverage: the fraction of samples that hit geometry.
-    float depth = 0.0f;      ///< Z: distance to the first hit of the centre sample (+inf: miss).
-    glm::vec3 normal{0.0f};  ///< World-space shading normal of the centre sample's first hit.
-    glm::vec3 albedo{0.0f};  ///< Base colour at the first hit, averaged over samples.
+    glm::vec3 rgb{0.0f};  ///< Scene-linear radiance, the filter-weighted mean of the samples.
+    /// 1 for an opaque render; with a transparent background, the coverage (the weighted
+    /// fraction of samples that hit geometry), rgb being premultiplied by it. 0: not rendered.
+    float alpha = 0.0f;
+    float depth = 0.0f;        ///< Z: distance to the first hit of the centre sample (+inf: miss).
+    glm::vec3 normal{0.0f};    ///< World-space shading normal of the centre sample's first hit.
+    glm::vec3 albedo{0.0f};    ///< Base colour at the first hit, averaged over samples.
+    glm::vec3 position{0.0f};  ///< World position of the centre sample's first hit (0: miss).
+    /// Estimated variance of rgb (of the mean, not of one sample), per channel; +inf when fewer
+    /// than 2 samples were kept.
+    glm::vec3 variance{0.0f};
+    uint32_t samples = 0;  ///< Samples taken, NaN ones dropped from the estimate included.
 };
 
 /// A width x height pixel buffer, row 0 at the top.
@@ -31,5 +39,8 @@ class Film {
     int height_;
     std::vector<FilmPixel> pixels_;
 };
+
+/// True when both films have the same size and bit-identical pixels (the determinism check).
+bool same_bits(const Film& a, const Film& b);
 
 }  // namespace glint

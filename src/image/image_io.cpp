@@ -109,39 +109,62 @@ bool is_linear_format(const fs::path& path) {
     return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
 }
 
+/// Tone-mapped, sRGB-encoded colour; with display.alpha a fourth, straight (unassociated) alpha
+/// channel as PNG stores it: the film's premultiplied colour is divided by alpha before the tone
+/// curve, which must see the surface's own colour, not one darkened by partial coverage.
 ImageBuf display_image(const Film& film, const DisplaySettings& display) {
-    ImageBuf linear(ImageSpec(film.width(), film.height(), 3, TypeDesc::FLOAT));
-    std::vector<float> rgb(std::size_t(film.width()) * film.height() * 3);
+    const int channels = display.alpha ? 4 : 3;
+    ImageSpec spec(film.width(), film.height(), channels, TypeDesc::FLOAT);
+    if (display.alpha) {
+        spec.alpha_channel = 3;
+        // The values are already straight: OIIO must not divide them by alpha again on write.
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+    }
+    ImageBuf buf(spec);
+    std::vector<float> data(std::size_t(film.width()) * film.height() * channels);
     for (int y = 0; y < film.height(); ++y)
         for (int x = 0; x < film.width(); ++x) {
-            const glm::vec3 c = tonemap(film.at(x, y).rgb, display.exposure_ev, display.tonemap);
-            float* p = &rgb[(std::size_t(y) * film.width() + x) * 3];
+            const FilmPixel& px = film.at(x, y);
+            float* p = &data[(std::size_t(y) * film.width() + x) * channels];
+            glm::vec3 colour = px.rgb;
+            if (display.alpha) {
+                colour = px.alpha > 0.0f ? px.rgb / px.alpha : glm::vec3(0.0f);
+                p[3] = px.alpha;
+            }
+            const glm::vec3 c = tonemap(colour, display.exposure_ev, display.tonemap);
             p[0] = c.r, p[1] = c.g, p[2] = c.b;
         }
-    linear.set_pixels(linear.roi(), TypeDesc::FLOAT, rgb.data());
-    ImageBuf srgb;
-    if (!OIIO::ImageBufAlgo::colorconvert(srgb, linear, "linear", "sRGB", false))
-        throw Error("sRGB conversion failed: " + srgb.geterror());
-    return srgb;
+    buf.set_pixels(buf.roi(), TypeDesc::FLOAT, data.data());
+    OIIO::ROI colour_channels = buf.roi();
+    colour_channels.chend = 3;  // Alpha stays linear.
+    if (!OIIO::ImageBufAlgo::colorconvert(buf, buf, "linear", "sRGB", false, "", "", nullptr,
+                                          colour_channels))
+        throw Error("sRGB conversion failed: " + buf.geterror());
+    return buf;
 }
 
+/// Scene-linear RGBA, premultiplied as OpenEXR defines it, plus the AOVs.
 ImageBuf linear_image(const Film& film) {
-    ImageSpec spec(film.width(), film.height(), 11, TypeDesc::FLOAT);
-    spec.channelnames = {"R",   "G",   "B",        "A",        "Z",       "N.X",
-                         "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"};
+    constexpr int n = linear_channel_count;
+    ImageSpec spec(film.width(), film.height(), n, TypeDesc::FLOAT);
+    spec.channelnames = {"R",   "G",   "B",          "A",          "Z",          "N.X",
+                         "N.Y", "N.Z", "albedo.R",   "albedo.G",   "albedo.B",   "P.X",
+                         "P.Y", "P.Z", "variance.R", "variance.G", "variance.B", "samples"};
     spec.alpha_channel = 3;
     spec.z_channel = 4;
     spec.attribute("compression", "zip");
     ImageBuf buf(spec);
-    std::vector<float> data(std::size_t(film.width()) * film.height() * 11);
+    std::vector<float> data(std::size_t(film.width()) * film.height() * n);
     for (int y = 0; y < film.height(); ++y)
         for (int x = 0; x < film.width(); ++x) {
             const FilmPixel& px = film.at(x, y);
-            float* p = &data[(std::size_t(y) * film.width() + x) * 11];
-            const float values[11] = {px.rgb.r,    px.rgb.g,    px.rgb.b,    px.alpha,
-                                      px.depth,    px.normal.x, px.normal.y, px.normal.z,
-                                      px.albedo.r, px.albedo.g, px.albedo.b};
-            std::copy(values, values + 11, p);
+            float* p = &data[(std::size_t(y) * film.width() + x) * n];
+            const float values[n] = {px.rgb.r,      px.rgb.g,         px.rgb.b,      px.alpha,
+                                     px.depth,      px.normal.x,      px.normal.y,   px.normal.z,
+                                     px.albedo.r,   px.albedo.g,      px.albedo.b,   px.position.x,
+                                     px.position.y, px.position.z,    px.variance.r, px.variance.g,
+                                     px.variance.b, float(px.samples)};
+            std::copy(values, values + n, p);
         }
     buf.set_pixels(buf.roi(), TypeDesc::FLOAT, data.data());
     return buf;

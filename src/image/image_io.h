@@ -13,7 +13,12 @@ namespace glint {
 struct DisplaySettings {
     float exposure_ev = 0.0f;
     Tonemap tonemap = Tonemap::neutral;
+    bool alpha = false;  ///< Write the film's alpha too (straight, as PNG defines it).
 };
+
+/// Channels of an EXR written by write_image: R G B A Z N.X N.Y N.Z albedo.R albedo.G albedo.B
+/// P.X P.Y P.Z variance.R variance.G variance.B samples.
+constexpr int linear_channel_count = 18;
 
 /// Decodes an image file held in memory (PNG, JPEG, or anything else OpenImageIO reads) to
 /// linear RGBA; `srgb` says the colour channels are sRGB-encoded (glTF colour textures). Grey
@@ -27,7 +32,9 @@ RgbaImage read_image(const std::filesystem::path& path);
 bool can_write_image(const std::filesystem::path& path);
 
 /// Writes the film by the output's extension: 8-bit sRGB for PNG (and other display formats),
-/// scene-linear float RGBA plus the Z, N.XYZ and albedo.RGB AOV channels for EXR. The file
+/// RGBA when display.alpha, with straight alpha; scene-linear float RGBA (premultiplied) plus
+/// the AOV channels for EXR: Z, N.XYZ, albedo.RGB, P.XYZ (first-hit position),
+/// variance.RGB (variance of the pixel's mean) and samples (samples taken). The file
 /// appears atomically: it is written to a temporary beside it and renamed, so a failure leaves
 /// any previous file untouched. Throws Error.
 void write_image(const Film& film, const std::filesystem::path& path,

@@ -24,6 +24,7 @@ SampleResult DirectIntegrator::li(const Ray& ray, Rng& rng) const {
     const glm::vec3 albedo = glm::vec3(base_color(scene, s));
     out.hit = true;
     out.depth = hit->t;
+    out.position = s.position;
     out.albedo = albedo;
     out.radiance = emission(scene, s);
     if (scene.materials[s.material].unlit) {

@@ -15,7 +15,8 @@ struct SampleResult {
     float depth = 0.0f;  ///< Distance to the first hit; +inf when the ray escapes.
     glm::vec3 normal{0.0f};
     glm::vec3 albedo{0.0f};
-    uint32_t rays = 0;  ///< Rays traced for this sample, for the Mrays/s figure.
+    glm::vec3 position{0.0f};  ///< World position of the first hit.
+    uint32_t rays = 0;         ///< Rays traced for this sample, for the Mrays/s figure.
 };
 
 /// A light-transport algorithm: turns a camera ray into a radiance estimate. The renderer calls

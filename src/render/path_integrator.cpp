@@ -90,6 +90,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         if (depth == 0) {
             out.hit = true;
             out.depth = hit->t;
+            out.position = s.position;
             out.normal = ns;
             out.albedo = albedo;
         }

@@ -1,10 +1,13 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <vector>
 
+#include "image/pixel_accumulator.h"
 #include "render/parallel.h"
 #include "render/sampling.h"
 
@@ -20,58 +23,89 @@ struct Counters {
     uint64_t rays = 0, samples = 0, dropped = 0;
 };
 
-void render_pixel(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
-                  int x, int y, FilmPixel& pixel, Counters& counters) {
-    glm::vec3 sum(0.0f), albedo_sum(0.0f);
-    int hits = 0, kept = 0;
-    for (int s = 0; s < options.spp; ++s) {
-        const glm::vec2 film = glm::vec2(float(x), float(y)) + pixel_sample_offset(uint32_t(s));
-        Rng rng(options.seed, uint32_t(x), uint32_t(y), uint32_t(s));
-        const SampleResult r = integrator.li(camera.generate_ray(film), rng);
+/// What every pixel of a render shares.
+struct PixelContext {
+    const Camera& camera;
+    const Integrator& integrator;
+    const RenderOptions& options;
+    const PixelFilter& filter;
+};
+
+/// Adaptive sampling's test, made only at batch boundaries and only from the pixel's own
+/// samples, so the decision is the same whatever the threads, tiles or passes.
+bool converged(const PixelAccumulator& acc, const RenderOptions& options) {
+    const uint32_t n = acc.taken();
+    if (options.noise_threshold <= 0.0f || n < uint32_t(adaptive_min_samples) ||
+        n % adaptive_batch != 0)
+        return false;
+    const double error = std::sqrt(acc.variance_of_mean().w);
+    return error <=
+           options.noise_threshold * std::max(acc.mean_luminance(), adaptive_luminance_floor);
+}
+
+/// Takes pixel (x, y)'s samples acc.taken() .. target - 1 in order, or fewer once it converged.
+/// The centre sample (index 0) also fills the geometric AOVs.
+void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAccumulator& acc,
+                  FilmPixel& pixel, Counters& counters) {
+    for (uint32_t s = acc.taken(); s < target && !converged(acc, c.options); ++s) {
+        const FilterSample fs = c.filter.sample(pixel_sample_offset(s));
+        const glm::vec2 film = glm::vec2(float(x), float(y)) + fs.offset;
+        Rng rng(c.options.seed, uint32_t(x), uint32_t(y), s);
+        const SampleResult r = c.integrator.li(c.camera.generate_ray(film), rng);
         counters.rays += r.rays;
-        if (s == 0) {  // The centre sample defines the geometric AOVs.
+        ++counters.samples;
+        if (s == 0) {
             pixel.depth = r.depth;
             pixel.normal = r.normal;
+            pixel.position = r.position;
         }
-        if (!finite(r.radiance)) {
+        glm::vec3 radiance = r.hit || !c.options.transparent ? r.radiance : glm::vec3(0.0f);
+        if (!finite(radiance)) {
             ++counters.dropped;
+            acc.drop();
             continue;
         }
-        sum += r.radiance;
-        albedo_sum += r.albedo;
-        hits += r.hit;
-        ++kept;
-    }
-    counters.samples += uint64_t(options.spp);
-    if (kept > 0) {
-        pixel.rgb = sum / float(kept);
-        pixel.albedo = albedo_sum / float(kept);
-        pixel.alpha = float(hits) / float(kept);
+        const float peak = std::max(radiance.r, std::max(radiance.g, radiance.b));
+        if (peak > c.options.max_sample_value) radiance *= c.options.max_sample_value / peak;
+        acc.add(radiance, r.hit ? 1.0f : 0.0f, r.albedo, fs.weight);
     }
 }
 
-}  // namespace
+/// Writes the accumulated estimate into the film pixel.
+void resolve(const PixelAccumulator& acc, bool transparent, FilmPixel& pixel) {
+    pixel.samples = acc.taken();
+    if (acc.kept() == 0) return;
+    pixel.rgb = acc.mean();
+    pixel.alpha = transparent ? acc.coverage() : 1.0f;
+    pixel.albedo = acc.albedo();
+    pixel.variance = glm::vec3(acc.variance_of_mean());
+}
 
-Film render(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
-            RenderStats* stats, const ProgressCallback& progress, std::stop_token stop) {
-    const auto start = std::chrono::steady_clock::now();
-    Film film(options.width, options.height);
-    const int threads = options.threads > 0 ? options.threads : hardware_threads();
-    const double total_pixels = double(options.width) * double(options.height);
+/// One pass over the image, taking every pixel to `target` samples. `state` holds running sums
+/// kept across passes; when empty, each pixel starts from nothing. Returns false when a stop
+/// request cut the pass short.
+bool render_pass(const PixelContext& c, uint32_t target, std::vector<PixelAccumulator>& state,
+                 Film& film, Counters& totals, const std::function<void(uint64_t)>& tile_done,
+                 std::stop_token stop) {
+    const RenderOptions& o = c.options;
+    const int threads = o.threads > 0 ? o.threads : hardware_threads();
     std::atomic<uint64_t> pixels_done{0};
-    Counters totals;
     std::mutex totals_mutex;
-
     parallel_for_tiles(
-        options.width, options.height, options.tile_size, threads,
+        o.width, o.height, o.tile_size, threads,
         [&](const Tile& t) {
             Counters local;
             int rows = 0;
             // Polled per row, so that a stop request is honoured within a fraction of a second
             // even at thousands of samples per pixel.
             for (int y = t.y0; y < t.y1 && !stop.stop_requested(); ++y, ++rows)
-                for (int x = t.x0; x < t.x1; ++x)
-                    render_pixel(camera, integrator, options, x, y, film.at(x, y), local);
+                for (int x = t.x0; x < t.x1; ++x) {
+                    PixelAccumulator fresh;
+                    PixelAccumulator& acc =
+                        state.empty() ? fresh : state[std::size_t(y) * o.width + x];
+                    sample_pixel(c, x, y, target, acc, film.at(x, y), local);
+                    resolve(acc, o.transparent, film.at(x, y));
+                }
             {
                 std::lock_guard lock(totals_mutex);
                 totals.rays += local.rays;
@@ -79,19 +113,73 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
                 totals.dropped += local.dropped;
             }
             const uint64_t done = pixels_done += uint64_t(t.x1 - t.x0) * uint64_t(rows);
-            if (progress) progress(double(done) / total_pixels);
+            if (tile_done) tile_done(done);
         },
         stop);
+    return pixels_done.load() == uint64_t(o.width) * uint64_t(o.height);
+}
+
+}  // namespace
+
+Film render(const Camera& camera, const Integrator& integrator, const RenderOptions& options,
+            RenderStats* stats, const ProgressCallback& progress, std::stop_token stop) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+    Film film(options.width, options.height);
+    const PixelFilter filter(options.filter);
+    const PixelContext context{camera, integrator, options, filter};
+    const double total_pixels = double(options.width) * double(options.height);
+    Counters totals;
+    bool complete = true;
+    int passes = 0;
+    uint32_t target = 0;
+
+    if (options.time_budget <= 0.0) {
+        // One pass: each pixel takes all its samples at once, its sums live on the stack.
+        std::vector<PixelAccumulator> no_state;
+        target = uint32_t(options.spp);
+        complete = render_pass(
+            context, target, no_state, film, totals,
+            [&](uint64_t done) {
+                if (progress) progress(double(done) / total_pixels);
+            },
+            stop);
+        passes = 1;
+    } else {
+        // Passes of a fixed number of samples, each finished before the clock is read, so the
+        // image is exactly the spp = passes x time_pass_samples render.
+        std::vector<PixelAccumulator> state(std::size_t(options.width) * options.height);
+        while (target < uint32_t(options.spp)) {
+            target = std::min(target + uint32_t(time_pass_samples), uint32_t(options.spp));
+            const uint64_t before = totals.samples;
+            complete = render_pass(
+                context, target, state, film, totals,
+                [&](uint64_t) {
+                    if (progress) progress(std::min(1.0, elapsed() / options.time_budget));
+                },
+                stop);
+            ++passes;
+            if (!complete || elapsed() >= options.time_budget) break;
+            if (totals.samples == before) break;  // Every pixel has converged.
+        }
+        if (progress && complete) progress(1.0);
+    }
 
     if (stats) {
-        stats->seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats->seconds = elapsed();
         stats->rays = totals.rays;
         stats->samples = totals.samples;
         stats->dropped_samples = totals.dropped;
-        stats->complete = double(pixels_done.load()) == total_pixels;
+        stats->spp = int(target);
+        stats->passes = passes;
+        stats->complete = complete;
     }
     return film;
+}
+
+std::size_t render_scratch_bytes_per_pixel(const RenderOptions& options) {
+    return options.time_budget > 0.0 ? sizeof(PixelAccumulator) : 0;
 }
 
 }  // namespace glint

@@ -63,13 +63,33 @@ iinfo ok.png 2>/dev/null | grep -q '40 x   30, 3 channel, uint8 png' && pass || 
 
 # EXR output carries the AOV channels.
 expect 0 'ok.exr' -- render "$scene" -o ok.exr --res 40x30 --spp 1
-iinfo -v ok.exr 2>/dev/null | grep -q 'channel list: R, G, B, A, Z, N.X, N.Y, N.Z, albedo.R, albedo.G, albedo.B' && pass ||
+iinfo -v ok.exr 2>/dev/null | grep -q 'channel list: R, G, B, A, Z, samples, N.X, N.Y, N.Z, P.X, P.Y, P.Z, albedo.R, albedo.G, albedo.B, variance.R, variance.G, variance.B' && pass ||
   fail "ok.exr channels: $(iinfo -v ok.exr 2>&1 | grep -i channel)"
 
 # Same bits whatever the thread count.
 "$glint" render "$src/scenes/default.gltf" -o t1.exr --res 64x36 --spp 3 --threads 1 -q &&
   "$glint" render "$src/scenes/default.gltf" -o t2.exr --res 64x36 --spp 3 --threads 2 -q &&
   idiff -a t1.exr t2.exr >/dev/null 2>&1 && pass || fail "renders with 1 and 2 threads differ"
+
+# Film options: bad values are usage errors; transparency, budgets and adaptive sampling.
+expect 2 'clamp: expected a number above 0' -- render "$scene" -o a.png --clamp -1
+expect 2 'filter' -- render "$scene" -o a.png --filter lanczos
+expect 2 'tonemap' -- render "$scene" -o a.png --tonemap filmic
+expect 2 'noise: expected a number above 0 and at most 1' -- render "$scene" -o a.png --noise 0
+expect 2 'noise' -- render "$scene" -o a.png --noise abc
+expect 2 'time' -- render "$scene" -o a.png --time -5
+expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter mitchell
+expect 0 'tr.png' -- render "$src/scenes/default.gltf" -o tr.png --res 40x30 --spp 2 --transparent
+iinfo tr.png 2>/dev/null | grep -q '40 x   30, 4 channel, uint8 png' && pass || fail "tr.png: $(iinfo tr.png 2>&1)"
+out=$("$glint" render "$src/scenes/default.gltf" -o budget.exr --res 32x18 --time 0.2 --threads 2 2>&1)
+n=$(sed -n 's/^time budget .*: [0-9]* passes, \([0-9]*\) spp.*/\1/p' <<<"$out")
+if [ -z "$n" ]; then
+  fail "--time printed no spp line: $out"
+else
+  "$glint" render "$src/scenes/default.gltf" -o same.exr --res 32x18 --spp "$n" --threads 1 -q &&
+    idiff -a budget.exr same.exr >/dev/null 2>&1 && pass || fail "--time ($n spp) differs from --spp $n"
+fi
+expect 0 'adaptive sampling: .* samples per pixel on average' -- render "$scene" -o ad.png --res 24x18 --noise 0.1 --spp 128
 
 # glint info lists what was loaded, including what was skipped.
 expect 0 'triangles +36' -- info "$scene"

@@ -31,6 +31,9 @@ Film gradient_film() {
             p.depth = x < 4 ? float(x + 1) : std::numeric_limits<float>::infinity();
             p.normal = {0, 0, 1};
             p.albedo = {0.1f, 0.2f, 0.3f};
+            p.position = {float(x), float(y), -2.0f};
+            p.variance = {0.01f * x, 0.02f, 0.03f};
+            p.samples = uint32_t(10 + x);
         }
     return film;
 }
@@ -43,8 +46,10 @@ TEST(ImageIo, ExrHoldsLinearRgbaAndTheAovChannels) {
     const OIIO::ImageSpec& spec = in->spec();
     std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
     std::sort(names.begin(), names.end());
-    const std::vector<std::string> expected{"A", "B", "G",        "N.X",      "N.Y",     "N.Z",
-                                            "R", "Z", "albedo.B", "albedo.G", "albedo.R"};
+    const std::vector<std::string> expected{
+        "A",        "B",        "G",       "N.X",        "N.Y",        "N.Z",
+        "P.X",      "P.Y",      "P.Z",     "R",          "Z",          "albedo.B",
+        "albedo.G", "albedo.R", "samples", "variance.B", "variance.G", "variance.R"};
     EXPECT_EQ(names, expected);
     std::vector<float> px(spec.width * spec.height * spec.nchannels);
     ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
@@ -59,6 +64,12 @@ TEST(ImageIo, ExrHoldsLinearRgbaAndTheAovChannels) {
     EXPECT_FLOAT_EQ(channel("A", 6, 0), 0.0f);
     EXPECT_FLOAT_EQ(channel("albedo.B", 0, 0), 0.3f);
     EXPECT_FLOAT_EQ(channel("N.Z", 0, 0), 1.0f);
+    EXPECT_FLOAT_EQ(channel("P.X", 5, 2), 5.0f);
+    EXPECT_FLOAT_EQ(channel("P.Y", 5, 2), 2.0f);
+    EXPECT_FLOAT_EQ(channel("P.Z", 5, 2), -2.0f);
+    EXPECT_FLOAT_EQ(channel("variance.R", 3, 0), 0.03f);
+    EXPECT_FLOAT_EQ(channel("variance.B", 3, 0), 0.03f);
+    EXPECT_FLOAT_EQ(channel("samples", 7, 3), 17.0f);
 }
 
 TEST(ImageIo, PngIsSrgbEncoded8Bit) {
@@ -124,6 +135,28 @@ TEST(ImageIo, TextureAlphaStaysStraight) {
     const RgbaImage img = decode_image(bytes, true);
     EXPECT_NEAR(img.pixels[0].r, 1.0f, 1e-6f);
     EXPECT_NEAR(img.pixels[0].a, 128 / 255.0f, 1e-6f);
+}
+
+TEST(ImageIo, TransparentPngHasStraightAlpha) {
+    // The film is premultiplied (0.1 at coverage 0.5 is a surface of 0.2); PNG stores 0.2.
+    const fs::path out = temp_dir() / "straight.png";
+    Film film(2, 1);
+    film.at(0, 0).rgb = glm::vec3(0.1f);
+    film.at(0, 0).alpha = 0.5f;
+    write_image(film, out, {0.0f, Tonemap::none, true});
+    std::ifstream f(out, std::ios::binary);
+    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), {});
+    const RgbaImage raw = decode_image(bytes, false);
+    // sRGB(0.2) = 1.055 * 0.2^(1/2.4) - 0.055 = 0.4848, i.e. 124 of 255.
+    EXPECT_NEAR(raw.pixels[0].r * 255.0f, 124.0f, 0.5f);
+    EXPECT_NEAR(raw.pixels[0].a * 255.0f, 128.0f, 0.5f);
+    EXPECT_EQ(raw.pixels[1].a, 0.0f);
+    EXPECT_EQ(raw.pixels[1].r, 0.0f);
+    // Without alpha the PNG stays RGB.
+    write_image(film, out, {0.0f, Tonemap::none, false});
+    auto in = OIIO::ImageInput::open(out.string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().nchannels, 3);
 }
 
 TEST(ImageIo, KnowsWhichFormatsItCanWrite) {
