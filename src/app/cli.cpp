@@ -123,8 +123,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         ->check(CLI::Range(-64.0f, 64.0f));
     render
         ->add_option("--tonemap", r.tonemap,
-                     "PNG tone curve: neutral (Khronos PBR Neutral) or none")
-        ->check(CLI::IsMember({"neutral", "none"}));
+                     "PNG tone curve: neutral (Khronos PBR Neutral, default), aces, agx or none")
+        ->check(CLI::IsMember({"neutral", "aces", "agx", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
     render->add_option("--integrator", r.integrator, "direct (default) or path")
         ->check(CLI::IsMember({"direct", "path"}));

@@ -79,6 +79,8 @@ expect 2 'noise: expected a number above 0 and at most 1' -- render "$scene" -o 
 expect 2 'noise' -- render "$scene" -o a.png --noise abc
 expect 2 'time' -- render "$scene" -o a.png --time -5
 expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter mitchell
+expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap agx
+expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap aces
 expect 0 'tr.png' -- render "$src/scenes/default.gltf" -o tr.png --res 40x30 --spp 2 --transparent
 iinfo tr.png 2>/dev/null | grep -q '40 x   30, 4 channel, uint8 png' && pass || fail "tr.png: $(iinfo tr.png 2>&1)"
 out=$("$glint" render "$src/scenes/default.gltf" -o budget.exr --res 32x18 --time 0.2 --threads 2 2>&1)

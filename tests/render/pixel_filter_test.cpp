@@ -102,7 +102,11 @@ TEST_P(FilterDistribution, OffsetsFollowTheAbsoluteFilter) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, FilterDistribution,
-                         testing::Values(FilterKind::gaussian, FilterKind::mitchell));
+                         testing::Values(FilterKind::gaussian, FilterKind::mitchell),
+                         [](const testing::TestParamInfo<FilterKind>& info) {
+                             return std::string(info.param == FilterKind::gaussian ? "gaussian"
+                                                                                   : "mitchell");
+                         });
 
 TEST(PixelFilter, TwoDimensionalSignsMultiply) {
     // Through the R2 points the renderer uses: the 2D weight is negative when exactly one axis
