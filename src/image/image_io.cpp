@@ -129,7 +129,7 @@ ImageBuf display_image(const Film& film, const DisplaySettings& display) {
             glm::vec3 colour = px.rgb;
             if (display.alpha) {
                 colour = px.alpha > 0.0f ? px.rgb / px.alpha : glm::vec3(0.0f);
-                p[3] = px.alpha;
+                p[3] = std::clamp(px.alpha, 0.0f, 1.0f);  // Mitchell's lobes can overshoot.
             }
             const glm::vec3 c = tonemap(colour, display.exposure_ev, display.tonemap);
             p[0] = c.r, p[1] = c.g, p[2] = c.b;

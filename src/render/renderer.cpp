@@ -44,10 +44,12 @@ bool converged(const PixelAccumulator& acc, const RenderOptions& options) {
 }
 
 /// Takes pixel (x, y)'s samples acc.taken() .. target - 1 in order, or fewer once it converged.
-/// The centre sample (index 0) also fills the geometric AOVs.
+/// The centre sample (index 0) also fills the geometric AOVs. A stop request is looked at every
+/// adaptive batch, since one adaptive pixel may take tens of thousands of samples.
 void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAccumulator& acc,
-                  FilmPixel& pixel, Counters& counters) {
+                  FilmPixel& pixel, Counters& counters, const std::stop_token& stop) {
     for (uint32_t s = acc.taken(); s < target && !converged(acc, c.options); ++s) {
+        if (s % adaptive_batch == 0 && stop.stop_requested()) return;
         const FilterSample fs = c.filter.sample(pixel_sample_offset(s));
         const glm::vec2 film = glm::vec2(float(x), float(y)) + fs.offset;
         Rng rng(c.options.seed, uint32_t(x), uint32_t(y), s);
@@ -96,16 +98,19 @@ bool render_pass(const PixelContext& c, uint32_t target, std::vector<PixelAccumu
         [&](const Tile& t) {
             Counters local;
             int rows = 0;
-            // Polled per row, so that a stop request is honoured within a fraction of a second
-            // even at thousands of samples per pixel.
-            for (int y = t.y0; y < t.y1 && !stop.stop_requested(); ++y, ++rows)
+            // Polled per row (and inside pixels), so that a stop request is honoured within a
+            // fraction of a second even at thousands of samples per pixel; a row cut short
+            // does not count as done.
+            for (int y = t.y0; y < t.y1 && !stop.stop_requested(); ++y) {
                 for (int x = t.x0; x < t.x1; ++x) {
                     PixelAccumulator fresh;
                     PixelAccumulator& acc =
                         state.empty() ? fresh : state[std::size_t(y) * o.width + x];
-                    sample_pixel(c, x, y, target, acc, film.at(x, y), local);
+                    sample_pixel(c, x, y, target, acc, film.at(x, y), local, stop);
                     resolve(acc, o.transparent, film.at(x, y));
                 }
+                if (!stop.stop_requested()) ++rows;
+            }
             {
                 std::lock_guard lock(totals_mutex);
                 totals.rays += local.rays;
