@@ -81,8 +81,14 @@ expect 2 'time' -- render "$scene" -o a.png --time -5
 expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter mitchell
 expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap agx
 expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap aces
-expect 0 'tr.png' -- render "$src/scenes/default.gltf" -o tr.png --res 40x30 --spp 2 --transparent
+expect 0 'tr.png' -- render "$src/scenes/textured.gltf" -o tr.png --res 40x30 --spp 2 --transparent
 iinfo tr.png 2>/dev/null | grep -q '40 x   30, 4 channel, uint8 png' && pass || fail "tr.png: $(iinfo tr.png 2>&1)"
+# The sky is see-through: alpha reaches 0 in the PNG and the EXR; opaque renders have A = 1.
+oiiotool tr.png --printstats 2>/dev/null | grep -q 'Stats Min: .* 0 (of 255)' && pass || fail "tr.png has no transparent pixel"
+"$glint" render "$src/scenes/textured.gltf" -o tr.exr --res 40x30 --spp 2 --transparent -q &&
+  oiiotool tr.exr --ch A --printstats 2>/dev/null | grep -q 'Stats Min: 0.000000' && pass || fail "tr.exr has no A = 0"
+"$glint" render "$src/scenes/textured.gltf" -o op.exr --res 40x30 --spp 2 -q &&
+  oiiotool op.exr --ch A --printstats 2>/dev/null | grep -q 'Stats Min: 1.000000' && pass || fail "op.exr is not opaque"
 out=$("$glint" render "$src/scenes/default.gltf" -o budget.exr --res 32x18 --time 0.2 --threads 2 2>&1)
 n=$(sed -n 's/^time budget .*: [0-9]* passes, \([0-9]*\) spp.*/\1/p' <<<"$out")
 if [ -z "$n" ]; then
