@@ -76,11 +76,11 @@ void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAcc
 /// Writes the accumulated estimate into the film pixel.
 void resolve(const PixelAccumulator& acc, bool transparent, FilmPixel& pixel) {
     pixel.samples = acc.taken();
-    if (acc.kept() == 0) return;
+    pixel.variance = glm::vec3(acc.variance_of_mean());
+    if (acc.kept() == 0) return;  // Nothing to average: colour and alpha stay cleared.
     pixel.rgb = acc.mean();
     pixel.alpha = transparent ? acc.coverage() : 1.0f;
     pixel.albedo = acc.albedo();
-    pixel.variance = glm::vec3(acc.variance_of_mean());
 }
 
 /// One pass over the image, taking every pixel to `target` samples. `state` holds running sums
