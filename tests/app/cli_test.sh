@@ -98,6 +98,11 @@ else
     idiff -a budget.exr same.exr >/dev/null 2>&1 && pass || fail "--time ($n spp) differs from --spp $n"
 fi
 expect 0 'adaptive sampling: .* samples per pixel on average' -- render "$scene" -o ad.png --res 24x18 --noise 0.1 --spp 128
+# Filters, adaptive sampling and transparency keep the bits independent of the thread count.
+flags=(--res 48x27 --spp 64 --filter mitchell --noise 0.1 --transparent --clamp 8 -q)
+"$glint" render "$src/scenes/textured.gltf" -o f1.exr "${flags[@]}" --threads 1 &&
+  "$glint" render "$src/scenes/textured.gltf" -o f2.exr "${flags[@]}" --threads 2 &&
+  idiff -a f1.exr f2.exr >/dev/null 2>&1 && pass || fail "film options: 1 and 2 threads differ"
 
 # glint info lists what was loaded, including what was skipped.
 expect 0 'triangles +36' -- info "$scene"
