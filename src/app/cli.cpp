@@ -150,6 +150,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     render->add_option("--filter", r.filter, "Pixel filter: box (default), gaussian or mitchell")
         ->check(CLI::IsMember({"box", "gaussian", "mitchell"}));
     render
+        ->add_option("--filter-radius", r.filter_radius,
+                     "Filter radius in pixels (default box 0.5, gaussian 1.5, mitchell 2)")
+        ->check(positive_up_to(16.0));
+    render
         ->add_option("--noise", r.noise,
                      "Adaptive sampling: stop a pixel at this relative error (e.g. 0.01)")
         ->check(positive_up_to(1.0));

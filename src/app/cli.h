@@ -28,6 +28,7 @@ struct RenderArgs {
     float clamp = 0.0f;                    ///< --clamp: largest sample component; 0 = off.
     bool transparent = false;              ///< --transparent: escaped camera rays are alpha 0.
     std::string filter = "box";            ///< --filter: box, gaussian or mitchell.
+    float filter_radius = 0.0f;            ///< --filter-radius in pixels; 0 = the default.
     float noise = 0.0f;                    ///< --noise: adaptive sampling threshold; 0 = off.
     double time = 0.0;                     ///< --time: render budget in seconds; 0 = off.
 };

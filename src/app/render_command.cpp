@@ -61,6 +61,7 @@ RenderOptions render_options(const RenderArgs& args, glm::ivec2 size) {
     if (args.clamp > 0.0f) options.max_sample_value = args.clamp;
     options.transparent = args.transparent;
     parse_filter(args.filter, options.filter);
+    options.filter_radius = args.filter_radius;
     options.noise_threshold = args.noise;
     options.time_budget = args.time;
     return options;

@@ -6,14 +6,13 @@
 namespace glint {
 namespace {
 
-constexpr float gaussian_sigma = 0.5f;
 constexpr float mitchell_b = 1.0f / 3.0f, mitchell_c = 1.0f / 3.0f;
 /// Table resolution over the half axis: fine enough that the tabulated density is within about
 /// 0.1 % of |f| everywhere, which no image can show.
 constexpr int table_size = 1024;
 
-float gaussian(float x) {
-    return std::exp(-x * x / (2.0f * gaussian_sigma * gaussian_sigma));
+float gaussian(float x, float sigma) {
+    return std::exp(-x * x / (2.0f * sigma * sigma));
 }
 
 /// Mitchell and Netravali (1988), support [-2, 2].
@@ -30,10 +29,12 @@ float mitchell(float x) {
     return 0.0f;
 }
 
-float default_radius(FilterKind kind) {
+}  // namespace
+
+float default_filter_radius(FilterKind kind) {
     switch (kind) {
         case FilterKind::gaussian:
-            return 3.0f * gaussian_sigma;
+            return 1.5f;
         case FilterKind::mitchell:
             return 2.0f;
         case FilterKind::box:
@@ -41,8 +42,6 @@ float default_radius(FilterKind kind) {
     }
     return 0.5f;
 }
-
-}  // namespace
 
 bool parse_filter(std::string_view name, FilterKind& out) {
     if (name == "box")
@@ -56,8 +55,9 @@ bool parse_filter(std::string_view name, FilterKind& out) {
     return true;
 }
 
-PixelFilter::PixelFilter(FilterKind kind) : kind_(kind), radius_(default_radius(kind)) {
-    if (kind_ == FilterKind::box) return;
+PixelFilter::PixelFilter(FilterKind kind, float radius)
+    : kind_(kind), radius_(radius > 0.0f ? radius : default_filter_radius(kind)) {
+    if (kind_ == FilterKind::box) return;  // Uniform: sampled directly, no table.
     // Piecewise-constant density over table_size bins, each with the mass of |f| over the bin
     // (trapezoid rule on 8 sub-steps), accumulated into a normalised CDF.
     const float h = radius_ / table_size;
@@ -80,9 +80,11 @@ PixelFilter::PixelFilter(FilterKind kind) : kind_(kind), radius_(default_radius(
 float PixelFilter::eval(float x) const {
     if (std::abs(x) > radius_) return 0.0f;
     switch (kind_) {
-        // Shifted down by its value at the radius so that it reaches 0 there, as pbrt does.
-        case FilterKind::gaussian:
-            return std::max(0.0f, gaussian(x) - gaussian(radius_));
+        case FilterKind::gaussian: {
+            // Shifted down by its value at the radius so that it reaches 0 there, as pbrt does.
+            const float sigma = radius_ / 3.0f;
+            return std::max(0.0f, gaussian(x, sigma) - gaussian(radius_, sigma));
+        }
         case FilterKind::mitchell:
             return mitchell(2.0f * x / radius_);
         case FilterKind::box:
@@ -101,7 +103,11 @@ float PixelFilter::sample_half_axis(float t) const {
 }
 
 FilterSample PixelFilter::sample(glm::vec2 u) const {
-    if (kind_ == FilterKind::box) return {u, 1.0f};
+    if (kind_ == FilterKind::box) {
+        // The default radius keeps the R2 offsets exactly; others stretch them about the centre.
+        if (radius_ == 0.5f) return {u, 1.0f};
+        return {glm::vec2(0.5f) + (2.0f * u - 1.0f) * radius_, 1.0f};
+    }
     FilterSample s;
     for (int axis = 0; axis < 2; ++axis) {
         // Fold u about 0.5 so the two halves mirror each other exactly and 0.5 maps to 0.

@@ -6,12 +6,15 @@
 
 namespace glint {
 
-/// The pixel reconstruction filter.
+/// The pixel reconstruction filter (default radii in brackets).
 enum class FilterKind {
-    box,       ///< The pixel's own square: radius 0.5, every sample weight 1.
-    gaussian,  ///< sigma 0.5 px, truncated at radius 1.5 px (pbrt-v4's default).
-    mitchell,  ///< Mitchell-Netravali, B = C = 1/3, radius 2 px; has negative lobes.
+    box,       ///< A square, every sample weight 1 [0.5: the pixel itself].
+    gaussian,  ///< sigma = radius / 3, shifted to reach 0 at the radius [1.5, as pbrt-v4].
+    mitchell,  ///< Mitchell-Netravali, B = C = 1/3, stretched to the radius; negative lobes [2].
 };
+
+/// The filter's default radius in pixels.
+float default_filter_radius(FilterKind kind);
 
 /// Parses "box" / "gaussian" / "mitchell"; returns false for anything else.
 bool parse_filter(std::string_view name, FilterKind& out);
@@ -30,14 +33,16 @@ struct FilterSample {
 /// sign(f) as its weight.
 class PixelFilter {
   public:
-    explicit PixelFilter(FilterKind kind = FilterKind::box);
+    /// radius <= 0 means the kind's default.
+    explicit PixelFilter(FilterKind kind = FilterKind::box, float radius = 0.0f);
 
     FilterKind kind() const { return kind_; }
     float radius() const { return radius_; }
     /// The 1D filter f(x), x in pixels from the centre; the 2D filter is f(x) f(y).
     float eval(float x) const;
-    /// Maps u in [0, 1)^2 to a sample. Box: the offset is u itself (bit for bit). Others: the
-    /// centre plus an offset distributed as |f|; u = (0.5, 0.5) maps to the exact pixel centre.
+    /// Maps u in [0, 1)^2 to a sample. The default box: the offset is u itself (bit for bit).
+    /// Others: the centre plus an offset distributed as |f|; u = (0.5, 0.5) maps to the exact
+    /// pixel centre.
     FilterSample sample(glm::vec2 u) const;
 
   private:

@@ -132,7 +132,7 @@ Film render(const Camera& camera, const Integrator& integrator, const RenderOpti
     const auto start = clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
     Film film(options.width, options.height);
-    const PixelFilter filter(options.filter);
+    const PixelFilter filter(options.filter, options.filter_radius);
     const PixelContext context{camera, integrator, options, filter};
     const double total_pixels = double(options.width) * double(options.height);
     Counters totals;

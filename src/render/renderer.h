@@ -26,6 +26,7 @@ struct RenderOptions {
     /// Camera rays that escape contribute radiance 0 and alpha is the coverage; else alpha is 1.
     bool transparent = false;
     FilterKind filter = FilterKind::box;
+    float filter_radius = 0.0f;  ///< In pixels; 0 = the filter's default.
     /// Adaptive sampling: > 0 stops a pixel once the relative standard error of its luminance
     /// falls below this (checked every adaptive_batch samples from adaptive_min_samples on).
     float noise_threshold = 0.0f;

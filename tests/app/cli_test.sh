@@ -74,11 +74,12 @@ iinfo -v ok.exr 2>/dev/null | grep -q 'channel list: R, G, B, A, Z, samples, N.X
 # Film options: bad values are usage errors; transparency, budgets and adaptive sampling.
 expect 2 'clamp: expected a number above 0' -- render "$scene" -o a.png --clamp -1
 expect 2 'filter' -- render "$scene" -o a.png --filter lanczos
+expect 2 'filter-radius: expected a number above 0 and at most 16' -- render "$scene" -o a.png --filter-radius 0
 expect 2 'tonemap' -- render "$scene" -o a.png --tonemap filmic
 expect 2 'noise: expected a number above 0 and at most 1' -- render "$scene" -o a.png --noise 0
 expect 2 'noise' -- render "$scene" -o a.png --noise abc
 expect 2 'time' -- render "$scene" -o a.png --time -5
-expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter mitchell
+expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter gaussian --filter-radius 2
 expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap agx
 expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap aces
 expect 0 'tr.png' -- render "$src/scenes/textured.gltf" -o tr.png --res 40x30 --spp 2 --transparent

@@ -57,10 +57,16 @@ TEST(PixelFilter, ParsesNames) {
     EXPECT_FALSE(parse_filter("lanczos", k));
 }
 
-class FilterDistribution : public testing::TestWithParam<FilterKind> {};
+struct FilterCase {
+    FilterKind kind;
+    float radius;  // 0: the default.
+    const char* name;
+};
+
+class FilterDistribution : public testing::TestWithParam<FilterCase> {};
 
 TEST_P(FilterDistribution, OffsetsFollowTheAbsoluteFilter) {
-    const PixelFilter f(GetParam());
+    const PixelFilter f(GetParam().kind, GetParam().radius);
     const double r = f.radius();
     auto abs_f = [&](double x) { return std::abs(double(f.eval(float(x)))); };
     const double mass = integrate(abs_f, -r, r);
@@ -95,18 +101,23 @@ TEST_P(FilterDistribution, OffsetsFollowTheAbsoluteFilter) {
     const double expected_negative =
         integrate([&](double t) { return f.eval(float(t)) < 0.0f ? abs_f(t) : 0.0; }, -r, r) / mass;
     EXPECT_NEAR(negative, expected_negative, 1e-3);
-    if (GetParam() == FilterKind::mitchell)
+    if (GetParam().kind == FilterKind::mitchell)
         EXPECT_GT(negative, 0.01);
     else
         EXPECT_EQ(negative, 0.0);
 }
 
+std::string case_name(const testing::TestParamInfo<FilterCase>& info) {
+    return info.param.name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Kinds, FilterDistribution,
-                         testing::Values(FilterKind::gaussian, FilterKind::mitchell),
-                         [](const testing::TestParamInfo<FilterKind>& info) {
-                             return std::string(info.param == FilterKind::gaussian ? "gaussian"
-                                                                                   : "mitchell");
-                         });
+                         testing::Values(FilterCase{FilterKind::gaussian, 0.0f, "gaussian"},
+                                         FilterCase{FilterKind::mitchell, 0.0f, "mitchell"},
+                                         FilterCase{FilterKind::gaussian, 3.0f, "gaussian_r3"},
+                                         FilterCase{FilterKind::mitchell, 1.0f, "mitchell_r1"},
+                                         FilterCase{FilterKind::box, 1.0f, "box_r1"}),
+                         case_name);
 
 TEST(PixelFilter, TwoDimensionalSignsMultiply) {
     // Through the R2 points the renderer uses: the 2D weight is negative when exactly one axis
@@ -135,6 +146,15 @@ TEST(PixelFilter, ShapesAndRadii) {
     EXPECT_NEAR(m.eval(1.0f), 1.0f / 18.0f, 1e-6f);
     EXPECT_EQ(m.eval(2.0f), 0.0f);
     EXPECT_LT(m.eval(1.5f), 0.0f);
+    // Other radii stretch the same shapes: sigma = radius / 3, Mitchell's zero at radius / 2...
+    const PixelFilter g3(FilterKind::gaussian, 3.0f), m4(FilterKind::mitchell, 4.0f);
+    EXPECT_NEAR(g3.eval(1.0f) / g3.eval(0.0f),
+                (std::exp(-0.5 * 1.0 / 1.0) - std::exp(-4.5)) / (1.0 - std::exp(-4.5)), 1e-5);
+    EXPECT_NEAR(m4.eval(2.0f), 1.0f / 18.0f, 1e-6f);
+    EXPECT_EQ(default_filter_radius(FilterKind::box), 0.5f);
+    // ... and a wider box spreads the R2 points uniformly over [-r, r] about the centre.
+    const FilterSample wide = PixelFilter(FilterKind::box, 1.0f).sample({0.0f, 0.75f});
+    EXPECT_EQ(wide.offset, glm::vec2(-0.5f, 1.0f));
 }
 
 }  // namespace
