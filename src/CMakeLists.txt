@@ -13,7 +13,8 @@ add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
-  image/atomic_write.cpp image/frame_tiling.cpp image/exr_parts.cpp image/mipmap.cpp)
+  image/atomic_write.cpp image/frame_tiling.cpp image/exr_parts.cpp image/mipmap.cpp
+  image/pixel_accumulator.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 add_library(glint_scene
@@ -26,7 +27,7 @@ add_library(glint_render
   render/punctual_light.cpp render/area_lights.cpp render/path_integrator.cpp
   render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp
   render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
-  render/sky.cpp)
+  render/sky.cpp render/pixel_filter.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/ray_sets.cpp bench/bench_runner.cpp)

@@ -96,6 +96,22 @@ CLI::Validator resolution_validator() {
         "WxH");
 }
 
+/// A number in (0, max].
+CLI::Validator positive_up_to(double max) {
+    return CLI::Validator(
+        [max](std::string& s) {
+            double v = 0.0;
+            auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec == std::errc() && end == s.data() + s.size() && v > 0.0 && v <= max)
+                return std::string();
+            char text[96];
+            std::snprintf(text, sizeof text, "expected a number above 0 and at most %g, got '",
+                          max);
+            return text + s + "'";
+        },
+        "X");
+}
+
 /// Usage checks of an output image that need the file system: a writable type, an existing
 /// folder, not one of the inputs.
 void check_output(const std::filesystem::path& output,
@@ -153,8 +169,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         ->check(CLI::Range(-64.0f, 64.0f));
     render
         ->add_option("--tonemap", r.tonemap,
-                     "PNG tone curve: neutral (Khronos PBR Neutral) or none")
-        ->check(CLI::IsMember({"neutral", "none"}));
+                     "PNG tone curve: neutral (Khronos PBR Neutral, default), aces, agx or none")
+        ->check(CLI::IsMember({"neutral", "aces", "agx", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
     render
         ->add_option("--integrator", r.integrator,
@@ -207,6 +223,26 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     merge->add_option("-o,--output", m.output, "The frame: .exr (all channels) or .png")
         ->required();
     merge->add_flag("-q,--quiet", m.quiet, "No summary line");
+    render
+        ->add_option("--clamp", r.clamp,
+                     "Scale each sample down to a largest component of at most X (biased)")
+        ->check(positive_up_to(1e30));
+    render->add_flag("--transparent", r.transparent,
+                     "Transparent background: alpha = coverage (PNG straight, EXR premultiplied)");
+    render->add_option("--filter", r.filter, "Pixel filter: box (default), gaussian or mitchell")
+        ->check(CLI::IsMember({"box", "gaussian", "mitchell"}));
+    render
+        ->add_option("--filter-radius", r.filter_radius,
+                     "Filter radius in pixels (default box 0.5, gaussian 1.5, mitchell 2)")
+        ->check(positive_up_to(16.0));
+    render
+        ->add_option("--noise", r.noise,
+                     "Adaptive sampling: stop a pixel at this relative error (e.g. 0.01)")
+        ->check(positive_up_to(1.0));
+    render
+        ->add_option("--time", r.time,
+                     "Time budget in seconds: render passes until it runs out (--spp caps)")
+        ->check(positive_up_to(1e7));
 
     InfoArgs i;
     CLI::App* info = app.add_subcommand("info", "Print what a glTF scene contains");
@@ -236,6 +272,9 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
             if (!region.empty()) r.region = parse_region(region);
             if (!tile.empty()) r.tile = parse_tile(tile);
             check_output(r.output, {r.scene}, "scene");
+            // --spp is the cap of an adaptive or budgeted render; unset, it is not the limit.
+            if (render->count("--spp") == 0 && (r.noise > 0.0f || r.time > 0.0))
+                r.spp = uncapped_spp;
             out.render = r;
         } else if (*info) {
             out.info = i;

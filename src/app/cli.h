@@ -46,7 +46,16 @@ struct RenderArgs {
     EnvironmentArgs environment;        ///< --env and its companions.
     std::optional<PixelWindow> region;  ///< --region X0,Y0,X1,Y1; unset = the whole frame.
     std::optional<TileChoice> tile;     ///< --tile I/N, the alternative to --region.
+    float clamp = 0.0f;                 ///< --clamp: largest sample component; 0 = off.
+    bool transparent = false;           ///< --transparent: escaped camera rays are alpha 0.
+    std::string filter = "box";         ///< --filter: box, gaussian or mitchell.
+    float filter_radius = 0.0f;         ///< --filter-radius in pixels; 0 = the default.
+    float noise = 0.0f;                 ///< --noise: adaptive sampling threshold; 0 = off.
+    double time = 0.0;                  ///< --time: render budget in seconds; 0 = off.
 };
+
+/// The --spp cap when --noise or --time is given without --spp.
+constexpr int uncapped_spp = 65536;
 
 /// `glint info` arguments.
 struct InfoArgs {

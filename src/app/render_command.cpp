@@ -30,17 +30,20 @@ std::string gib(std::size_t bytes) {
 }
 
 /// Refuses a render that would not fit in memory, before the kernel's OOM killer decides.
-void check_memory(const Scene& scene, const PixelWindow& window) {
-    const std::size_t pixels = window.pixels();
-    // Film, plus the float copy (11 channels) and OpenImageIO's buffer made when writing.
-    const std::size_t image = pixels * (sizeof(FilmPixel) + 2 * 11 * sizeof(float));
+void check_memory(const Scene& scene, const RenderOptions& options) {
+    const std::size_t pixels = options.region.pixels();
+    // Film and the renderer's scratch, plus the float copy of the channels and OpenImageIO's
+    // buffer made when writing.
+    const std::size_t image =
+        pixels * (sizeof(FilmPixel) + render_scratch_bytes_per_pixel(options) +
+                  2 * linear_channel_count * sizeof(float));
     const std::size_t needed = WideBvh::estimated_build_bytes(scene.triangles.size()) +
                                scene.triangles.size() * sizeof(Triangle) + image;
     const std::size_t available = available_memory();
     if (available && needed > available)
-        throw Error(scene.source + ": rendering " + std::to_string(window.width()) + "x" +
-                    std::to_string(window.height()) + " needs about " + gib(needed) + " but only " +
-                    gib(available) + " of memory is available");
+        throw Error(scene.source + ": rendering " + std::to_string(options.region.width()) + "x" +
+                    std::to_string(options.region.height()) + " needs about " + gib(needed) +
+                    " but only " + gib(available) + " of memory is available");
 }
 
 /// The scene camera already selected, or one that frames the scene when it has none.
@@ -65,6 +68,43 @@ std::unique_ptr<Integrator> make_integrator(const std::string& name, const Trace
     return std::make_unique<DebugIntegrator>(tracer, view, cone);
 }
 
+RenderOptions render_options(const RenderArgs& args, glm::ivec2 size) {
+    RenderOptions options;
+    options.width = size.x;
+    options.height = size.y;
+    options.spp = args.spp;
+    options.seed = args.seed;
+    options.threads = args.threads;
+    if (args.clamp > 0.0f) options.max_sample_value = args.clamp;
+    options.transparent = args.transparent;
+    parse_filter(args.filter, options.filter);
+    options.filter_radius = args.filter_radius;
+    options.noise_threshold = args.noise;
+    options.time_budget = args.time;
+    return options;
+}
+
+/// The closing stats line, and what adaptive sampling and the time budget did.
+void print_stats(const RenderArgs& args, const RenderOptions& options, const RenderStats& stats,
+                 std::size_t triangles) {
+    const double pixels = double(options.region.pixels());
+    std::printf(
+        "%s: %dx%d, %d spp, %zu triangles, %.2f s, %.3f Msamples/s, %.2f Mrays/s, peak memory "
+        "%zu MiB\n",
+        args.output.string().c_str(), options.width, options.height, stats.spp, triangles,
+        stats.seconds, double(stats.samples) / stats.seconds * 1e-6,
+        double(stats.rays) / stats.seconds * 1e-6, peak_memory() >> 20);
+    if (options.time_budget > 0.0)
+        std::printf("time budget %.3g s: %d passes, %d spp (same image as --spp %d)\n",
+                    options.time_budget, stats.passes, stats.spp, stats.spp);
+    if (options.noise_threshold > 0.0f)
+        std::printf("adaptive sampling: %.1f samples per pixel on average (cap %d)\n",
+                    double(stats.samples) / pixels, stats.spp);
+    if (stats.dropped_samples)
+        std::printf("%llu samples were NaN or infinite and were dropped\n",
+                    (unsigned long long)stats.dropped_samples);
+}
+
 }  // namespace
 
 int run_render(const RenderArgs& args) {
@@ -76,8 +116,10 @@ int run_render(const RenderArgs& args) {
         scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
     const glm::ivec2 size =
         args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
+    RenderOptions options = render_options(args, size);
     const PixelWindow window = render_window(args, size.x, size.y);
-    check_memory(scene, window);
+    options.region = window;
+    check_memory(scene, options);
     const Camera camera(
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
@@ -92,13 +134,6 @@ int run_render(const RenderArgs& args) {
     const std::unique_ptr<Integrator> integrator =
         make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
 
-    RenderOptions options;
-    options.width = size.x;
-    options.height = size.y;
-    options.spp = args.spp;
-    options.seed = args.seed;
-    options.threads = args.threads;
-    options.region = window;
     ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
     RenderStats stats;
     const Film film = render(
@@ -108,12 +143,13 @@ int run_render(const RenderArgs& args) {
 
     Tonemap curve = Tonemap::neutral;
     parse_tonemap(args.tonemap, curve);
+    const DisplaySettings display{args.exposure, curve, args.transparent};
     if (!stats.complete) {
         const int sig = interrupt.signal();
         if (args.save_partial) {
             FrameInfo partial = frame;  // So that glint merge refuses it as a part.
             partial.attributes.emplace_back("glint:partial", "interrupted");
-            write_image(film, args.output, {args.exposure, curve}, partial);
+            write_image(film, args.output, display, partial);
         }
         std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
                   << (args.save_partial ? "partial image written to " + args.output.string()
@@ -121,18 +157,13 @@ int run_render(const RenderArgs& args) {
                   << '\n';
         return 128 + sig;
     }
-    write_image(film, args.output, {args.exposure, curve}, frame);
+    write_image(film, args.output, display, frame);
 
     if (!args.quiet) {
         if (window != PixelWindow{0, 0, size.x, size.y})
             std::printf("%s: region %s of the frame\n", args.output.string().c_str(),
                         to_string(window).c_str());
-        std::printf("%s: %dx%d, %d spp, %zu triangles, %.2f s, %.2f Mrays/s, peak memory %zu MiB\n",
-                    args.output.string().c_str(), size.x, size.y, args.spp, scene.triangles.size(),
-                    stats.seconds, double(stats.rays) / stats.seconds * 1e-6, peak_memory() >> 20);
-        if (stats.dropped_samples)
-            std::printf("%llu samples were NaN or infinite and were dropped\n",
-                        (unsigned long long)stats.dropped_samples);
+        print_stats(args, options, stats, scene.triangles.size());
     }
     return 0;
 }

@@ -38,6 +38,7 @@ SampleResult DebugIntegrator::li(const Ray& ray, Rng& rng) const {
     const glm::vec3 ns = s.front_face ? params.normal : -params.normal;
     out.hit = true;
     out.depth = hit->t;
+    out.position = s.position;
     out.normal = ns;
     out.albedo = params.base_color;
     switch (view_) {

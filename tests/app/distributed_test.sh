@@ -40,7 +40,7 @@ for i in 0 1 2 3; do
     fail "tile $i failed"
 done
 header=$(iinfo -v tile3.exr 2>&1)
-grep -q '32 x   18, 11 channel, float openexr' <<<"$header" && pass || fail "tile3.exr size: $header"
+grep -q '32 x   18, 18 channel, float openexr' <<<"$header" && pass || fail "tile3.exr size: $header"
 grep -q 'pixel data origin: x=32, y=18' <<<"$header" && pass || fail "tile3.exr data window: $header"
 grep -q 'full/display size: 64 x 36' <<<"$header" && pass || fail "tile3.exr display window: $header"
 grep -q 'glint:spp: "2"' <<<"$header" && pass || fail "tile3.exr settings: $header"
@@ -51,7 +51,7 @@ grep -q 'glint:scene: "cornell_box.gltf, [0-9]* bytes, fnv1a64 [0-9a-f]\{16\}"' 
 expect 0 'merged.exr: 64x36 from 4 parts' -- merge tile2.exr tile0.exr tile3.exr tile1.exr -o merged.exr
 same_pixels full.exr merged.exr && pass || fail "merged.exr differs from full.exr"
 merged=$(iinfo -v merged.exr 2>&1)
-grep -q '64 x   36, 11 channel, float openexr' <<<"$merged" && ! grep -q 'pixel data origin' <<<"$merged" &&
+grep -q '64 x   36, 18 channel, float openexr' <<<"$merged" && ! grep -q 'pixel data origin' <<<"$merged" &&
   grep -q 'glint:integrator: "path"' <<<"$merged" && pass || fail "merged.exr header: $merged"
 # The comparison can fail: another seed's render is not the same image.
 "$glint" render "$scene" -o seed6.exr "${common[@]}" --spp 2 --seed 6 && [ -e seed6.exr ] &&
@@ -98,11 +98,11 @@ expect 1 "other_scene.exr: glint:scene is 'default.gltf, " -- merge tile0.exr ti
 expect 1 'wide.exr: display window 0,0,66,36 differs' -- merge tile0.exr tile1.exr tile2.exr wide.exr -o bad.exr
 expect 1 'region.png: not an EXR file' -- merge region.png -o bad.exr
 expect 1 'nope.exr: cannot read image' -- merge tile0.exr nope.exr -o bad.exr
-# A part claiming a 32768x32768 frame (11 float channels: 44 GiB) is refused up front, unless
+# A part claiming a 32768x32768 frame (18 float channels: 72 GiB) is refused up front, unless
 # this machine really has that much memory free.
 oiiotool tile0.exr --fullsize 32768x32768 -o huge.exr
 if [ "$(awk '/MemAvailable/ { print $2 }' /proc/meminfo)" -lt $((44 << 20)) ]; then
-  expect 1 'huge.exr: merging the 32768x32768 frame needs about 45056 MiB but only' -- merge huge.exr -o bad.exr
+  expect 1 'huge.exr: merging the 32768x32768 frame needs about 73728 MiB but only' -- merge huge.exr -o bad.exr
 fi
 [ -e bad.exr ] && fail "a refused merge wrote bad.exr" || pass
 echo previous > keep.exr
