@@ -19,7 +19,7 @@ glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp)
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/bsdf_test.cpp render/furnace_test.cpp
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
-           render/material_eval_test.cpp render/pixel_filter_test.cpp render/film_render_test.cpp)
+           render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp render/film_render_test.cpp)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame_tiling_test.cpp
            image/exr_parts_test.cpp image/pixel_accumulator_test.cpp)
 glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp app/render_settings_test.cpp)
