@@ -120,7 +120,7 @@ class Collapser {
 /// Per-ray constants broadcast to SSE lanes.
 struct SimdRay {
     __m128 origin[3], inv_dir[3], dir[3];
-    __m128 shear_x, shear_y;
+    __m128 shear_x, shear_y, shear_z;
     int kx, ky, kz;
 };
 
@@ -173,18 +173,19 @@ inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min,
             _mm_add_ps(_mm_mul_ps(a[0], _mm_load_ps(n[0])), _mm_mul_ps(a[1], _mm_load_ps(n[1]))),
             _mm_mul_ps(a[2], _mm_load_ps(n[2])));
     };
-    const __m128 den = dot(r.dir, pk.n);
-    const __m128 num = dot(rel[0], pk.n);
-    // The deferred-division range test, then the test of the divided t, as in the scalar code.
-    const __m128 sign_bit = _mm_set1_ps(-0.0f);
-    const __m128 num_s = _mm_xor_ps(num, _mm_and_ps(den, sign_bit));
-    const __m128 abs_den = _mm_andnot_ps(sign_bit, den);
-    mask = _mm_and_ps(mask, _mm_cmpgt_ps(abs_den, zero));
-    mask = _mm_and_ps(mask, _mm_and_ps(_mm_cmpge_ps(num_s, _mm_mul_ps(t_min, abs_den)),
-                                       _mm_cmple_ps(num_s, _mm_mul_ps(t_max, abs_den))));
-    const __m128 t = _mm_div_ps(num, den);
-    mask = _mm_and_ps(mask, _mm_and_ps(_mm_cmpge_ps(t, t_min), _mm_cmple_ps(t, t_max)));
+    // The two forms of t and the choice between them, as in the scalar code.
+    const __m128 z0 = _mm_mul_ps(r.shear_z, rel[0][r.kz]);
+    const __m128 z1 = _mm_mul_ps(r.shear_z, rel[1][r.kz]);
+    const __m128 z2 = _mm_mul_ps(r.shear_z, rel[2][r.kz]);
     const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), sum);
+    const __m128 t_bary = _mm_mul_ps(
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)), _mm_mul_ps(e2, z2)), inv);
+    const __m128 t_plane = _mm_div_ps(dot(rel[0], pk.n), dot(r.dir, pk.n));
+    const __m128 z_lo = _mm_min_ps(_mm_min_ps(z0, z1), z2);
+    const __m128 z_hi = _mm_max_ps(_mm_max_ps(z0, z1), z2);
+    const __m128 plane_ok = _mm_and_ps(_mm_cmpge_ps(t_plane, z_lo), _mm_cmple_ps(t_plane, z_hi));
+    const __m128 t = _mm_or_ps(_mm_and_ps(plane_ok, t_plane), _mm_andnot_ps(plane_ok, t_bary));
+    mask = _mm_and_ps(mask, _mm_and_ps(_mm_cmpge_ps(t, t_min), _mm_cmple_ps(t, t_max)));
     t_out = t;
     u_out = _mm_mul_ps(e1, inv);
     v_out = _mm_mul_ps(e2, inv);
@@ -224,6 +225,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     }
     r.shear_x = _mm_set1_ps(frame.shear_x);
     r.shear_y = _mm_set1_ps(frame.shear_y);
+    r.shear_z = _mm_set1_ps(frame.shear_z);
     r.kx = frame.kx, r.ky = frame.ky, r.kz = frame.kz;
     const __m128 t_min = _mm_set1_ps(ray.t_min);
     float t_max = ray.t_max;

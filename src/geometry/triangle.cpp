@@ -1,5 +1,6 @@
 #include "geometry/triangle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
@@ -38,7 +39,7 @@ std::optional<TriangleHit> intersect_reference(const Triangle& tri, const Ray& r
     return TriangleHit{float(t), float(u), float(v)};
 }
 
-// The normal, which only gives t, is computed in double and rounded once. In float, the cross
+// The normal, which gives t, is computed in double and rounded once. In float, the cross
 // product of two long, nearly parallel edges (p0 at the sharp tip of a needle) cancels: on a
 // 5 x 0.001 needle its direction came out 2e-4 rad wrong, which puts the plane used for t
 // 1e-3 off at the needle's far end. In double it is good to an ulp of each component.
@@ -57,6 +58,7 @@ RayFrame make_ray_frame(const Ray& ray) {
     f.ky = (f.kx + 1) % 3;
     f.shear_x = -ray.dir[f.kx] / ray.dir[f.kz];
     f.shear_y = -ray.dir[f.ky] / ray.dir[f.kz];
+    f.shear_z = 1.0f / ray.dir[f.kz];
     return f;
 }
 
@@ -83,10 +85,20 @@ RayFrame make_ray_frame(const Ray& ray) {
 // D0 = -(e0 + e1 + e2) cannot suffer cancellation there, and only D0 == 0 exactly (a ray in the
 // triangle's plane, or a degenerate triangle) is rejected. No epsilon, so no scale dependence.
 // Choice 2, edges are inclusive (e == 0 passes), so shared edges and vertices are closed.
-// Choice 3, t limits: t = Dt / D0 is computed as (a . N) / (Q . N) from the precomputed
-// normal (accurate to a few ulps whatever the distance), with the division deferred: the
-// numerator, with the denominator's sign folded in, is compared against t_min |Q . N| and
-// t_max |Q . N|. Every comparison is written so that NaN fails it: NaN rays miss.
+// Choice 3, t: two forms of Cramer's t* = Dt / D0, each good where the other is weak.
+//  - The plane form (a . N) / (Q . N), from the precomputed normal, is accurate to a few ulps
+//    of the hit's distance whatever the triangle's shape. But for a ray almost in the plane
+//    both dot products are rounding noise, and their ratio is anything: a ray grazing along an
+//    edge was reported hitting at t ~ 0, behind all three corners.
+//  - The barycentric form (e0 z0 + e1 z1 + e2 z2) / (e0 + e1 + e2) with z = shear_z (corner -
+//    S)[kz], each corner's distance along the ray (pbrt-v4's), has weights of one sign for a
+//    hit, so it always lies between the corners' distances. Its error is the weights' error
+//    times the triangle's extent in depth, so on a long needle hit near one end it is far off
+//    the plane (1e-3 at t = 0.02 on a 5-long needle).
+// Any true hit lies between the nearest and the farthest corner, so the plane form is taken
+// when it does and the barycentric form otherwise (a NaN or infinite plane t included). The
+// result is accepted for t in [t_min, t_max]; every comparison is written so that NaN fails it:
+// NaN rays miss.
 std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame& ray, float t_min,
                                      float t_max) {
     const glm::vec3 a = tri.p0 - ray.origin;
@@ -105,18 +117,14 @@ std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame
     const float sum = e0 + e1 + e2;
     if (sum == 0.0f) return std::nullopt;
 
-    const float den = glm::dot(ray.dir, tri.n);
-    const float num = glm::dot(a, tri.n);
-    const float sign = std::copysign(1.0f, den);
-    const float abs_den = std::abs(den);
-    const float num_s = num * sign;
-    if (!(abs_den > 0.0f && num_s >= t_min * abs_den && num_s <= t_max * abs_den))
-        return std::nullopt;
-    // The scaled test above and the division can round differently; checking the returned t
-    // too keeps callers that advance t_min past a hit (alpha masks) from seeing it again.
-    const float t = num / den;
-    if (!(t >= t_min && t <= t_max)) return std::nullopt;
+    const float az = ray.shear_z * a[ray.kz], bz = ray.shear_z * b[ray.kz],
+                cz = ray.shear_z * c[ray.kz];
     const float inv = 1.0f / sum;
+    const float t_bary = ((e0 * az + e1 * bz) + e2 * cz) * inv;
+    const float t_plane = glm::dot(a, tri.n) / glm::dot(ray.dir, tri.n);
+    const float z_lo = std::min(std::min(az, bz), cz), z_hi = std::max(std::max(az, bz), cz);
+    const float t = t_plane >= z_lo && t_plane <= z_hi ? t_plane : t_bary;
+    if (!(t >= t_min && t <= t_max)) return std::nullopt;
     return TriangleHit{t, e1 * inv, e2 * inv};
 }
 

@@ -33,12 +33,13 @@ PreparedTriangle prepare(const Triangle& tri);
 
 /// Per-ray constants of the production intersector, computed once per ray and shared by every
 /// triangle test: the axis permutation that makes |dir| largest along the third axis, and the
-/// shear that maps dir to (0, 0, 1) in that basis.
+/// shear that maps dir to (0, 0, 1) in that basis (shear_z = 1 / dir[kz] scales the third axis
+/// so that a corner's sheared z is its distance along the ray).
 struct RayFrame {
     glm::vec3 origin;
     glm::vec3 dir;
     int kx, ky, kz;
-    float shear_x, shear_y;
+    float shear_x, shear_y, shear_z;
 };
 
 RayFrame make_ray_frame(const Ray& ray);
@@ -48,9 +49,10 @@ RayFrame make_ray_frame(const Ray& ray);
 std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame& ray, float t_min,
                                      float t_max);
 
-/// Convenience form for one-off tests; traversal code builds the RayFrame once per ray.
-inline std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const Ray& ray) {
-    return intersect(tri, make_ray_frame(ray), ray.t_min, ray.t_max);
+/// Convenience form for one-off tests; traversal code prepares triangles once and builds the
+/// RayFrame once per ray.
+inline std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray) {
+    return intersect(prepare(tri), make_ray_frame(ray), ray.t_min, ray.t_max);
 }
 
 }  // namespace glint

@@ -26,7 +26,7 @@ std::vector<Triangle> random_soup(int n, unsigned seed, float size = 0.1f) {
 std::optional<Hit> brute_force(const std::vector<Triangle>& tris, Ray ray) {
     std::optional<Hit> best;
     for (uint32_t i = 0; i < tris.size(); ++i)
-        if (auto h = intersect(prepare(tris[i]), ray)) {
+        if (auto h = intersect(tris[i], ray)) {
             best = Hit{h->t, h->u, h->v, i};
             ray.t_max = h->t;
         }

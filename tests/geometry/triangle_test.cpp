@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
@@ -17,7 +18,7 @@ struct Both {
     std::optional<TriangleHit> ref, fast;
 };
 Both both(const Triangle& tri, const Ray& ray) {
-    return {intersect_reference(tri, ray), intersect(prepare(tri), ray)};
+    return {intersect_reference(tri, ray), intersect(tri, ray)};
 }
 
 TEST(Triangle, CentreHitGivesDistanceAndBarycentrics) {
@@ -60,7 +61,7 @@ TEST(Triangle, RayInThePlaneIsAMiss) {
 TEST(Triangle, BackFaceIsHitWithTheSameBarycentrics) {
     const Ray front{{0.2f, 0.3f, 1}, {0, 0, -1}};
     const Ray back{{0.2f, 0.3f, -1}, {0, 0, 1}};
-    auto f = intersect(prepare(unit), front), b = intersect(prepare(unit), back);
+    auto f = intersect(unit, front), b = intersect(unit, back);
     ASSERT_TRUE(f);
     ASSERT_TRUE(b);
     EXPECT_NEAR(f->u, b->u, 1e-6f);
@@ -71,17 +72,17 @@ TEST(Triangle, BackFaceIsHitWithTheSameBarycentrics) {
 TEST(Triangle, SegmentLimitsAreRespected) {
     Ray ray{{0.25f, 0.25f, 2.0f}, {0, 0, -1}};
     ray.t_max = 1.999f;
-    EXPECT_FALSE(intersect(prepare(unit), ray));
+    EXPECT_FALSE(intersect(unit, ray));
     EXPECT_FALSE(intersect_reference(unit, ray));
     ray.t_max = 2.001f;
-    EXPECT_TRUE(intersect(prepare(unit), ray));
+    EXPECT_TRUE(intersect(unit, ray));
     ray.t_min = 2.001f;
     ray.t_max = 10.0f;
-    EXPECT_FALSE(intersect(prepare(unit), ray));
+    EXPECT_FALSE(intersect(unit, ray));
     EXPECT_FALSE(intersect_reference(unit, ray));
     // Behind the origin.
     const Ray behind{{0.25f, 0.25f, -1.0f}, {0, 0, -1}};
-    EXPECT_FALSE(intersect(prepare(unit), behind));
+    EXPECT_FALSE(intersect(unit, behind));
     EXPECT_FALSE(intersect_reference(unit, behind));
 }
 
@@ -101,9 +102,9 @@ TEST(Triangle, NanRaysAndTrianglesAreMissed) {
     const Ray nan_dir{{0.25f, 0.25f, 1}, {nan, 0, -1}};
     const Ray nan_origin{{nan, 0.25f, 1}, {0, 0, -1}};
     const Triangle nan_tri{{0, 0, 0}, {nan, 0, 0}, {0, 1, 0}};
-    EXPECT_FALSE(intersect(prepare(unit), nan_dir));
-    EXPECT_FALSE(intersect(prepare(unit), nan_origin));
-    EXPECT_FALSE(intersect(prepare(nan_tri), Ray{{0.1f, 0.1f, 1}, {0, 0, -1}}));
+    EXPECT_FALSE(intersect(unit, nan_dir));
+    EXPECT_FALSE(intersect(unit, nan_origin));
+    EXPECT_FALSE(intersect(nan_tri, Ray{{0.1f, 0.1f, 1}, {0, 0, -1}}));
     EXPECT_FALSE(intersect_reference(unit, nan_dir));
     EXPECT_FALSE(intersect_reference(nan_tri, Ray{{0.1f, 0.1f, 1}, {0, 0, -1}}));
 }
@@ -119,11 +120,11 @@ TEST(Triangle, ResultDoesNotDependOnSceneScale) {
         const glm::vec3 aim =
             (t.p0 + t.p1 + t.p2) / 3.0f + 0.3f * glm::vec3{u(gen), u(gen), u(gen)};
         const glm::vec3 d = glm::normalize(aim - o);
-        const auto base = intersect(prepare(t), Ray{o, d});
+        const auto base = intersect(t, Ray{o, d});
         hits += base.has_value();
         for (float s : {1e-4f, 1e4f}) {
             const Triangle ts{t.p0 * s, t.p1 * s, t.p2 * s};
-            const auto scaled = intersect(prepare(ts), Ray{o * s, d});
+            const auto scaled = intersect(ts, Ray{o * s, d});
             ASSERT_EQ(base.has_value(), scaled.has_value()) << "case " << i << " scale " << s;
             if (base) {
                 EXPECT_NEAR(scaled->t / s, base->t, 1e-4f * (1 + base->t));
@@ -143,11 +144,25 @@ TEST(Triangle, SmallTriangleFarAwayKeepsItsPrecision) {
     for (float a : {0.2f, 0.33f, 0.5f}) {
         const glm::vec3 target = tiny.p0 + a * (tiny.p1 - tiny.p0) + 0.3f * (tiny.p2 - tiny.p0);
         const Ray ray{origin, glm::normalize(target - origin)};
-        const auto hit = intersect(prepare(tiny), ray);
+        const auto hit = intersect(tiny, ray);
         ASSERT_TRUE(hit) << a;
         EXPECT_NEAR(hit->u, a, 0.01f);
         EXPECT_NEAR(hit->v, 0.3f, 0.01f);
         EXPECT_NEAR(hit->t, glm::length(target - origin), 1e-3f);
+    }
+}
+
+TEST(Triangle, GrazingRayAlongAnEdgeIsNotHitAtTheOrigin) {
+    // The ray runs along the edge (p1, p2), almost in the triangle's plane, and passes exactly
+    // through p2. Computing t as Dt / D0 (from the normal) divided two tiny, noisy numbers and
+    // reported a hit at t ~ 0, behind every corner. The only hit is the vertex p2 at its
+    // distance; t as the barycentric mix of the corners' distances cannot leave their range.
+    const Triangle t{{-0.392847f, 1.707107f, 0.587938f}, {1.22e-16f, 0, 3e-32f}, {0, 2, 0}};
+    for (float y : {-0.1f, -0.5f, -1.0f, -2.0f, -10.0f}) {
+        const auto hit = intersect(t, Ray{{0, y, 0}, {0, 1, 0}});
+        ASSERT_TRUE(hit) << y;  // Vertices are inclusive.
+        EXPECT_FLOAT_EQ(hit->t, 2.0f - y) << y;
+        EXPECT_FLOAT_EQ(hit->v, 1.0f) << y;
     }
 }
 
@@ -172,7 +187,7 @@ TEST(Triangle, ProductionAgreesWithReferenceOnAMillionRandomCases) {
         ray.t_min = (i % 7 == 0) ? 0.5f : 0.0f;
         ray.t_max = (i % 11 == 0) ? 3.0f : std::numeric_limits<float>::infinity();
         const auto ref = intersect_reference(t, ray);
-        const auto fast = intersect(prepare(t), ray);
+        const auto fast = intersect(t, ray);
         hits += ref.has_value();
         // Float results are as good as the problem's conditioning allows: scale tolerances by
         // kappa = |Q| |B| |C| / |D0|, large for rays grazing the plane or sliver triangles.
@@ -194,7 +209,15 @@ TEST(Triangle, ProductionAgreesWithReferenceOnAMillionRandomCases) {
             continue;
         }
         if (ref) {
-            ASSERT_NEAR(fast->t, ref->t, tol * (4.0f + ref->t)) << "case " << i;
+            // t is a mix of the corners' distances along the ray with barycentric weights, so
+            // its error is 1e-6 relative plus the weights' error times the triangle's extent in
+            // depth; without the second term only grazing rays are off, by kappa ulps.
+            const glm::dvec3 dz{glm::dot(glm::dvec3(t.p0 - origin), Q),
+                                glm::dot(glm::dvec3(t.p1 - origin), Q),
+                                glm::dot(glm::dvec3(t.p2 - origin), Q)};
+            const double depth = std::max({dz.x, dz.y, dz.z}) - std::min({dz.x, dz.y, dz.z});
+            ASSERT_NEAR(fast->t, ref->t, 1e-5 * (ref->t + std::max(1.0, kappa) * depth))
+                << "case " << i << " kappa " << kappa;
             ASSERT_NEAR(fast->u, ref->u, tol) << "case " << i;
             ASSERT_NEAR(fast->v, ref->v, tol) << "case " << i;
         }
@@ -221,9 +244,9 @@ TEST(Triangle, SharedEdgesAndVerticesAreWatertight) {
             rim.push_back(centre + (0.5f + 0.4f * u(gen)) *
                                        (std::cos(angle) * axis_a + std::sin(angle) * axis_b));
         }
-        std::vector<PreparedTriangle> tris;
+        std::vector<Triangle> tris;
         for (int k = 0; k < spokes; ++k)
-            tris.push_back(prepare({centre, rim[k], rim[(k + 1) % spokes]}));
+            tris.push_back(Triangle{centre, rim[k], rim[(k + 1) % spokes]});
         for (int r = 0; r < 500; ++r) {
             const glm::vec3 origin{u(gen) * 5, u(gen) * 5, u(gen) * 5};
             const int k = r % spokes;
