@@ -11,6 +11,11 @@ target_link_libraries(glint_geometry PUBLIC glint_base)
 
 add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
+# 8-wide node tests in one AVX2 register instead of two SSE halves (same results). PUBLIC, so
+# that every part of the program is compiled for the same instruction set.
+if(GLINT_AVX2)
+  target_compile_options(glint_accel PUBLIC -mavx2)
+endif()
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -9,14 +10,25 @@
 
 namespace glint {
 
-/// A 4-wide BVH for fast traversal: the binned-SAH binary tree collapsed so that every node holds
-/// up to four children, whose boxes are tested together with SSE, visited nearest first; leaves
-/// hold triangles in packets of four in SoA layout, tested together by the same per-edge Cramer
-/// arithmetic as intersect() in geometry/triangle.h, operation for operation, so that hits (t and
-/// barycentrics) are bit-identical to the scalar intersector's.
+/// Which instructions test a wide node's eight boxes: two SSE halves (any x86-64), or one AVX2
+/// register when the build enables it (GLINT_AVX2). Both give the same bits.
+enum class NodeIsa { sse, avx2 };
+
+/// The fastest node test this build has.
+NodeIsa best_node_isa();
+
+/// An 8-wide BVH for fast traversal: the binned-SAH binary tree collapsed so that every node
+/// holds up to eight children, whose boxes are tested together, visited nearest first. Leaf
+/// triangles sit in one SoA array of four-lane packets, packed so that a leaf of n triangles
+/// spans ceil(n / 4) packets (lanes of other leaves are masked off); four lanes are tested at
+/// once by the same per-edge Cramer arithmetic as intersect() in geometry/triangle.h, operation
+/// for operation, so that hits (t and barycentrics) are bit-identical to the scalar one's. Only
+/// the corners are stored: the normal, needed only for candidate hits, is recomputed in double
+/// exactly as prepare() computes it.
 class WideBvh final : public Accelerator {
   public:
-    explicit WideBvh(std::span<const Triangle> triangles, const BvhOptions& options = {});
+    explicit WideBvh(std::span<const Triangle> triangles, const BvhOptions& options = {},
+                     NodeIsa isa = best_node_isa());
 
     std::optional<Hit> intersect(const Ray& ray) const override;
     bool occluded(const Ray& ray) const override;
@@ -24,26 +36,33 @@ class WideBvh final : public Accelerator {
 
     static std::size_t estimated_build_bytes(std::size_t n);
 
-    /// Four triangles, SoA: p[corner][axis][lane], n[axis][lane]; unused lanes are degenerate.
+    static constexpr int width = 8;
+
+    /// Four triangle slots, SoA: p[corner][axis][lane]; unused slots are all zero.
     struct alignas(16) Packet {
         float p[3][3][4];
-        float n[3][4];
         uint32_t prim[4];
     };
-    /// Four child boxes, SoA, and what each child is.
-    struct alignas(16) Node {
-        float lo[3][4];
-        float hi[3][4];
-        uint32_t child[4];  ///< Inner: node index. Leaf: first packet. Empty slot: ~0.
-        uint32_t count[4];  ///< Leaf: number of packets (> 0). Inner and empty: 0.
+    /// Eight child boxes, SoA, and what each child is.
+    struct alignas(64) Node {
+        float lo[3][width];
+        float hi[3][width];
+        uint32_t child[width];  ///< Inner: node index. Leaf: first triangle slot.
+        uint32_t count[width];  ///< Leaf: number of triangles (> 0). Inner: 0. Empty: ~0.
     };
 
+    std::size_t node_count() const { return nodes_.size(); }
+    std::size_t packet_count() const { return packets_.size(); }
+
   private:
-    template <bool any_hit>
+    template <bool any_hit, NodeIsa isa>
     std::optional<Hit> traverse(const Ray& ray) const;
+    template <bool any_hit>
+    std::optional<Hit> dispatch(const Ray& ray) const;
 
     std::vector<Node> nodes_;
     std::vector<Packet> packets_;
+    NodeIsa isa_;
 };
 
 }  // namespace glint

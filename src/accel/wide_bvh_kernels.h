@@ -1,0 +1,165 @@
+#pragma once
+
+// The SIMD kernels of WideBvh: the slab test of eight boxes, and intersect() of
+// geometry/triangle.cpp on a packet of four triangles. Internal to wide_bvh.cpp and its
+// micro-benchmarks; every kernel gives the same bits as the scalar code it mirrors.
+
+#include <immintrin.h>
+
+#include <limits>
+
+#include "accel/wide_bvh.h"
+
+namespace glint::wide {
+
+/// Per-ray constants broadcast to SSE lanes.
+struct SimdRay {
+    __m128 origin[3], inv_dir[3], dir[3];
+    __m128 shear_x, shear_y, shear_z;
+    int kx, ky, kz;
+};
+
+/// The slab test of geometry/aabb.h for four boxes starting at lane `first` of the node.
+/// Operand order matters: SSE min/max return their second operand when either is NaN, which is
+/// how a NaN bound (a ray in a slab's plane) is ignored exactly as the scalar test ignores it.
+inline __m128 slab4(const WideBvh::Node& node, int first, const SimdRay& r, __m128 t_min,
+                    __m128 t_max, int& mask) {
+    const __m128 widen = _mm_set1_ps(1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon());
+    __m128 lo_t = t_min, hi_t = t_max;
+    for (int a = 0; a < 3; ++a) {
+        const __m128 t0 =
+            _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.lo[a] + first), r.origin[a]), r.inv_dir[a]);
+        const __m128 t1 =
+            _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.hi[a] + first), r.origin[a]), r.inv_dir[a]);
+        const __m128 near = _mm_min_ps(t1, t0);
+        const __m128 far = _mm_mul_ps(_mm_max_ps(t0, t1), widen);
+        lo_t = _mm_max_ps(near, lo_t);
+        hi_t = _mm_min_ps(far, hi_t);
+    }
+    mask = _mm_movemask_ps(_mm_cmple_ps(lo_t, hi_t));
+    return lo_t;
+}
+
+/// All eight boxes with SSE: two halves. Returns the bit mask of boxes entered and stores the
+/// entry distances.
+inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, float t_max,
+                     float* enter) {
+    const __m128 lo = _mm_set1_ps(t_min), hi = _mm_set1_ps(t_max);
+    int m0, m1;
+    _mm_store_ps(enter, slab4(node, 0, r, lo, hi, m0));
+    _mm_store_ps(enter + 4, slab4(node, 4, r, lo, hi, m1));
+    return m0 | m1 << 4;
+}
+
+#ifdef __AVX2__
+/// Per-ray constants broadcast to AVX lanes, for the node test.
+struct SimdRay8 {
+    __m256 origin[3], inv_dir[3];
+};
+
+inline SimdRay8 widen_ray(const SimdRay& r) {
+    SimdRay8 w;
+    for (int a = 0; a < 3; ++a) {
+        w.origin[a] = _mm256_set_m128(r.origin[a], r.origin[a]);
+        w.inv_dir[a] = _mm256_set_m128(r.inv_dir[a], r.inv_dir[a]);
+    }
+    return w;
+}
+
+/// slab8_sse in one AVX register: the same operations lane for lane (min/max keep SSE's
+/// second-operand rule for NaN).
+inline int slab8_avx2(const WideBvh::Node& node, const SimdRay8& r, float t_min, float t_max,
+                      float* enter) {
+    const __m256 widen = _mm256_set1_ps(1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon());
+    __m256 lo_t = _mm256_set1_ps(t_min), hi_t = _mm256_set1_ps(t_max);
+    for (int a = 0; a < 3; ++a) {
+        const __m256 t0 =
+            _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.lo[a]), r.origin[a]), r.inv_dir[a]);
+        const __m256 t1 =
+            _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.hi[a]), r.origin[a]), r.inv_dir[a]);
+        const __m256 near = _mm256_min_ps(t1, t0);
+        const __m256 far = _mm256_mul_ps(_mm256_max_ps(t0, t1), widen);
+        lo_t = _mm256_max_ps(near, lo_t);
+        hi_t = _mm256_min_ps(far, hi_t);
+    }
+    _mm256_store_ps(enter, lo_t);
+    return _mm256_movemask_ps(_mm256_cmp_ps(lo_t, hi_t, _CMP_LE_OQ));
+}
+#endif
+
+/// prepare()'s normal (p1 - p0) x (p2 - p0) for four lanes: the same double-precision
+/// operations, two lanes per register, rounded once to float.
+inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
+    __m128d lo[3][3], hi[3][3];  // [corner][axis], lanes 0-1 and 2-3.
+    for (int c = 0; c < 3; ++c)
+        for (int a = 0; a < 3; ++a) {
+            const __m128 v = _mm_load_ps(pk.p[c][a]);
+            lo[c][a] = _mm_cvtps_pd(v);
+            hi[c][a] = _mm_cvtps_pd(_mm_movehl_ps(v, v));
+        }
+    auto cross = [](__m128d(*p)[3], __m128d out[3]) {
+        __m128d x[3], y[3];
+        for (int a = 0; a < 3; ++a) {
+            x[a] = _mm_sub_pd(p[1][a], p[0][a]);
+            y[a] = _mm_sub_pd(p[2][a], p[0][a]);
+        }
+        // glm::cross: (x.y y.z - y.y x.z, x.z y.x - y.z x.x, x.x y.y - y.x x.y).
+        out[0] = _mm_sub_pd(_mm_mul_pd(x[1], y[2]), _mm_mul_pd(y[1], x[2]));
+        out[1] = _mm_sub_pd(_mm_mul_pd(x[2], y[0]), _mm_mul_pd(y[2], x[0]));
+        out[2] = _mm_sub_pd(_mm_mul_pd(x[0], y[1]), _mm_mul_pd(y[0], x[1]));
+    };
+    __m128d nl[3], nh[3];
+    cross(lo, nl);
+    cross(hi, nh);
+    for (int a = 0; a < 3; ++a) n[a] = _mm_movelh_ps(_mm_cvtpd_ps(nl[a]), _mm_cvtpd_ps(nh[a]));
+}
+
+/// intersect() of geometry/triangle.cpp on four triangles: the same operations in the same
+/// order, so each lane's result equals the scalar one bit for bit. Returns the lanes that hit,
+/// with their t, u, v.
+inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min, __m128 t_max,
+                      __m128& t_out, __m128& u_out, __m128& v_out) {
+    __m128 x[3], y[3], rel[3][3];
+    for (int c = 0; c < 3; ++c) {
+        for (int a = 0; a < 3; ++a) rel[c][a] = _mm_sub_ps(_mm_load_ps(pk.p[c][a]), r.origin[a]);
+        x[c] = _mm_add_ps(rel[c][r.kx], _mm_mul_ps(r.shear_x, rel[c][r.kz]));
+        y[c] = _mm_add_ps(rel[c][r.ky], _mm_mul_ps(r.shear_y, rel[c][r.kz]));
+    }
+    const __m128 e0 = _mm_sub_ps(_mm_mul_ps(x[1], y[2]), _mm_mul_ps(y[1], x[2]));
+    const __m128 e1 = _mm_sub_ps(_mm_mul_ps(x[2], y[0]), _mm_mul_ps(y[2], x[0]));
+    const __m128 e2 = _mm_sub_ps(_mm_mul_ps(x[0], y[1]), _mm_mul_ps(y[0], x[1]));
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 pos = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(e0, zero), _mm_cmpge_ps(e1, zero)),
+                                  _mm_cmpge_ps(e2, zero));
+    const __m128 neg = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(e0, zero), _mm_cmple_ps(e1, zero)),
+                                  _mm_cmple_ps(e2, zero));
+    const __m128 sum = _mm_add_ps(_mm_add_ps(e0, e1), e2);
+    __m128 mask = _mm_and_ps(_mm_or_ps(pos, neg), _mm_cmpneq_ps(sum, zero));
+    if (_mm_movemask_ps(mask) == 0) return 0;
+
+    __m128 n[3];
+    normal4(pk, n);
+    auto dot = [](const __m128 a[3], const __m128 b[3]) {
+        return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a[0], b[0]), _mm_mul_ps(a[1], b[1])),
+                          _mm_mul_ps(a[2], b[2]));
+    };
+    // The two forms of t and the choice between them, as in the scalar code.
+    const __m128 z0 = _mm_mul_ps(r.shear_z, rel[0][r.kz]);
+    const __m128 z1 = _mm_mul_ps(r.shear_z, rel[1][r.kz]);
+    const __m128 z2 = _mm_mul_ps(r.shear_z, rel[2][r.kz]);
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), sum);
+    const __m128 t_bary = _mm_mul_ps(
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)), _mm_mul_ps(e2, z2)), inv);
+    const __m128 t_plane = _mm_div_ps(dot(rel[0], n), dot(r.dir, n));
+    const __m128 z_lo = _mm_min_ps(_mm_min_ps(z0, z1), z2);
+    const __m128 z_hi = _mm_max_ps(_mm_max_ps(z0, z1), z2);
+    const __m128 plane_ok = _mm_and_ps(_mm_cmpge_ps(t_plane, z_lo), _mm_cmple_ps(t_plane, z_hi));
+    const __m128 t = _mm_or_ps(_mm_and_ps(plane_ok, t_plane), _mm_andnot_ps(plane_ok, t_bary));
+    mask = _mm_and_ps(mask, _mm_and_ps(_mm_cmpge_ps(t, t_min), _mm_cmple_ps(t, t_max)));
+    t_out = t;
+    u_out = _mm_mul_ps(e1, inv);
+    v_out = _mm_mul_ps(e2, inv);
+    return _mm_movemask_ps(mask);
+}
+
+}  // namespace glint::wide
