@@ -117,11 +117,10 @@ class Collapser {
 };
 
 /// Bit k set for the slots [first, first + count) that lie in packet p.
-int lane_mask(uint32_t p, uint32_t first, uint32_t count) {
-    const int64_t lo = int64_t(first) - 4 * int64_t(p), hi = lo + count;
-    int mask = 0;
-    for (int k = 0; k < 4; ++k) mask |= (k >= lo && k < hi) << k;
-    return mask;
+inline int lane_mask(uint32_t p, uint32_t first, uint32_t count) {
+    const int64_t lo = std::max<int64_t>(0, int64_t(first) - 4 * int64_t(p));
+    const int64_t hi = std::min<int64_t>(4, int64_t(first) + count - 4 * int64_t(p));
+    return (1 << hi) - (1 << lo);
 }
 
 }  // namespace
@@ -166,6 +165,9 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
         r.inv_dir[a] = _mm_set1_ps(inv_dir[a]);
         r.dir[a] = _mm_set1_ps(ray.dir[a]);
     }
+    r.origin_x = r.origin[frame.kx];
+    r.origin_y = r.origin[frame.ky];
+    r.origin_z = r.origin[frame.kz];
     r.shear_x = _mm_set1_ps(frame.shear_x);
     r.shear_y = _mm_set1_ps(frame.shear_y);
     r.shear_z = _mm_set1_ps(frame.shear_z);
@@ -183,16 +185,15 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     };
     std::array<Entry, max_stack> stack;
     int top = 0;
-    stack[top++] = {0, 0, ray.t_min};
-    while (top > 0) {
-        const Entry e = stack[--top];
-        if (e.t > t_max) continue;
-        if (e.count > 0) {
-            const uint32_t last = (e.index + e.count - 1) / 4;
-            for (uint32_t p = e.index / 4; p <= last; ++p) {
+    Entry current{0, 0, ray.t_min};
+    for (;;) {
+        if (current.count > 0) {
+            const uint32_t first = current.index, count = current.count;
+            const uint32_t last = (first + count - 1) / 4;
+            for (uint32_t p = first / 4; p <= last; ++p) {
                 __m128 t = _mm_setzero_ps(), u = t, v = t;
                 int hits = wide::intersect4(packets_[p], r, t_min, _mm_set1_ps(t_max), t, u, v);
-                hits &= lane_mask(p, e.index, e.count);
+                hits &= lane_mask(p, first, count);
                 if (!hits) continue;
                 alignas(16) float ts[4], us[4], vs[4];
                 _mm_store_ps(ts, t);
@@ -205,34 +206,41 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                         t_max = ts[lane];
                     }
             }
-            continue;
-        }
-        const Node& node = nodes_[e.index];
-        alignas(32) float entry[width];
-        int mask;
+        } else {
+            const Node& node = nodes_[current.index];
+            alignas(32) float entry[width];
+            int mask;
 #ifdef __AVX2__
-        if constexpr (isa == NodeIsa::avx2)
-            mask = wide::slab8_avx2(node, r8, ray.t_min, t_max, entry);
-        else
+            if constexpr (isa == NodeIsa::avx2)
+                mask = wide::slab8_avx2(node, r8, ray.t_min, t_max, entry);
+            else
 #endif
-            mask = wide::slab8_sse(node, r, ray.t_min, t_max, entry);
-        // Push the children far to near so that the nearest is popped first.
-        Entry kids[width];
-        int n = 0;
-        for (; mask; mask &= mask - 1) {
-            const int k = __builtin_ctz(unsigned(mask));
-            if (node.count[k] == empty_slot) continue;
-            const Entry kid{node.child[k], node.count[k], entry[k]};
-            int j = n++;
-            while (j > 0 && kids[j - 1].t < kid.t) {
-                kids[j] = kids[j - 1];
-                --j;
+                mask = wide::slab8_sse(node, r, ray.t_min, t_max, entry);
+            // Insert the children entered into the stack far to near, then continue with the
+            // nearest. Any-hit queries stop at the first hit, wherever it is: no sorting.
+            const int base = top;
+            for (; mask; mask &= mask - 1) {
+                const int k = __builtin_ctz(unsigned(mask));
+                if (node.count[k] == empty_slot) continue;
+                const Entry kid{node.child[k], node.count[k], entry[k]};
+                int j = top++;
+                while (!any_hit && j > base && stack[j - 1].t < kid.t) {
+                    stack[j] = stack[j - 1];
+                    --j;
+                }
+                stack[j] = kid;
             }
-            kids[j] = kid;
+            if (top > base) {
+                current = stack[--top];
+                continue;
+            }
         }
-        for (int k = 0; k < n; ++k) stack[top++] = kids[k];
+        // Pop until an entry that the (possibly shortened) ray still reaches.
+        do {
+            if (top == 0) return best;
+            current = stack[--top];
+        } while (current.t > t_max);
     }
-    return best;
 }
 
 template <bool any_hit>

@@ -15,6 +15,7 @@ namespace glint::wide {
 /// Per-ray constants broadcast to SSE lanes.
 struct SimdRay {
     __m128 origin[3], inv_dir[3], dir[3];
+    __m128 origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
     __m128 shear_x, shear_y, shear_z;
     int kx, ky, kz;
 };
@@ -88,8 +89,23 @@ inline int slab8_avx2(const WideBvh::Node& node, const SimdRay8& r, float t_min,
 #endif
 
 /// prepare()'s normal (p1 - p0) x (p2 - p0) for four lanes: the same double-precision
-/// operations, two lanes per register, rounded once to float.
+/// operations (all four lanes in one AVX register, or two per SSE register), rounded once to
+/// float.
 inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
+#ifdef __AVX__
+    __m256d p[3][3];  // [corner][axis].
+    for (int c = 0; c < 3; ++c)
+        for (int a = 0; a < 3; ++a) p[c][a] = _mm256_cvtps_pd(_mm_load_ps(pk.p[c][a]));
+    __m256d x[3], y[3];
+    for (int a = 0; a < 3; ++a) {
+        x[a] = _mm256_sub_pd(p[1][a], p[0][a]);
+        y[a] = _mm256_sub_pd(p[2][a], p[0][a]);
+    }
+    // glm::cross: (x.y y.z - y.y x.z, x.z y.x - y.z x.x, x.x y.y - y.x x.y).
+    n[0] = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_mul_pd(x[1], y[2]), _mm256_mul_pd(y[1], x[2])));
+    n[1] = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_mul_pd(x[2], y[0]), _mm256_mul_pd(y[2], x[0])));
+    n[2] = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_mul_pd(x[0], y[1]), _mm256_mul_pd(y[0], x[1])));
+#else
     __m128d lo[3][3], hi[3][3];  // [corner][axis], lanes 0-1 and 2-3.
     for (int c = 0; c < 3; ++c)
         for (int a = 0; a < 3; ++a) {
@@ -103,7 +119,6 @@ inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
             x[a] = _mm_sub_pd(p[1][a], p[0][a]);
             y[a] = _mm_sub_pd(p[2][a], p[0][a]);
         }
-        // glm::cross: (x.y y.z - y.y x.z, x.z y.x - y.z x.x, x.x y.y - y.x x.y).
         out[0] = _mm_sub_pd(_mm_mul_pd(x[1], y[2]), _mm_mul_pd(y[1], x[2]));
         out[1] = _mm_sub_pd(_mm_mul_pd(x[2], y[0]), _mm_mul_pd(y[2], x[0]));
         out[2] = _mm_sub_pd(_mm_mul_pd(x[0], y[1]), _mm_mul_pd(y[0], x[1]));
@@ -112,6 +127,7 @@ inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
     cross(lo, nl);
     cross(hi, nh);
     for (int a = 0; a < 3; ++a) n[a] = _mm_movelh_ps(_mm_cvtpd_ps(nl[a]), _mm_cvtpd_ps(nh[a]));
+#endif
 }
 
 /// intersect() of geometry/triangle.cpp on four triangles: the same operations in the same
@@ -119,11 +135,15 @@ inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
 /// with their t, u, v.
 inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min, __m128 t_max,
                       __m128& t_out, __m128& u_out, __m128& v_out) {
-    __m128 x[3], y[3], rel[3][3];
+    // The corners relative to the origin, loaded in the ray's axis order (indexing memory by
+    // kx, ky, kz rather than registers keeps them out of the stack).
+    __m128 x[3], y[3], z[3];
     for (int c = 0; c < 3; ++c) {
-        for (int a = 0; a < 3; ++a) rel[c][a] = _mm_sub_ps(_mm_load_ps(pk.p[c][a]), r.origin[a]);
-        x[c] = _mm_add_ps(rel[c][r.kx], _mm_mul_ps(r.shear_x, rel[c][r.kz]));
-        y[c] = _mm_add_ps(rel[c][r.ky], _mm_mul_ps(r.shear_y, rel[c][r.kz]));
+        const __m128 rx = _mm_sub_ps(_mm_load_ps(pk.p[c][r.kx]), r.origin_x);
+        const __m128 ry = _mm_sub_ps(_mm_load_ps(pk.p[c][r.ky]), r.origin_y);
+        z[c] = _mm_sub_ps(_mm_load_ps(pk.p[c][r.kz]), r.origin_z);
+        x[c] = _mm_add_ps(rx, _mm_mul_ps(r.shear_x, z[c]));
+        y[c] = _mm_add_ps(ry, _mm_mul_ps(r.shear_y, z[c]));
     }
     const __m128 e0 = _mm_sub_ps(_mm_mul_ps(x[1], y[2]), _mm_mul_ps(y[1], x[2]));
     const __m128 e1 = _mm_sub_ps(_mm_mul_ps(x[2], y[0]), _mm_mul_ps(y[2], x[0]));
@@ -137,20 +157,21 @@ inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min,
     __m128 mask = _mm_and_ps(_mm_or_ps(pos, neg), _mm_cmpneq_ps(sum, zero));
     if (_mm_movemask_ps(mask) == 0) return 0;
 
-    __m128 n[3];
+    __m128 n[3], rel0[3];
     normal4(pk, n);
+    for (int a = 0; a < 3; ++a) rel0[a] = _mm_sub_ps(_mm_load_ps(pk.p[0][a]), r.origin[a]);
     auto dot = [](const __m128 a[3], const __m128 b[3]) {
         return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a[0], b[0]), _mm_mul_ps(a[1], b[1])),
                           _mm_mul_ps(a[2], b[2]));
     };
     // The two forms of t and the choice between them, as in the scalar code.
-    const __m128 z0 = _mm_mul_ps(r.shear_z, rel[0][r.kz]);
-    const __m128 z1 = _mm_mul_ps(r.shear_z, rel[1][r.kz]);
-    const __m128 z2 = _mm_mul_ps(r.shear_z, rel[2][r.kz]);
+    const __m128 z0 = _mm_mul_ps(r.shear_z, z[0]);
+    const __m128 z1 = _mm_mul_ps(r.shear_z, z[1]);
+    const __m128 z2 = _mm_mul_ps(r.shear_z, z[2]);
     const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), sum);
     const __m128 t_bary = _mm_mul_ps(
         _mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)), _mm_mul_ps(e2, z2)), inv);
-    const __m128 t_plane = _mm_div_ps(dot(rel[0], n), dot(r.dir, n));
+    const __m128 t_plane = _mm_div_ps(dot(rel0, n), dot(r.dir, n));
     const __m128 z_lo = _mm_min_ps(_mm_min_ps(z0, z1), z2);
     const __m128 z_hi = _mm_max_ps(_mm_max_ps(z0, z1), z2);
     const __m128 plane_ok = _mm_and_ps(_mm_cmpge_ps(t_plane, z_lo), _mm_cmple_ps(t_plane, z_hi));
