@@ -2,9 +2,9 @@
 #   geometry <- accel <- scene <- render <- app, with image used by scene and render.
 # A dependency the wrong way fails to link.
 
-add_library(glint_base INTERFACE)
-target_include_directories(glint_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glint_base INTERFACE glm::glm)
+add_library(glint_base base/parallel_for.cpp)
+target_include_directories(glint_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_base PUBLIC glm::glm Threads::Threads)
 
 add_library(glint_geometry geometry/triangle.cpp)
 target_link_libraries(glint_geometry PUBLIC glint_base)

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "base/parallel_for.h"
+
 namespace glint {
 namespace {
 
@@ -46,47 +48,127 @@ float packets(uint32_t count, const BvhOptions& opt) {
     return float((count + uint32_t(opt.packet_size) - 1) / uint32_t(opt.packet_size));
 }
 
-/// The binned SAH sweep of Wald (2007): bin centroids, then sweep left and right prefix areas.
-Split find_split(std::span<const BuildPrim> prims, std::span<const uint32_t> ids,
-                 const Aabb& centres, const BvhOptions& opt) {
-    Split best;
-    std::vector<Bin> bins(opt.bins);
-    std::vector<float> right_cost(opt.bins);
-    for (int axis = 0; axis < 3; ++axis) {
-        const float lo = centres.lo[axis], extent = centres.hi[axis] - lo;
-        if (!(extent > 0.0f)) continue;
-        const float scale = float(opt.bins) / extent;
-        std::fill(bins.begin(), bins.end(), Bin{});
-        for (uint32_t id : ids) {
-            Bin& bin = bins[bin_of(prims[id].centre[axis], lo, scale, opt.bins)];
-            bin.bounds.extend(prims[id].bounds);
-            ++bin.count;
+struct Task {
+    uint32_t node, begin, end;
+    int depth;
+};
+
+/// The binned SAH build of one subtree into a node array, with scratch space reused across
+/// nodes. Tasks no larger than `defer_size` are not built but handed back, for another thread.
+class SubtreeBuilder {
+  public:
+    SubtreeBuilder(std::span<const BuildPrim> prims, std::span<uint32_t> ids, const BvhOptions& opt)
+        : prims_(prims), ids_(ids), opt_(opt), bins_(opt.bins), right_cost_(opt.bins) {}
+
+    /// Builds the subtree of `root`, whose node already exists in `nodes`; returns its depth.
+    int build(std::vector<BvhNode>& nodes, Task root, uint32_t defer_size,
+              std::vector<Task>* deferred) {
+        int depth = root.depth;
+        std::vector<Task> stack{root};
+        while (!stack.empty()) {
+            const Task task = stack.back();
+            stack.pop_back();
+            const uint32_t count = task.end - task.begin;
+            if (deferred && count <= defer_size && task.node != root.node) {
+                deferred->push_back(task);
+                continue;
+            }
+            depth = std::max(depth, task.depth);
+            Aabb bounds, centres;
+            for (uint32_t i = task.begin; i < task.end; ++i) {
+                bounds.extend(prims_[ids_[i]].bounds);
+                centres.extend(prims_[ids_[i]].centre);
+            }
+            nodes[task.node] = {bounds, task.begin, count};
+            if (count <= 1 || task.depth >= max_depth) continue;
+
+            const std::span<const uint32_t> range(ids_.data() + task.begin, count);
+            const Split split = find_split(range, centres);
+            const float leaf_cost = packets(count, opt_);
+            const float split_cost = opt_.traversal_cost + split.cost / bounds.half_area();
+            uint32_t mid;
+            if (split.axis >= 0 &&
+                (split_cost < leaf_cost || count > uint32_t(opt_.max_leaf_size))) {
+                const int axis = split.axis;
+                const float lo = centres.lo[axis];
+                const float scale = float(opt_.bins) / (centres.hi[axis] - lo);
+                auto first_right = std::partition(
+                    ids_.begin() + task.begin, ids_.begin() + task.end, [&](uint32_t id) {
+                        return bin_of(prims_[id].centre[axis], lo, scale, opt_.bins) < split.bin;
+                    });
+                mid = uint32_t(first_right - ids_.begin());
+            } else if (count > uint32_t(opt_.max_leaf_size)) {
+                // All centroids coincide: no plane separates them, so halve the list instead.
+                mid = task.begin + count / 2;
+            } else {
+                continue;  // Stays a leaf.
+            }
+            const uint32_t left = uint32_t(nodes.size());
+            nodes.push_back({});
+            nodes.push_back({});
+            nodes[task.node].first = left;
+            nodes[task.node].count = 0;
+            stack.push_back({left, task.begin, mid, task.depth + 1});
+            stack.push_back({left + 1, mid, task.end, task.depth + 1});
         }
-        // right_cost[i] = area x count of bins [i, bins).
-        Aabb acc;
-        uint32_t count = 0;
-        for (int i = opt.bins - 1; i > 0; --i) {
-            acc.extend(bins[i].bounds);
-            count += bins[i].count;
-            right_cost[i] = acc.half_area() * packets(count, opt);
-        }
-        acc = Aabb{};
-        count = 0;
-        for (int i = 1; i < opt.bins; ++i) {
-            acc.extend(bins[i - 1].bounds);
-            count += bins[i - 1].count;
-            const float cost = acc.half_area() * packets(count, opt) + right_cost[i];
-            if (count > 0 && count < ids.size() && cost < best.cost) best = {axis, i, cost};
-        }
+        return depth;
     }
-    return best;
+
+  private:
+    /// The binned SAH sweep of Wald (2007): bin centroids, then sweep left and right prefix
+    /// areas.
+    Split find_split(std::span<const uint32_t> ids, const Aabb& centres) {
+        Split best;
+        const int n = opt_.bins;
+        for (int axis = 0; axis < 3; ++axis) {
+            const float lo = centres.lo[axis], extent = centres.hi[axis] - lo;
+            if (!(extent > 0.0f)) continue;
+            const float scale = float(n) / extent;
+            std::fill(bins_.begin(), bins_.end(), Bin{});
+            for (uint32_t id : ids) {
+                Bin& bin = bins_[bin_of(prims_[id].centre[axis], lo, scale, n)];
+                bin.bounds.extend(prims_[id].bounds);
+                ++bin.count;
+            }
+            // right_cost[i] = area x count of bins [i, bins).
+            Aabb acc;
+            uint32_t count = 0;
+            for (int i = n - 1; i > 0; --i) {
+                acc.extend(bins_[i].bounds);
+                count += bins_[i].count;
+                right_cost_[i] = acc.half_area() * packets(count, opt_);
+            }
+            acc = Aabb{};
+            count = 0;
+            for (int i = 1; i < n; ++i) {
+                acc.extend(bins_[i - 1].bounds);
+                count += bins_[i - 1].count;
+                const float cost = acc.half_area() * packets(count, opt_) + right_cost_[i];
+                if (count > 0 && count < ids.size() && cost < best.cost) best = {axis, i, cost};
+            }
+        }
+        return best;
+    }
+
+    std::span<const BuildPrim> prims_;
+    std::span<uint32_t> ids_;
+    const BvhOptions& opt_;
+    std::vector<Bin> bins_;
+    std::vector<float> right_cost_;
+};
+
+/// Subtrees of at most this many triangles are built as separate tasks: a function of n only,
+/// so that the layout never depends on the thread count.
+uint32_t deferred_subtree_size(std::size_t n) {
+    return uint32_t(std::max<std::size_t>(4096, n / 32));
 }
 
 }  // namespace
 
-Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
+BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& opt) {
     std::vector<BuildPrim> prims(triangles.size());
-    std::vector<uint32_t> ids;
+    BvhTree tree;
+    std::vector<uint32_t>& ids = tree.prim_ids;
     ids.reserve(triangles.size());
     for (uint32_t i = 0; i < triangles.size(); ++i) {
         const Triangle& t = triangles[i];
@@ -97,60 +179,56 @@ Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
         prims[i].centre = prims[i].bounds.centre();
         ids.push_back(i);
     }
+    if (ids.empty()) return tree;  // Nothing to hit; traversal checks for the empty tree.
 
-    struct Task {
-        uint32_t node, begin, end;
-        int depth;
+    // The top of the tree, sequentially; subtrees below the deferral size are collected.
+    std::vector<BvhNode>& nodes = tree.nodes;
+    nodes.reserve(2 * ids.size() / std::max(1, opt.max_leaf_size / 2) + 1);
+    nodes.push_back({});
+    std::vector<Task> deferred;
+    tree.depth = SubtreeBuilder(prims, ids, opt)
+                     .build(nodes, {0, 0, uint32_t(ids.size()), 1},
+                            deferred_subtree_size(ids.size()), &deferred);
+
+    // The subtrees, in parallel: each into its own array (root at 0) over its own range of ids.
+    struct Subtree {
+        std::vector<BvhNode> nodes;
+        int depth = 0;
     };
-    nodes_.reserve(2 * ids.size() / std::max(1, opt.max_leaf_size / 2) + 1);
-    nodes_.push_back({});
-    std::vector<Task> stack{{0, 0, uint32_t(ids.size()), 1}};
-    while (!stack.empty()) {
-        const Task task = stack.back();
-        stack.pop_back();
-        depth_ = std::max(depth_, task.depth);
-        Aabb bounds, centres;
-        for (uint32_t i = task.begin; i < task.end; ++i) {
-            bounds.extend(prims[ids[i]].bounds);
-            centres.extend(prims[ids[i]].centre);
-        }
-        const uint32_t count = task.end - task.begin;
-        nodes_[task.node] = {bounds, task.begin, count};
-        if (count <= 1 || task.depth >= max_depth) continue;
+    std::vector<Subtree> subtrees(deferred.size());
+    const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
+    parallel_for_index(int(deferred.size()), threads, [&](int i) {
+        const Task& task = deferred[i];
+        Subtree& sub = subtrees[i];
+        sub.nodes.reserve(2 * (task.end - task.begin) / std::max(1, opt.max_leaf_size / 2) + 1);
+        sub.nodes.push_back({});
+        sub.depth = SubtreeBuilder(prims, ids, opt)
+                        .build(sub.nodes, {0, task.begin, task.end, task.depth}, 0, nullptr);
+    });
 
-        const std::span<const uint32_t> range(ids.data() + task.begin, count);
-        const Split split = find_split(prims, range, centres, opt);
-        const float leaf_cost = packets(count, opt);
-        const float split_cost = opt.traversal_cost + split.cost / bounds.half_area();
-        uint32_t mid;
-        if (split.axis >= 0 && (split_cost < leaf_cost || count > uint32_t(opt.max_leaf_size))) {
-            const int axis = split.axis;
-            const float lo = centres.lo[axis];
-            const float scale = float(opt.bins) / (centres.hi[axis] - lo);
-            auto first_right =
-                std::partition(ids.begin() + task.begin, ids.begin() + task.end, [&](uint32_t id) {
-                    return bin_of(prims[id].centre[axis], lo, scale, opt.bins) < split.bin;
-                });
-            mid = uint32_t(first_right - ids.begin());
-        } else if (count > uint32_t(opt.max_leaf_size)) {
-            // All centroids coincide: no plane separates them, so halve the list instead.
-            mid = task.begin + count / 2;
-        } else {
-            continue;  // Stays a leaf.
-        }
-        const uint32_t left = uint32_t(nodes_.size());
-        nodes_.push_back({});
-        nodes_.push_back({});
-        nodes_[task.node].first = left;
-        nodes_[task.node].count = 0;
-        stack.push_back({left, task.begin, mid, task.depth + 1});
-        stack.push_back({left + 1, mid, task.end, task.depth + 1});
+    // Stitched in task order: the root goes to its placeholder, the rest after the nodes so far,
+    // with inner nodes' child indices moved along.
+    for (std::size_t i = 0; i < subtrees.size(); ++i) {
+        const std::vector<BvhNode>& sub = subtrees[i].nodes;
+        const uint32_t offset = uint32_t(nodes.size()) - 1;  // Local index k lands at offset + k.
+        auto relocated = [&](BvhNode n) {
+            if (!n.is_leaf()) n.first += offset;
+            return n;
+        };
+        nodes[deferred[i].node] = relocated(sub[0]);
+        for (std::size_t k = 1; k < sub.size(); ++k) nodes.push_back(relocated(sub[k]));
+        tree.depth = std::max(tree.depth, subtrees[i].depth);
     }
-    if (ids.empty()) nodes_.clear();  // Nothing to hit; traversal checks for this.
+    return tree;
+}
 
-    triangles_.reserve(ids.size());
-    for (uint32_t id : ids) triangles_.push_back(prepare(triangles[id]));
-    prim_ids_ = std::move(ids);
+Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
+    BvhTree tree = build_bvh_tree(triangles, opt);
+    nodes_ = std::move(tree.nodes);
+    prim_ids_ = std::move(tree.prim_ids);
+    depth_ = tree.depth;
+    triangles_.reserve(prim_ids_.size());
+    for (uint32_t id : prim_ids_) triangles_.push_back(prepare(triangles[id]));
 }
 
 template <bool any_hit>

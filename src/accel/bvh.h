@@ -16,7 +16,30 @@ struct BvhOptions {
     float traversal_cost = 1;  ///< Cost of visiting a node, relative to one triangle test.
     /// Triangles tested at once in a leaf: the SAH counts a leaf's cost in packets of this many.
     int packet_size = 1;
+    /// Build threads (0 = all hardware threads). The tree is the same for any number.
+    int threads = 0;
 };
+
+/// A node of a flat binary BVH: children adjacent, left first.
+struct BvhNode {
+    Aabb bounds;
+    uint32_t first;  ///< Leaf: first triangle; inner node: index of the left child.
+    uint32_t count;  ///< Leaf: number of triangles; 0 for an inner node.
+    bool is_leaf() const { return count != 0; }
+};
+
+/// A binary BVH's topology: nodes (nodes[0] is the root; empty: no triangles), the leaf order
+/// of the triangles (leaf order -> the caller's index) and the depth.
+struct BvhTree {
+    std::vector<BvhNode> nodes;
+    std::vector<uint32_t> prim_ids;
+    int depth = 0;
+};
+
+/// Builds the tree with the binned SAH (Wald 2007). Subtrees below a size that depends only on
+/// the number of triangles are built in parallel and laid out in a fixed order, so the result
+/// is bit for bit the same for any number of threads.
+BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& options);
 
 /// A binary BVH over triangles, built with the binned surface-area heuristic, stored as a flat
 /// array of nodes (children adjacent, left first) with the triangles reordered into leaf order.
@@ -36,13 +59,7 @@ class Bvh final : public Accelerator {
     std::size_t node_count() const { return nodes_.size(); }
     int depth() const { return depth_; }
 
-    /// A node of the flat array: children adjacent, left first.
-    struct Node {
-        Aabb bounds;
-        uint32_t first;  ///< Leaf: first triangle; inner node: index of the left child.
-        uint32_t count;  ///< Leaf: number of triangles; 0 for an inner node.
-        bool is_leaf() const { return count != 0; }
-    };
+    using Node = BvhNode;
 
     /// The tree, for building other layouts from it (nodes_[0] is the root; empty: no triangles).
     const std::vector<Node>& nodes() const { return nodes_; }

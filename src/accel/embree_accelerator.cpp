@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace glint {
 
@@ -43,9 +44,10 @@ std::optional<Hit> trace(RTCScene scene, const Ray& ray, RTCIntersectContextFlag
 
 }  // namespace
 
-EmbreeAccelerator::EmbreeAccelerator(std::span<const Triangle> triangles)
+EmbreeAccelerator::EmbreeAccelerator(std::span<const Triangle> triangles, int threads)
     : impl_(std::make_unique<Impl>()) {
-    impl_->device = rtcNewDevice(nullptr);
+    const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+    impl_->device = rtcNewDevice(config.c_str());
     if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
     rtcSetDeviceMemoryMonitorFunction(impl_->device, count_bytes, &impl_->bytes);
     impl_->scene = rtcNewScene(impl_->device);

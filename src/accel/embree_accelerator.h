@@ -11,10 +11,11 @@ namespace glint {
 
 /// Intel Embree 3 behind the Accelerator interface: the yardstick for glint's own BVH in
 /// `glint bench`. Built only when Embree is installed (GLINT_HAS_EMBREE). Embree is used as its
-/// documentation recommends for a static scene: default device, default build quality.
+/// documentation recommends for a static scene: default device, default build quality; only its
+/// build threads are set, to match glint's (0 = Embree's default, all cores).
 class EmbreeAccelerator final : public Accelerator {
   public:
-    explicit EmbreeAccelerator(std::span<const Triangle> triangles);
+    explicit EmbreeAccelerator(std::span<const Triangle> triangles, int threads = 0);
     ~EmbreeAccelerator() override;
     EmbreeAccelerator(const EmbreeAccelerator&) = delete;
     EmbreeAccelerator& operator=(const EmbreeAccelerator&) = delete;

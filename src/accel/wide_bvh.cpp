@@ -32,10 +32,10 @@ void clear_slot(WideBvh::Node& node, int k) {
 /// collapse). Leaves are packed into the packet array as they are met, depth first.
 class Collapser {
   public:
-    Collapser(const Bvh& bvh, std::span<const Triangle> triangles,
+    Collapser(const BvhTree& tree, std::span<const Triangle> triangles,
               std::vector<WideBvh::Node>& nodes, std::vector<WideBvh::Packet>& packets)
-        : bin_(bvh.nodes()),
-          ids_(bvh.prim_ids()),
+        : bin_(tree.nodes),
+          ids_(tree.prim_ids),
           triangles_(triangles),
           nodes_(nodes),
           packets_(packets) {}
@@ -73,7 +73,7 @@ class Collapser {
     }
 
     void set_child(uint32_t wide_index, int k, uint32_t bin_index) {
-        const Bvh::Node& b = bin_[bin_index];
+        const BvhNode& b = bin_[bin_index];
         for (int a = 0; a < 3; ++a) {
             nodes_[wide_index].lo[a][k] = b.bounds.lo[a];
             nodes_[wide_index].hi[a][k] = b.bounds.hi[a];
@@ -108,7 +108,7 @@ class Collapser {
         return start;
     }
 
-    const std::vector<Bvh::Node>& bin_;
+    const std::vector<BvhNode>& bin_;
     const std::vector<uint32_t>& ids_;
     std::span<const Triangle> triangles_;
     std::vector<WideBvh::Node>& nodes_;
@@ -139,10 +139,10 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
     BvhOptions binary = options;
     binary.packet_size = 4;
     binary.max_leaf_size = 8;
-    const Bvh bvh(triangles, binary);
-    nodes_.reserve(bvh.nodes().size() / 6 + 1);
+    const BvhTree tree = build_bvh_tree(triangles, binary);
+    nodes_.reserve(tree.nodes.size() / 6 + 1);
     packets_.reserve(triangles.size() / 3 + 1);
-    Collapser(bvh, triangles, nodes_, packets_).run();
+    Collapser(tree, triangles, nodes_, packets_).run();
     nodes_.shrink_to_fit();
     packets_.shrink_to_fit();
 }

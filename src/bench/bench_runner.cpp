@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "accel/bvh.h"
@@ -47,14 +48,25 @@ uint64_t trace_all(const std::vector<Ray>& rays, int threads, Query&& query) {
     return hits;
 }
 
+/// The build setting that gives a kernel `threads` build threads.
+template <typename Accel>
+auto build_threads(int threads) {
+    if constexpr (std::is_same_v<Accel, WideBvh>)
+        return BvhOptions{.threads = threads};
+    else
+        return threads;
+}
+
 /// Measures one kernel: Accel is the concrete type, so its calls are not virtual.
 template <typename Accel, typename Primary>
 KernelFigures measure(const Scene& scene, const std::vector<Triangle>& triangles,
                       const RaySets& rays, const CameraSpec& camera_spec,
                       const BenchSettings& settings, int threads, Primary&& primary) {
     KernelFigures f;
-    f.build_ms = 1e3 * median_seconds(settings.repeat, [&] { Accel probe(triangles); });
-    const Accel accel(triangles);
+    f.build_ms = 1e3 * median_seconds(settings.repeat, [&] {
+                     Accel probe(triangles, build_threads<Accel>(threads));
+                 });
+    const Accel accel(triangles, build_threads<Accel>(threads));
     f.bytes_per_triangle =
         double(accel.memory_bytes()) / double(std::max<std::size_t>(1, triangles.size()));
     auto mrays = [&](const std::vector<Ray>& set, auto&& query, uint64_t& hits) {

@@ -1,8 +1,9 @@
 #pragma once
 
-#include <cstddef>
 #include <functional>
 #include <stop_token>
+
+#include "base/parallel_for.h"
 
 namespace glint {
 
@@ -18,13 +19,5 @@ struct Tile {
 /// skipped. A stop request skips the remaining tiles too; tiles already started finish.
 void parallel_for_tiles(int width, int height, int tile_size, int threads,
                         const std::function<void(const Tile&)>& body, std::stop_token stop = {});
-
-/// Runs body(begin, end) over [0, count) in chunks of `chunk` items on `threads` threads, with the
-/// same scheduling and exception rules as parallel_for_tiles.
-void parallel_for_chunks(std::size_t count, std::size_t chunk, int threads,
-                         const std::function<void(std::size_t, std::size_t)>& body);
-
-/// The number of hardware threads (at least 1).
-int hardware_threads();
 
 }  // namespace glint

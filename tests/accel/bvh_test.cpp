@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <random>
@@ -130,6 +131,38 @@ TEST(Bvh, SahTreeIsShallowAndCompact) {
     const Bvh bvh(tris);
     EXPECT_LT(bvh.depth(), 40);
     EXPECT_LT(bvh.memory_bytes(), tris.size() * 120);
+}
+
+TEST(Bvh, ParallelBuildGivesTheSameTreeForAnyThreadCount) {
+    // Large enough for dozens of subtrees to be built as separate tasks.
+    const auto tris = random_soup(150000, 8, 0.02f);
+    const BvhTree one = build_bvh_tree(tris, BvhOptions{.threads = 1});
+    ASSERT_GT(one.nodes.size(), 10000u);
+    for (int threads : {2, 3, 8}) {
+        const BvhTree many = build_bvh_tree(tris, BvhOptions{.threads = threads});
+        ASSERT_EQ(many.nodes.size(), one.nodes.size()) << threads;
+        EXPECT_EQ(many.prim_ids, one.prim_ids) << threads;
+        EXPECT_EQ(many.depth, one.depth) << threads;
+        for (std::size_t i = 0; i < one.nodes.size(); ++i) {
+            const BvhNode &a = one.nodes[i], &b = many.nodes[i];
+            ASSERT_TRUE(a.first == b.first && a.count == b.count && a.bounds.lo == b.bounds.lo &&
+                        a.bounds.hi == b.bounds.hi)
+                << "node " << i << ", " << threads << " threads";
+        }
+    }
+    // Every triangle is in exactly one leaf, and each inner node's box holds its children's.
+    std::vector<int> seen(tris.size(), 0);
+    for (const BvhNode& n : one.nodes) {
+        if (n.is_leaf()) {
+            for (uint32_t i = n.first; i < n.first + n.count; ++i) ++seen[one.prim_ids[i]];
+            continue;
+        }
+        for (const BvhNode& c : {one.nodes[n.first], one.nodes[n.first + 1]}) {
+            EXPECT_EQ(glm::min(n.bounds.lo, c.bounds.lo), n.bounds.lo);
+            EXPECT_EQ(glm::max(n.bounds.hi, c.bounds.hi), n.bounds.hi);
+        }
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(tris.size()));
 }
 
 }  // namespace

@@ -100,5 +100,35 @@ TEST(WideBvh, EmptyAndNonFiniteInput) {
     EXPECT_FALSE(wide.intersect(Ray{{0, 0, 5}, {nan, 0, -1}}));
 }
 
+TEST(WideBvh, SseAndAvx2NodeTestsGiveTheSameHits) {
+    if (best_node_isa() != NodeIsa::avx2) GTEST_SKIP() << "built without AVX2 (GLINT_AVX2=OFF)";
+    const auto tris = soup(20000, 11, 0.05f);
+    const WideBvh sse(tris, {}, NodeIsa::sse), avx2(tris, {}, NodeIsa::avx2);
+    std::mt19937 gen(12);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int hits = 0;
+    for (int i = 0; i < 50000; ++i) {
+        Ray ray{{2 * u(gen), 2 * u(gen), 2 * u(gen)},
+                glm::normalize(glm::vec3{u(gen), u(gen), u(gen)})};
+        if (i % 4 == 1) ray.dir = glm::normalize(glm::vec3{0, u(gen), u(gen)});
+        if (i % 3 == 0) ray.t_max = 1.5f;
+        const auto a = sse.intersect(ray), b = avx2.intersect(ray);
+        ASSERT_EQ(a.has_value(), b.has_value()) << i;
+        ASSERT_EQ(sse.occluded(ray), avx2.occluded(ray)) << i;
+        if (!a) continue;
+        ++hits;
+        ASSERT_TRUE(a->t == b->t && a->u == b->u && a->v == b->v && a->prim == b->prim) << i;
+    }
+    EXPECT_GT(hits, 5000);
+}
+
+TEST(WideBvh, LeavesShareFewPacketsAndMemoryStaysUnder64BytesPerTriangle) {
+    const auto tris = soup(100000, 13, 0.01f);
+    const WideBvh wide(tris);
+    // A leaf of n triangles spans ceil(n / 4) packets; packing them leaves few lanes empty.
+    EXPECT_GT(double(tris.size()) / (4.0 * double(wide.packet_count())), 0.85);
+    EXPECT_LT(wide.memory_bytes(), tris.size() * 64);
+}
+
 }  // namespace
 }  // namespace glint
