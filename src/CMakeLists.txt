@@ -48,3 +48,11 @@ target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::C
 add_executable(glint app/main.cpp)
 target_link_libraries(glint PRIVATE glint_app)
 set_target_properties(glint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Micro-benchmarks of the kernels (Google Benchmark), when the library is installed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(glint-microbench bench/microbench_main.cpp)
+  target_link_libraries(glint-microbench PRIVATE glint_accel benchmark::benchmark)
+  set_target_properties(glint-microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
