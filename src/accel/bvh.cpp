@@ -18,7 +18,8 @@ struct BuildPrim {
 };
 
 struct Bin {
-    Aabb bounds;
+    Aabb bounds;   ///< Of the triangles.
+    Aabb centres;  ///< Of their centroids: a child's centroid box, without another pass.
     uint32_t count = 0;
 };
 
@@ -48,9 +49,13 @@ float packets(uint32_t count, const BvhOptions& opt) {
     return float((count + uint32_t(opt.packet_size) - 1) / uint32_t(opt.packet_size));
 }
 
+/// A node to build over ids [begin, end), with its box and centroid box when the parent's
+/// bins already gave them (known = false: computed by a pass over the range).
 struct Task {
     uint32_t node, begin, end;
     int depth;
+    Aabb bounds, centres;
+    bool known = false;
 };
 
 /// The binned SAH build of one subtree into a node array, with scratch space reused across
@@ -58,7 +63,7 @@ struct Task {
 class SubtreeBuilder {
   public:
     SubtreeBuilder(std::span<const BuildPrim> prims, std::span<uint32_t> ids, const BvhOptions& opt)
-        : prims_(prims), ids_(ids), opt_(opt), bins_(opt.bins), right_cost_(opt.bins) {}
+        : prims_(prims), ids_(ids), opt_(opt), bins_(3 * opt.bins), right_cost_(opt.bins) {}
 
     /// Builds the subtree of `root`, whose node already exists in `nodes`; returns its depth.
     int build(std::vector<BvhNode>& nodes, Task root, uint32_t defer_size,
@@ -66,7 +71,7 @@ class SubtreeBuilder {
         int depth = root.depth;
         std::vector<Task> stack{root};
         while (!stack.empty()) {
-            const Task task = stack.back();
+            Task task = stack.back();
             stack.pop_back();
             const uint32_t count = task.end - task.begin;
             if (deferred && count <= defer_size && task.node != root.node) {
@@ -74,75 +79,97 @@ class SubtreeBuilder {
                 continue;
             }
             depth = std::max(depth, task.depth);
-            Aabb bounds, centres;
-            for (uint32_t i = task.begin; i < task.end; ++i) {
-                bounds.extend(prims_[ids_[i]].bounds);
-                centres.extend(prims_[ids_[i]].centre);
+            if (!task.known) {
+                for (uint32_t i = task.begin; i < task.end; ++i) {
+                    task.bounds.extend(prims_[ids_[i]].bounds);
+                    task.centres.extend(prims_[ids_[i]].centre);
+                }
             }
+            const Aabb& bounds = task.bounds;
             nodes[task.node] = {bounds, task.begin, count};
             if (count <= 1 || task.depth >= max_depth) continue;
 
             const std::span<const uint32_t> range(ids_.data() + task.begin, count);
-            const Split split = find_split(range, centres);
+            const Split split = find_split(range, task.centres);
             const float leaf_cost = packets(count, opt_);
             const float split_cost = opt_.traversal_cost + split.cost / bounds.half_area();
-            uint32_t mid;
+            Task left{0, task.begin, 0, task.depth + 1, {}, {}, false};
+            Task right{0, 0, task.end, task.depth + 1, {}, {}, false};
             if (split.axis >= 0 &&
                 (split_cost < leaf_cost || count > uint32_t(opt_.max_leaf_size))) {
                 const int axis = split.axis;
-                const float lo = centres.lo[axis];
-                const float scale = float(opt_.bins) / (centres.hi[axis] - lo);
+                const float lo = task.centres.lo[axis];
+                const float scale = float(opt_.bins) / (task.centres.hi[axis] - lo);
                 auto first_right = std::partition(
                     ids_.begin() + task.begin, ids_.begin() + task.end, [&](uint32_t id) {
                         return bin_of(prims_[id].centre[axis], lo, scale, opt_.bins) < split.bin;
                     });
-                mid = uint32_t(first_right - ids_.begin());
+                left.end = right.begin = uint32_t(first_right - ids_.begin());
+                // The children's boxes are the unions of their bins'.
+                const Bin* bins = &bins_[axis * opt_.bins];
+                for (int b = 0; b < opt_.bins; ++b) {
+                    Task& side = b < split.bin ? left : right;
+                    side.bounds.extend(bins[b].bounds);
+                    side.centres.extend(bins[b].centres);
+                }
+                left.known = right.known = true;
             } else if (count > uint32_t(opt_.max_leaf_size)) {
                 // All centroids coincide: no plane separates them, so halve the list instead.
-                mid = task.begin + count / 2;
+                left.end = right.begin = task.begin + count / 2;
             } else {
                 continue;  // Stays a leaf.
             }
-            const uint32_t left = uint32_t(nodes.size());
+            left.node = uint32_t(nodes.size());
+            right.node = left.node + 1;
             nodes.push_back({});
             nodes.push_back({});
-            nodes[task.node].first = left;
+            nodes[task.node].first = left.node;
             nodes[task.node].count = 0;
-            stack.push_back({left, task.begin, mid, task.depth + 1});
-            stack.push_back({left + 1, mid, task.end, task.depth + 1});
+            stack.push_back(left);
+            stack.push_back(right);
         }
         return depth;
     }
 
   private:
-    /// The binned SAH sweep of Wald (2007): bin centroids, then sweep left and right prefix
-    /// areas.
+    /// The binned SAH sweep of Wald (2007): bin centroids on all three axes in one pass over
+    /// the triangles, then sweep left and right prefix areas. The bins of every axis are kept,
+    /// for the children's boxes.
     Split find_split(std::span<const uint32_t> ids, const Aabb& centres) {
         Split best;
         const int n = opt_.bins;
+        std::fill(bins_.begin(), bins_.end(), Bin{});
+        glm::vec3 scale;
         for (int axis = 0; axis < 3; ++axis) {
-            const float lo = centres.lo[axis], extent = centres.hi[axis] - lo;
-            if (!(extent > 0.0f)) continue;
-            const float scale = float(n) / extent;
-            std::fill(bins_.begin(), bins_.end(), Bin{});
-            for (uint32_t id : ids) {
-                Bin& bin = bins_[bin_of(prims_[id].centre[axis], lo, scale, n)];
-                bin.bounds.extend(prims_[id].bounds);
+            const float extent = centres.hi[axis] - centres.lo[axis];
+            scale[axis] = extent > 0.0f ? float(n) / extent : 0.0f;
+        }
+        for (uint32_t id : ids) {
+            const BuildPrim& prim = prims_[id];
+            for (int axis = 0; axis < 3; ++axis) {
+                Bin& bin =
+                    bins_[axis * n + bin_of(prim.centre[axis], centres.lo[axis], scale[axis], n)];
+                bin.bounds.extend(prim.bounds);
+                bin.centres.extend(prim.centre);
                 ++bin.count;
             }
+        }
+        for (int axis = 0; axis < 3; ++axis) {
+            if (!(centres.hi[axis] - centres.lo[axis] > 0.0f)) continue;
+            const Bin* bins = &bins_[axis * n];
             // right_cost[i] = area x count of bins [i, bins).
             Aabb acc;
             uint32_t count = 0;
             for (int i = n - 1; i > 0; --i) {
-                acc.extend(bins_[i].bounds);
-                count += bins_[i].count;
+                acc.extend(bins[i].bounds);
+                count += bins[i].count;
                 right_cost_[i] = acc.half_area() * packets(count, opt_);
             }
             acc = Aabb{};
             count = 0;
             for (int i = 1; i < n; ++i) {
-                acc.extend(bins_[i - 1].bounds);
-                count += bins_[i - 1].count;
+                acc.extend(bins[i - 1].bounds);
+                count += bins[i - 1].count;
                 const float cost = acc.half_area() * packets(count, opt_) + right_cost_[i];
                 if (count > 0 && count < ids.size() && cost < best.cost) best = {axis, i, cost};
             }
@@ -153,7 +180,7 @@ class SubtreeBuilder {
     std::span<const BuildPrim> prims_;
     std::span<uint32_t> ids_;
     const BvhOptions& opt_;
-    std::vector<Bin> bins_;
+    std::vector<Bin> bins_;  ///< bins per axis, axis after axis.
     std::vector<float> right_cost_;
 };
 
@@ -187,7 +214,7 @@ BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& op
     nodes.push_back({});
     std::vector<Task> deferred;
     tree.depth = SubtreeBuilder(prims, ids, opt)
-                     .build(nodes, {0, 0, uint32_t(ids.size()), 1},
+                     .build(nodes, {0, 0, uint32_t(ids.size()), 1, {}, {}, false},
                             deferred_subtree_size(ids.size()), &deferred);
 
     // The subtrees, in parallel: each into its own array (root at 0) over its own range of ids.
@@ -202,8 +229,11 @@ BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& op
         Subtree& sub = subtrees[i];
         sub.nodes.reserve(2 * (task.end - task.begin) / std::max(1, opt.max_leaf_size / 2) + 1);
         sub.nodes.push_back({});
-        sub.depth = SubtreeBuilder(prims, ids, opt)
-                        .build(sub.nodes, {0, task.begin, task.end, task.depth}, 0, nullptr);
+        sub.depth =
+            SubtreeBuilder(prims, ids, opt)
+                .build(sub.nodes,
+                       {0, task.begin, task.end, task.depth, task.bounds, task.centres, task.known},
+                       0, nullptr);
     });
 
     // Stitched in task order: the root goes to its placeholder, the rest after the nodes so far,
