@@ -230,6 +230,14 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                 }
                 stack[j] = kid;
             }
+            // Fetch every child entered while the nearest is processed: large scenes wait on
+            // memory more than they compute.
+            for (int k = base; k < top; ++k) {
+                const char* p = stack[k].count > 0
+                                    ? reinterpret_cast<const char*>(&packets_[stack[k].index / 4])
+                                    : reinterpret_cast<const char*>(&nodes_[stack[k].index]);
+                for (int line = 0; line < 4; ++line) _mm_prefetch(p + 64 * line, _MM_HINT_T0);
+            }
             if (top > base) {
                 current = stack[--top];
                 continue;
