@@ -2,15 +2,20 @@
 #   geometry <- accel <- scene <- render <- app, with image used by scene and render.
 # A dependency the wrong way fails to link.
 
-add_library(glint_base INTERFACE)
-target_include_directories(glint_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glint_base INTERFACE glm::glm)
+add_library(glint_base base/parallel_for.cpp)
+target_include_directories(glint_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_base PUBLIC glm::glm Threads::Threads)
 
 add_library(glint_geometry geometry/triangle.cpp)
 target_link_libraries(glint_geometry PUBLIC glint_base)
 
 add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
+# 8-wide node tests in one AVX2 register instead of two SSE halves (same results). PUBLIC, so
+# that every part of the program is compiled for the same instruction set.
+if(GLINT_AVX2)
+  target_compile_options(glint_accel PUBLIC -mavx2)
+endif()
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
   image/atomic_write.cpp image/frame_tiling.cpp image/exr_parts.cpp image/mipmap.cpp
@@ -48,3 +53,11 @@ target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::C
 add_executable(glint app/main.cpp)
 target_link_libraries(glint PRIVATE glint_app)
 set_target_properties(glint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Micro-benchmarks of the kernels (Google Benchmark), when the library is installed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(glint-microbench bench/microbench_main.cpp)
+  target_link_libraries(glint-microbench PRIVATE glint_accel benchmark::benchmark)
+  set_target_properties(glint-microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

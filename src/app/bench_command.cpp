@@ -17,6 +17,7 @@ nlohmann::json to_json(const KernelFigures& f) {
             {"diffuse_mrays", f.diffuse_mrays},
             {"shadow_mrays", f.shadow_mrays},
             {"render_msamples", f.render_msamples},
+            {"render_mrays", f.render_mrays},
             {"hits", {f.primary_hits, f.diffuse_hits, f.shadow_hits}}};
 }
 
@@ -51,7 +52,8 @@ void print_table(const BenchReport& r) {
     row("primary Mrays/s", g.primary_mrays, em.primary_mrays, false);
     row("diffuse Mrays/s", g.diffuse_mrays, em.diffuse_mrays, false);
     row("shadow Mrays/s", g.shadow_mrays, em.shadow_mrays, false);
-    row("render Msamples/s", g.render_msamples, em.render_msamples, false);
+    row("path Msamples/s", g.render_msamples, em.render_msamples, false);
+    row("path Mrays/s", g.render_mrays, em.render_mrays, false);
     if (e && (g.primary_hits != e->primary_hits || g.diffuse_hits != e->diffuse_hits ||
               g.shadow_hits != e->shadow_hits))
         std::printf("note: hit counts differ (glint %llu/%llu/%llu, embree %llu/%llu/%llu)\n",

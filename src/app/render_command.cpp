@@ -129,7 +129,9 @@ int run_render(const RenderArgs& args) {
     // Recorded before rendering, so the scene's identity is that of the file just loaded.
     const FrameInfo frame{window.x0, window.y0, size.x, size.y,
                           render_settings(args, size.x, size.y)};
-    const WideBvh bvh(scene_triangles(scene));
+    BvhOptions bvh_options;
+    bvh_options.threads = args.threads;  // --threads bounds the build too.
+    const WideBvh bvh(scene_triangles(scene), bvh_options);
     const Tracer tracer(scene, bvh);
     const std::unique_ptr<Integrator> integrator =
         make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());

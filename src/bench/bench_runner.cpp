@@ -4,12 +4,13 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "accel/bvh.h"
 #include "accel/wide_bvh.h"
-#include "render/direct_integrator.h"
 #include "render/parallel.h"
+#include "render/path_integrator.h"
 #include "render/renderer.h"
 #ifdef GLINT_HAS_EMBREE
 #include "accel/embree_accelerator.h"
@@ -47,14 +48,25 @@ uint64_t trace_all(const std::vector<Ray>& rays, int threads, Query&& query) {
     return hits;
 }
 
+/// The build setting that gives a kernel `threads` build threads.
+template <typename Accel>
+auto build_threads(int threads) {
+    if constexpr (std::is_same_v<Accel, WideBvh>)
+        return BvhOptions{.threads = threads};
+    else
+        return threads;
+}
+
 /// Measures one kernel: Accel is the concrete type, so its calls are not virtual.
 template <typename Accel, typename Primary>
 KernelFigures measure(const Scene& scene, const std::vector<Triangle>& triangles,
                       const RaySets& rays, const CameraSpec& camera_spec,
                       const BenchSettings& settings, int threads, Primary&& primary) {
     KernelFigures f;
-    f.build_ms = 1e3 * median_seconds(settings.repeat, [&] { Accel probe(triangles); });
-    const Accel accel(triangles);
+    f.build_ms = 1e3 * median_seconds(settings.repeat, [&] {
+                     Accel probe(triangles, build_threads<Accel>(threads));
+                 });
+    const Accel accel(triangles, build_threads<Accel>(threads));
     f.bytes_per_triangle =
         double(accel.memory_bytes()) / double(std::max<std::size_t>(1, triangles.size()));
     auto mrays = [&](const std::vector<Ray>& set, auto&& query, uint64_t& hits) {
@@ -71,15 +83,19 @@ KernelFigures measure(const Scene& scene, const std::vector<Triangle>& triangles
 
     const Tracer tracer(scene, accel);
     const Environment environment = default_environment(scene);
-    const DirectIntegrator integrator(tracer, environment);
+    // The full path tracer at its default depth: the workload users run, shading included.
+    const PathTracer integrator(tracer, environment, PathOptions{});
     RenderOptions options;
     options.width = settings.width;
     options.height = settings.height;
     options.spp = 1;
     options.threads = threads;
     const Camera camera(camera_spec, settings.width, settings.height);
-    const double s = median_seconds(settings.repeat, [&] { render(camera, integrator, options); });
+    RenderStats stats;  // The same rays every repeat: the render is deterministic.
+    const double s =
+        median_seconds(settings.repeat, [&] { render(camera, integrator, options, &stats); });
     f.render_msamples = double(settings.width) * settings.height / s * 1e-6;
+    f.render_mrays = double(stats.rays) / s * 1e-6;
     return f;
 }
 

@@ -13,7 +13,8 @@ struct KernelFigures {
     double build_ms = 0;
     double bytes_per_triangle = 0;
     double primary_mrays = 0, diffuse_mrays = 0, shadow_mrays = 0;
-    double render_msamples = 0;  ///< The direct-lighting render at 1 spp, Msamples/s.
+    double render_msamples = 0;  ///< The path-traced render at 1 spp, Msamples/s.
+    double render_mrays = 0;     ///< The same render's rays (camera, bounce, shadow), Mrays/s.
     uint64_t primary_hits = 0, diffuse_hits = 0, shadow_hits = 0;
 };
 

@@ -10,7 +10,9 @@
 namespace glint {
 namespace {
 
-Scene cornell() { return load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf"); }
+Scene cornell() {
+    return load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf");
+}
 
 TEST(RaySets, SameSeedSameRaysAndOneSecondaryPerPrimaryHit) {
     const Scene scene = cornell();
@@ -50,6 +52,7 @@ TEST(Bench, ReportsEveryFigureAndKernelsAgreeOnHits) {
     EXPECT_GT(r.glint.diffuse_mrays, 0.0);
     EXPECT_GT(r.glint.shadow_mrays, 0.0);
     EXPECT_GT(r.glint.render_msamples, 0.0);
+    EXPECT_GE(r.glint.render_mrays, r.glint.render_msamples);  // At least the camera ray each.
     EXPECT_EQ(r.glint.primary_hits, r.diffuse_rays);  // Every primary hit spawned a bounce.
     EXPECT_EQ(r.embree.has_value(), bench_has_embree());
     if (r.embree) {
