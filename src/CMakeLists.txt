@@ -12,7 +12,8 @@ target_link_libraries(glint_geometry PUBLIC glint_base)
 add_library(glint_accel accel/bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 
-add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp)
+add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
+  image/channel_image.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 add_library(glint_scene
@@ -34,10 +35,16 @@ if(GLINT_HAS_EMBREE)
   target_compile_definitions(glint_bench PRIVATE GLINT_HAS_EMBREE)
 endif()
 
+# glint check: golden-image regression testing (manifests, comparison, reports).
+add_library(glint_check
+  check/manifest.cpp check/render_flags.cpp check/case_compare.cpp check/render_jobs.cpp
+  check/case_report.cpp check/html_report.cpp check/junit_report.cpp check/bless.cpp)
+target_link_libraries(glint_check PUBLIC glint_image PRIVATE nlohmann_json::nlohmann_json)
+
 add_library(glint_app
   app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
-  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp)
-target_link_libraries(glint_app PUBLIC glint_render glint_bench PRIVATE CLI11::CLI11
+  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp app/check_command.cpp)
+target_link_libraries(glint_app PUBLIC glint_render glint_bench glint_check PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 add_executable(glint app/main.cpp)

@@ -77,6 +77,20 @@ void check_render_args(const RenderArgs& a) {
                                    "output would overwrite the input scene: " + a.output.string());
 }
 
+void add_check_options(CLI::App& check, CheckArgs& k) {
+    check.add_option("manifest", k.input, "A JSON manifest, or a folder of X.gltf + X.golden.*")
+        ->required()
+        ->check(CLI::ExistingPath);
+    check.add_option("--out", k.out_dir, "Folder for new renders and diffs (default: temporary)");
+    check.add_option("--report", k.report, "Write an HTML report (images beside it)");
+    check.add_option("--junit", k.junit, "Write a JUnit XML file");
+    check.add_flag("--update", k.update, "Bless the new renders of failing cases as goldens");
+    check.add_flag("--all", k.all, "With --update: bless every case");
+    check.add_option("--jobs", k.jobs, "Cases rendered at once (default 1: each uses all cores)")
+        ->check(CLI::Range(1, 256));
+    check.add_option("--case", k.only, "Run only this case (repeatable)");
+}
+
 }  // namespace
 
 CommandLine parse_command_line(int argc, const char* const* argv) {
@@ -144,6 +158,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         ->check(CLI::Range(1, 1000));
     bench->add_flag("--json", b.json, "One JSON object on stdout instead of the table");
 
+    CheckArgs k;
+    CLI::App* check = app.add_subcommand("check", "Render golden-image test cases and compare");
+    add_check_options(*check, k);
+
     CommandLine out;
     try {
         app.parse(argc, argv);
@@ -158,6 +176,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         } else if (*bench) {
             if (!bench_resolution.empty()) parse_resolution(bench_resolution, b.width, b.height);
             out.bench = b;
+        } else if (*check) {
+            out.check = k;
         }
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);

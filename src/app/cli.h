@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -43,12 +44,25 @@ struct BenchArgs {
     bool json = false;
 };
 
+/// `glint check` arguments.
+struct CheckArgs {
+    std::filesystem::path input;    ///< A JSON manifest or a folder of X.gltf + X.golden.*.
+    std::filesystem::path out_dir;  ///< New renders and diffs; empty = a fresh temporary folder.
+    std::filesystem::path report;   ///< HTML report; empty = none.
+    std::filesystem::path junit;    ///< JUnit XML; empty = none.
+    bool update = false;            ///< Bless new renders as goldens (failing cases, or all).
+    bool all = false;               ///< With update: every case, not only failing ones.
+    int jobs = 1;                   ///< Cases rendered at once.
+    std::vector<std::string> only;  ///< --case: run only these cases.
+};
+
 /// The parsed command line: exactly one of the commands, or an exit code when parsing already
 /// finished the job (--help, --version: 0; a usage error: 2, with the message printed).
 struct CommandLine {
     std::optional<RenderArgs> render;
     std::optional<InfoArgs> info;
     std::optional<BenchArgs> bench;
+    std::optional<CheckArgs> check;
     std::optional<int> exit_code;
 };
 

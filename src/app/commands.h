@@ -14,4 +14,8 @@ int run_info(const InfoArgs& args);
 /// report medians and ratios. Returns the exit code; throws Error.
 int run_bench(const BenchArgs& args);
 
+/// `glint check`: render each case of a manifest or folder, compare with its golden, report;
+/// exit 0 when all pass, 1 when any fails, 2 for a bad manifest. Throws Error.
+int run_check(const CheckArgs& args);
+
 }  // namespace glint

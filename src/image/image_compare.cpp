@@ -4,25 +4,22 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "base/error.h"
+#include "image/channel_image.h"
 
 namespace glint {
+namespace {
 
-CompareResult compare_images(const std::filesystem::path& actual,
-                             const std::filesystem::path& expected, const CompareSettings& settings,
-                             const std::optional<std::filesystem::path>& diff_path) {
-    OIIO::ImageBuf a(actual.string()), b(expected.string());
-    if (!a.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw Error(actual.string() + ": cannot read image: " + a.geterror());
-    if (!b.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw Error(expected.string() + ": cannot read image: " + b.geterror());
-    const auto& sa = a.spec();
-    const auto& sb = b.spec();
+void check_same_size(const OIIO::ImageSpec& sa, const OIIO::ImageSpec& sb, const std::string& a,
+                     const std::string& b) {
     if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels)
-        throw Error(actual.string() + ": size " + std::to_string(sa.width) + "x" +
-                    std::to_string(sa.height) + "x" + std::to_string(sa.nchannels) +
-                    " differs from " + expected.string() + " (" + std::to_string(sb.width) + "x" +
-                    std::to_string(sb.height) + "x" + std::to_string(sb.nchannels) + ")");
+        throw Error(a + ": size " + std::to_string(sa.width) + "x" + std::to_string(sa.height) +
+                    "x" + std::to_string(sa.nchannels) + " differs from " + b + " (" +
+                    std::to_string(sb.width) + "x" + std::to_string(sb.height) + "x" +
+                    std::to_string(sb.nchannels) + ")");
+}
 
+CompareResult compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
+                              const CompareSettings& settings) {
     const auto cmp =
         OIIO::ImageBufAlgo::compare(a, b, settings.fail_threshold, settings.warn_threshold);
     CompareResult r;
@@ -34,16 +31,43 @@ CompareResult compare_images(const std::filesystem::path& actual,
     r.max_y = cmp.maxy;
     r.pixels_failed = cmp.nfail;
     r.pixels_warned = cmp.nwarn;
-    r.pixels = std::size_t(sa.width) * sa.height;
+    r.pixels = std::size_t(a.spec().width) * a.spec().height;
     const double failed_percent = 100.0 * double(r.pixels_failed) / double(r.pixels);
     r.passed = failed_percent <= settings.fail_percent && r.max_error <= settings.hard_fail;
+    return r;
+}
 
+/// Wraps the image's pixels (no copy) for OpenImageIO's algorithms.
+OIIO::ImageBuf wrap(const ChannelImage& image) {
+    OIIO::ImageSpec spec(image.width, image.height, image.channels(), OIIO::TypeDesc::FLOAT);
+    return OIIO::ImageBuf(spec, const_cast<float*>(image.values.data()));
+}
+
+}  // namespace
+
+CompareResult compare_images(const std::filesystem::path& actual,
+                             const std::filesystem::path& expected, const CompareSettings& settings,
+                             const std::optional<std::filesystem::path>& diff_path) {
+    OIIO::ImageBuf a(actual.string()), b(expected.string());
+    if (!a.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+        throw Error(actual.string() + ": cannot read image: " + a.geterror());
+    if (!b.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+        throw Error(expected.string() + ": cannot read image: " + b.geterror());
+    check_same_size(a.spec(), b.spec(), actual.string(), expected.string());
+    const CompareResult r = compare_buffers(a, b, settings);
     if (!r.passed && diff_path) {
         OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(a, b);
         diff = OIIO::ImageBufAlgo::mul(diff, 4.0f);
         diff.write(diff_path->string());
     }
     return r;
+}
+
+CompareResult compare_images(const ChannelImage& actual, const ChannelImage& expected,
+                             const CompareSettings& settings) {
+    const OIIO::ImageBuf a = wrap(actual), b = wrap(expected);
+    check_same_size(a.spec(), b.spec(), "new image", "golden");
+    return compare_buffers(a, b, settings);
 }
 
 }  // namespace glint

@@ -6,6 +6,8 @@
 
 namespace glint {
 
+struct ChannelImage;
+
 /// Thresholds in the manner of OpenImageIO's idiff: a pixel fails when any channel differs by
 /// more than fail_threshold; the comparison fails when more than fail_percent of pixels fail or
 /// any channel differs by more than hard_fail.
@@ -35,5 +37,10 @@ struct CompareResult {
 CompareResult compare_images(const std::filesystem::path& actual,
                              const std::filesystem::path& expected, const CompareSettings& settings,
                              const std::optional<std::filesystem::path>& diff_path = {});
+
+/// The same comparison on images in memory, over all their channels (same size and channel
+/// count; throws Error otherwise).
+CompareResult compare_images(const ChannelImage& actual, const ChannelImage& expected,
+                             const CompareSettings& settings);
 
 }  // namespace glint

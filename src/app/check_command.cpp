@@ -1,0 +1,207 @@
+// `glint check`: golden-image regression testing. Each case is rendered by running this very
+// executable (`glint render ...`) in a child process, so a manifest's settings are exactly render
+// flags and a crashing case cannot take the whole check down; the outputs are read back,
+// compared with the goldens, and reported.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "app/commands.h"
+#include "check/bless.h"
+#include "check/case_report.h"
+#include "check/html_report.h"
+#include "check/junit_report.h"
+#include "check/manifest.h"
+#include "check/render_jobs.h"
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<CheckCase> load_cases(const CheckArgs& args) {
+    std::vector<CheckCase> cases = fs::is_directory(args.input)
+                                       ? discover_cases(args.input)
+                                       : load_manifest(args.input, args.update);
+    if (args.only.empty()) return cases;
+    std::vector<CheckCase> chosen;
+    for (const std::string& name : args.only) {
+        auto it = std::find_if(cases.begin(), cases.end(),
+                               [&](const CheckCase& c) { return c.name == name; });
+        if (it == cases.end())
+            throw ManifestError(args.input.string() + ": --case " + name + ": no such case");
+        chosen.push_back(*it);
+    }
+    return chosen;
+}
+
+fs::path make_out_dir(const CheckArgs& args) {
+    if (!args.out_dir.empty()) {
+        std::error_code ec;
+        fs::create_directories(args.out_dir, ec);
+        if (ec) throw Error(args.out_dir.string() + ": cannot create folder: " + ec.message());
+        return args.out_dir;
+    }
+    std::string pattern = (fs::temp_directory_path() / "glint-check-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw Error(pattern + ": cannot create temporary folder");
+    return pattern;
+}
+
+/// The render's output: beside the other new renders, in the golden's format.
+fs::path render_path(const fs::path& out_dir, const CheckCase& c) {
+    return out_dir / (c.name + c.golden.extension().string());
+}
+
+std::vector<std::string> render_args(const CheckCase& c, const fs::path& output) {
+    std::vector<std::string> args = {"render", c.scene.string(), "-o", output.string(), "--quiet"};
+    args.insert(args.end(), c.flags.begin(), c.flags.end());
+    return args;
+}
+
+/// Rejects settings `glint render` would reject (bad values, not only bad keys) up front, as a
+/// manifest error, by parsing the render command line the case will use.
+void validate_settings(const std::string& manifest, const CheckCase& c, const fs::path& output) {
+    std::vector<std::string> args = render_args(c, output);
+    args.insert(args.begin(), "glint");
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    if (parse_command_line(int(argv.size()), argv.data()).exit_code)
+        throw ManifestError(manifest + ": case '" + c.name +
+                            "': settings: glint render rejects them (message above)");
+}
+
+/// Renders share the machine: with several at once, each gets a share of the cores (unless its
+/// settings fix --threads). Thread counts never change the image.
+void share_threads(std::vector<RenderJob>& jobs, int parallel) {
+    if (parallel <= 1) return;
+    const int threads = std::max(1, int(std::thread::hardware_concurrency()) / parallel);
+    for (RenderJob& j : jobs)
+        if (std::find(j.args.begin(), j.args.end(), "--threads") == j.args.end())
+            j.args.insert(j.args.end(), {"--threads", std::to_string(threads)});
+}
+
+/// Compares a finished render with its golden and writes the heat map for a warning or failure.
+CaseReport judge(const CheckCase& c, const fs::path& out_dir, const RenderOutcome& outcome) {
+    CaseReport r;
+    r.name = c.name;
+    r.scene = c.scene;
+    r.golden = c.golden;
+    r.actual = render_path(out_dir, c);
+    r.log = out_dir / (c.name + ".log");
+    r.seconds = outcome.seconds;
+    r.rendered = outcome.exit_code == 0 && fs::exists(r.actual);
+    if (!r.rendered) {
+        r.reason = "render failed (exit " + std::to_string(outcome.exit_code) +
+                   "): " + outcome.message + " [log: " + r.log.string() + "]";
+        return r;
+    }
+    try {
+        Comparison cmp =
+            compare_case(read_channels(r.actual), read_channels(c.golden), c.thresholds);
+        if (cmp.status != Status::pass) {
+            r.diff = out_dir / (c.name + ".diff.png");
+            write_display_image(cmp.heat, r.diff, {0.0f, Tonemap::none});
+        }
+        cmp.heat = {};
+        r.status = cmp.status;
+        r.reason = cmp.reason;
+        r.comparison = std::move(cmp);
+        r.compared = true;
+    } catch (const Error& e) {
+        r.status = Status::fail;
+        r.reason = e.what();
+    }
+    return r;
+}
+
+/// A one-line status on a terminal, rewritten in place.
+class ProgressLine {
+  public:
+    explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+    void show(std::size_t done, std::size_t total, std::size_t running) {
+        if (enabled_) std::fprintf(stderr, "\r\033[K[%zu/%zu] %zu rendering", done, total, running);
+    }
+    void clear() {
+        if (enabled_) std::fprintf(stderr, "\r\033[K");
+    }
+
+  private:
+    bool enabled_;
+};
+
+/// --update: writes the new renders over the goldens, every file named; returns false when a
+/// case could not be blessed because its render failed.
+bool bless_cases(const std::vector<CaseReport>& reports, bool all) {
+    bool ok = true;
+    for (const CaseReport& r : reports) {
+        if (!all && r.status != Status::fail) continue;
+        if (!r.rendered) {
+            std::cerr << "glint: not blessing '" << r.name << "': its render failed\n";
+            ok = false;
+            continue;
+        }
+        bless(r.actual, r.golden);
+        std::printf("blessed %s: wrote %s\n", r.name.c_str(), r.golden.string().c_str());
+    }
+    return ok;
+}
+
+}  // namespace
+
+int run_check(const CheckArgs& args) {
+    std::vector<CheckCase> cases;
+    fs::path out_dir;
+    try {
+        cases = load_cases(args);
+        out_dir = make_out_dir(args);
+        for (const CheckCase& c : cases)
+            validate_settings(args.input.string(), c, render_path(out_dir, c));
+    } catch (const ManifestError& e) {
+        std::cerr << "glint: error: " << e.what() << '\n';
+        return 2;
+    }
+
+    std::vector<RenderJob> jobs;
+    for (const CheckCase& c : cases)
+        jobs.push_back({render_args(c, render_path(out_dir, c)), out_dir / (c.name + ".log")});
+    share_threads(jobs, args.jobs);
+
+    std::vector<CaseReport> reports(cases.size());
+    std::size_t done = 0;
+    ProgressLine progress(isatty(STDERR_FILENO));
+    progress.show(0, cases.size(), std::min<std::size_t>(args.jobs, cases.size()));
+    run_jobs(fs::read_symlink("/proc/self/exe"), jobs, args.jobs,
+             [&](std::size_t i, const RenderOutcome& outcome) {
+                 reports[i] = judge(cases[i], out_dir, outcome);
+                 ++done;
+                 progress.clear();
+                 std::printf("%s\n", summary_line(reports[i]).c_str());
+                 std::fflush(stdout);
+                 const std::size_t left = cases.size() - done;
+                 if (left)
+                     progress.show(done, cases.size(), std::min<std::size_t>(args.jobs, left));
+             });
+
+    int failed = 0, warned = 0;
+    for (const CaseReport& r : reports) {
+        failed += r.status == Status::fail;
+        warned += r.status == Status::warn;
+    }
+    std::printf("%d failed, %d warned, %zu passed of %zu; renders in %s\n", failed, warned,
+                cases.size() - failed - warned, cases.size(), out_dir.string().c_str());
+    const std::string title = "glint check: " + args.input.string();
+    if (!args.report.empty()) {
+        const auto files = write_html_report(args.report, reports, title);
+        std::printf("report: %s (%zu images beside it)\n", args.report.string().c_str(),
+                    files.size() - 1);
+    }
+    if (!args.junit.empty()) write_junit_report(args.junit, reports, title);
+    if (args.update) return bless_cases(reports, args.all) ? 0 : 1;
+    return failed ? 1 : 0;
+}
+
+}  // namespace glint
