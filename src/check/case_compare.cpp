@@ -129,7 +129,9 @@ void judge_noise(const ChannelImage& a, const ChannelImage& b, const std::vector
     } else if (std::abs(out.bias[worst]) > t.k) {
         out.status = Status::fail;
         out.reason = bias_text;
-    } else if (out.failed_percent > t.warn_percent || std::abs(out.bias[worst]) > t.k / 2.0) {
+    } else if (out.failed_percent > t.warn_percent || std::abs(out.bias[worst]) > 0.75 * t.k) {
+        // 0.75 k (3 standard errors for k = 4): rare by chance, unlike k / 2 which about one
+        // case in eight of three channels would reach.
         out.status = Status::warn;
         out.reason = percent(out.failed_percent) + " of pixels significant; " + bias_text;
     }
