@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "app/commands.h"
@@ -63,15 +64,22 @@ std::vector<std::string> render_args(const CheckCase& c, const fs::path& output)
 }
 
 /// Rejects settings `glint render` would reject (bad values, not only bad keys) up front, as a
-/// manifest error, by parsing the render command line the case will use.
+/// manifest error, by parsing the render command line the case will use. The parser's message
+/// (printed to std::cerr by CLI11) is captured to become part of the one-line error.
 void validate_settings(const std::string& manifest, const CheckCase& c, const fs::path& output) {
     std::vector<std::string> args = render_args(c, output);
     args.insert(args.begin(), "glint");
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
-    if (parse_command_line(int(argv.size()), argv.data()).exit_code)
+    std::ostringstream message;
+    std::streambuf* const cerr = std::cerr.rdbuf(message.rdbuf());
+    const bool rejected = parse_command_line(int(argv.size()), argv.data()).exit_code.has_value();
+    std::cerr.rdbuf(cerr);
+    if (rejected) {
+        const std::string text = message.str();
         throw ManifestError(manifest + ": case '" + c.name +
-                            "': settings: glint render rejects them (message above)");
+                            "': settings: " + text.substr(0, text.find('\n')));
+    }
 }
 
 /// Renders share the machine: with several at once, each gets a share of the cores (unless its
