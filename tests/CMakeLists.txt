@@ -38,3 +38,7 @@ target_link_libraries(check_test PRIVATE PkgConfig::OIIO)
 add_test(NAME check_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_cli_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_cli)
 set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
+# The HTML report in headless Chromium; skipped (77) only where Chromium is not installed.
+add_test(NAME check_report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_report_browser_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_browser)
+set_tests_properties(check_report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -55,7 +55,7 @@ void figure(std::ostream& out, const std::string& caption, const fs::path& relat
             << xml_escape(caption) << "\">";
     else
         out << "<div class=\"missing\">"
-            << (caption == "diff" ? "no diff (not needed)" : "no image") << "</div>";
+            << (caption.starts_with("diff") ? "no diff (not needed)" : "no image") << "</div>";
     out << "<figcaption>" << xml_escape(caption) << "</figcaption></figure>";
 }
 
@@ -111,9 +111,10 @@ std::vector<fs::path> write_html_report(const fs::path& path,
             const char* caption;
             const char* suffix;
             fs::path source;
-        } panels[] = {{"golden", ".golden.png", r->golden},
-                      {"new", ".new.png", r->rendered ? r->actual : fs::path()},
-                      {"diff", ".diff.png", r->diff}};
+        } panels[] = {
+            {"golden", ".golden.png", r->golden},
+            {"new", ".new.png", r->rendered ? r->actual : fs::path()},
+            {"diff (black: equal, yellow: at the limit, red: over)", ".diff.png", r->diff}};
         for (const auto& p : panels) {
             const fs::path rel = images_rel / (r->name + p.suffix);
             const bool ok = write_preview(p.source, dir / rel);
