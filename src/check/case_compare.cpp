@@ -52,7 +52,7 @@ std::vector<float> difference_variance(const ChannelImage& actual, const Channel
     if (!in_actual && !in_golden)
         throw Error(
             "noise mode needs the variance.R/G/B channels in the new render or the golden; "
-            "render EXR with variance (path integrator) or use mode \"absolute\"");
+            "render to .exr with a glint that writes them, or use mode \"absolute\"");
     std::vector<float> var(actual.pixels() * 3, 0.0f);
     for (const ChannelImage* image : {&actual, &golden}) {
         if (image->find(variance_names[0]) < 0) continue;

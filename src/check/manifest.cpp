@@ -97,6 +97,15 @@ std::vector<std::string> flags_of(const json& settings, const std::string& where
     }
 }
 
+/// Noise mode needs the variance channels only EXR carries.
+void check_mode(const CheckCase& c, const std::string& where) {
+    if (c.thresholds.mode == CompareMode::noise && c.golden.extension() != ".exr")
+        throw ManifestError(where +
+                            "thresholds.mode: \"noise\" needs an .exr golden (PNG has no "
+                            "variance channels), got " +
+                            c.golden.string());
+}
+
 /// Noise mode allows more pixels over k sigma by default: with a variance estimated from a few
 /// samples the tails are heavier than Gaussian (Student's t).
 void finish_thresholds(Thresholds& t) {
@@ -181,6 +190,7 @@ std::vector<CheckCase> load_manifest(const fs::path& manifest, bool allow_missin
         out.thresholds = default_thresholds;
         if (c.contains("thresholds")) apply_thresholds(c["thresholds"], out.thresholds, where);
         finish_thresholds(out.thresholds);
+        check_mode(out, where);
         cases.push_back(std::move(out));
     }
     return cases;
@@ -196,15 +206,16 @@ std::vector<CheckCase> discover_cases(const fs::path& dir) {
         CheckCase c;
         c.name = stem;
         c.scene = scene;
+        const std::string where = dir.string() + ": case '" + stem + "': ";
         for (const char* golden_ext : {".golden.exr", ".golden.png"}) {
             const fs::path g = dir / (stem + golden_ext);
-            if (fs::is_regular_file(g)) {
-                c.golden = g;
-                break;
-            }
+            if (!fs::is_regular_file(g)) continue;
+            if (!c.golden.empty())
+                throw ManifestError(where + "two goldens: " + c.golden.filename().string() +
+                                    " and " + g.filename().string());
+            c.golden = g;
         }
         if (c.golden.empty()) continue;  // A scene without a golden is not a case.
-        const std::string where = dir.string() + ": case '" + stem + "': ";
         check_name(stem, where);
         const fs::path extra = dir / (stem + ".check.json");
         json settings = json::object();
@@ -218,6 +229,7 @@ std::vector<CheckCase> discover_cases(const fs::path& dir) {
             c.flags = flags_of(settings, at);
         }
         finish_thresholds(c.thresholds);
+        check_mode(c, where);
         cases.push_back(std::move(c));
     }
     if (cases.empty())

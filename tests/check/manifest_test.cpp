@@ -21,6 +21,7 @@ class Manifest : public testing::Test {
         fs::create_directories(dir_);
         fs::copy_file(fs::path(GLINT_SOURCE_DIR) / "scenes" / "default.gltf", dir_ / "a.gltf");
         std::ofstream(dir_ / "a.golden.png") << "not read while loading";
+        std::ofstream(dir_ / "a.golden.exr") << "not read while loading";
     }
     fs::path write(const std::string& json) {
         const fs::path p = dir_ / "manifest.json";
@@ -46,7 +47,7 @@ TEST_F(Manifest, LoadsCasesWithDefaultsAndRelativePaths) {
           {"name": "one", "scene": "a.gltf", "golden": "a.golden.png",
            "settings": {"spp": 8, "camera": 0, "exposure": 0.5},
            "thresholds": {"failpercent": 2}},
-          {"name": "two", "scene": "a.gltf", "golden": "a.golden.png",
+          {"name": "two", "scene": "a.gltf", "golden": "a.golden.exr",
            "thresholds": {"mode": "noise", "k": 5}}]})"),
                                      false);
     ASSERT_EQ(cases.size(), 2u);
@@ -103,6 +104,11 @@ TEST_F(Manifest, RejectsWhatItDoesNotKnowNamingManifestCaseAndKey) {
               m + ": case 'c': name: used twice");
     EXPECT_EQ(error_of(R"({"defaults": {"settings": {"spp": 1.5}}, "cases": []})"),
               m + ": defaults.settings.spp: expected an integer, got 1.5");
+    EXPECT_EQ(error_of(head + R"("thresholds": {"mode": "noise"}}]})"),
+              m +
+                  ": case 'c': thresholds.mode: \"noise\" needs an .exr golden (PNG has no "
+                  "variance channels), got " +
+                  (dir_ / "a.golden.png").string());
     EXPECT_EQ(error_of(R"({"cases": []})"), m + ": cases: expected a non-empty array of cases");
     EXPECT_EQ(error_of(R"({"case": []})"), m + ": case: unknown key");
     EXPECT_EQ(error_of(R"([1, 2])"), m + ": expected an object, got [1,2]");
@@ -117,6 +123,14 @@ TEST_F(Manifest, MissingGoldenIsAllowedWhenBlessing) {
 }
 
 TEST_F(Manifest, DirectoryConventionFindsScenesBesideGoldens) {
+    try {
+        discover_cases(dir_);
+        FAIL() << "expected an error";
+    } catch (const ManifestError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  dir_.string() + ": case 'a': two goldens: a.golden.exr and a.golden.png");
+    }
+    fs::remove(dir_ / "a.golden.exr");
     fs::copy_file(dir_ / "a.gltf", dir_ / "b.gltf");  // Has an EXR golden and settings.
     std::ofstream(dir_ / "b.golden.exr") << "";
     std::ofstream(dir_ / "b.check.json")
