@@ -21,7 +21,20 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/nan_test.cpp)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp)
 glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp)
-glint_test(golden_test golden/golden_test.cpp)
+# Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;
+# new renders, diffs and an HTML report per case land in <build>/test_output/golden/.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json golden_manifest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS golden/manifest.json)
+string(JSON golden_count LENGTH "${golden_manifest}" cases)
+math(EXPR golden_last "${golden_count} - 1")
+set(golden_out ${PROJECT_BINARY_DIR}/test_output/golden)
+foreach(i RANGE ${golden_last})
+  string(JSON golden_name GET "${golden_manifest}" cases ${i} name)
+  add_test(NAME Golden.${golden_name}
+           COMMAND glint check ${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json --case ${golden_name}
+                   --out ${golden_out} --report ${golden_out}/${golden_name}.html)
+  set_tests_properties(Golden.${golden_name} PROPERTIES TIMEOUT 300)
+endforeach()
 
 # The command line as a user meets it: exit codes, messages, untouched outputs.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:glint>

@@ -82,7 +82,11 @@ void judge_absolute(const ChannelImage& a, const ChannelImage& b, const Threshol
                      number(t.fail) + " (allowed " + percent(t.fail_percent) + ")";
     } else if (warned_percent > t.warn_percent || out.failed > 0) {
         out.status = Status::warn;
-        out.reason = percent(warned_percent) + " of pixels differ by more than " + number(t.warn);
+        out.reason =
+            out.failed > 0
+                ? std::to_string(out.failed) + " pixels differ by more than " + number(t.fail) +
+                      ", within the allowed " + percent(t.fail_percent)
+                : percent(warned_percent) + " of pixels differ by more than " + number(t.warn);
     }
 }
 

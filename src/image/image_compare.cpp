@@ -45,24 +45,6 @@ OIIO::ImageBuf wrap(const ChannelImage& image) {
 
 }  // namespace
 
-CompareResult compare_images(const std::filesystem::path& actual,
-                             const std::filesystem::path& expected, const CompareSettings& settings,
-                             const std::optional<std::filesystem::path>& diff_path) {
-    OIIO::ImageBuf a(actual.string()), b(expected.string());
-    if (!a.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw Error(actual.string() + ": cannot read image: " + a.geterror());
-    if (!b.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw Error(expected.string() + ": cannot read image: " + b.geterror());
-    check_same_size(a.spec(), b.spec(), actual.string(), expected.string());
-    const CompareResult r = compare_buffers(a, b, settings);
-    if (!r.passed && diff_path) {
-        OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(a, b);
-        diff = OIIO::ImageBufAlgo::mul(diff, 4.0f);
-        diff.write(diff_path->string());
-    }
-    return r;
-}
-
 CompareResult compare_images(const ChannelImage& actual, const ChannelImage& expected,
                              const CompareSettings& settings) {
     const OIIO::ImageBuf a = wrap(actual), b = wrap(expected);

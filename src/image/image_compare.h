@@ -1,8 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <filesystem>
-#include <optional>
 
 namespace glint {
 
@@ -31,15 +29,8 @@ struct CompareResult {
     std::size_t pixels = 0;
 };
 
-/// Compares `actual` against `expected` (files of the same size; throws Error otherwise).
-/// When diff_path is given and the comparison fails, writes |actual - expected| scaled to be
-/// visible there.
-CompareResult compare_images(const std::filesystem::path& actual,
-                             const std::filesystem::path& expected, const CompareSettings& settings,
-                             const std::optional<std::filesystem::path>& diff_path = {});
-
-/// The same comparison on images in memory, over all their channels (same size and channel
-/// count; throws Error otherwise).
+/// Compares `actual` against `expected` over all their channels (same size and channel count;
+/// throws Error otherwise).
 CompareResult compare_images(const ChannelImage& actual, const ChannelImage& expected,
                              const CompareSettings& settings);
 
