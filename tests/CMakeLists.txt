@@ -46,7 +46,8 @@ set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 glint_test(bench_test bench/bench_test.cpp)
 
 # glint check: the comparison on synthetic images, manifests, and the command end to end.
-glint_test(check_test check/case_compare_test.cpp check/manifest_test.cpp)
+glint_test(check_test check/case_compare_test.cpp check/manifest_test.cpp
+           check/render_jobs_test.cpp)
 target_link_libraries(check_test PRIVATE PkgConfig::OIIO)
 add_test(NAME check_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_cli_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_cli)

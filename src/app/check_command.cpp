@@ -166,8 +166,13 @@ int run_check(const CheckArgs& args) {
     try {
         cases = load_cases(args);
         out_dir = make_out_dir(args);
-        for (const CheckCase& c : cases)
+        for (const CheckCase& c : cases) {
+            std::error_code ec;
+            if (fs::equivalent(render_path(out_dir, c), c.golden, ec))
+                throw ManifestError("--out " + out_dir.string() + ": the new render of '" + c.name +
+                                    "' would overwrite its golden " + c.golden.string());
             validate_settings(args.input.string(), c, render_path(out_dir, c));
+        }
     } catch (const ManifestError& e) {
         std::cerr << "glint: error: " << e.what() << '\n';
         return 2;

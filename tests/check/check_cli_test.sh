@@ -86,6 +86,12 @@ bad "{\"cases\": [{$case, \"settings\": {\"res\": \"0x5\"}}]}" "case 'c': settin
 bad '{"cases": [{"name": "c", "scene": "nope.gltf", "golden": "goldens/default.png"}]}' \
   "case 'c': scene: file not found: nope.gltf"
 [ -e bad_out/c.png ] && fail "a bad manifest rendered" || pass
+cat > clash.json <<JSON
+{"cases": [{"name": "default", "scene": "$scenes/default.gltf", "golden": "goldens/default.png"}]}
+JSON
+expect 2 "^glint: error: --out goldens: the new render of 'default' would overwrite its golden goldens/default.png$" \
+  -- check clash.json --out goldens
+cmp -s goldens/default.png goldens/default.orig.png && pass || fail "--out clobbered a golden"
 expect 2 'manifest' -- check
 expect 2 'jobs' -- check m.json --jobs 0
 
