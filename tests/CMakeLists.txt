@@ -57,3 +57,6 @@ set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
 add_test(NAME check_report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_report_browser_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_browser)
 set_tests_properties(check_report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME check_noise COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_noise_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_noise)
+set_tests_properties(check_noise PROPERTIES TIMEOUT 300)

@@ -3,6 +3,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <cmath>
+
 #include "base/error.h"
 #include "image/channel_image.h"
 
@@ -25,7 +27,9 @@ CompareResult compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
     CompareResult r;
     r.mean_error = cmp.meanerror;
     r.rms_error = cmp.rms_error;
-    r.psnr = cmp.PSNR;
+    // Peak 1 for any image, so that PSNR follows the RMS error also for HDR (OIIO's PSNR for
+    // values above 1 does not).
+    r.psnr = r.rms_error > 0.0 ? 20.0 * std::log10(1.0 / r.rms_error) : INFINITY;
     r.max_error = cmp.maxerror;
     r.max_x = cmp.maxx;
     r.max_y = cmp.maxy;

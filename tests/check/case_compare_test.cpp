@@ -151,6 +151,9 @@ TEST(AbsoluteCompare, FollowsIdiffSemantics) {
     EXPECT_EQ(c.metrics.max_x, 7);
     EXPECT_EQ(c.metrics.max_y, 5);
     EXPECT_NEAR(c.metrics.max_error, 0.05, 1e-6);
+    // RMS over the 3 colour channels of all pixels; PSNR with peak 1.
+    EXPECT_NEAR(c.metrics.rms_error, std::sqrt(0.05 * 0.05 / (3.0 * width * height)), 1e-6);
+    EXPECT_NEAR(c.metrics.psnr, 20.0 * std::log10(1.0 / c.metrics.rms_error), 1e-9);
 
     t.fail_percent = 0.01;
     EXPECT_EQ(compare_case(actual, golden, t).status, Status::fail);
