@@ -212,7 +212,10 @@ int run_check(const CheckArgs& args) {
         std::printf("report: %s (%zu images beside it)\n", args.report.string().c_str(),
                     files.size() - 1);
     }
-    if (!args.junit.empty()) write_junit_report(args.junit, reports, title);
+    if (!args.junit.empty()) {
+        write_junit_report(args.junit, reports, title);
+        std::printf("junit: %s\n", args.junit.string().c_str());
+    }
     if (args.update) return bless_cases(reports, args.all) ? 0 : 1;
     return failed ? 1 : 0;
 }

@@ -53,6 +53,7 @@ expect 1 '^FAIL changed  mean=[0-9.e-]+ rms=.* max=.* psnr=[0-9.]+ failed=[0-9]+
 has '^PASS same  mean=0 rms=0 max=0 at 0,0 psnr=inf failed=0/1296$'
 has '^1 failed, 0 warned, 1 passed of 2; renders in out$'
 has '^report: rep/index.html \(5 images beside it\)$'
+has '^junit: junit.xml$'
 [ -s out/changed.diff.png ] && pass || fail "no diff heat map for the failing case"
 [ -e out/same.diff.png ] && fail "a diff was written for a passing case" || pass
 grep -q '<testsuite name="glint check: m.json" tests="2" failures="1" errors="0"' junit.xml && pass ||

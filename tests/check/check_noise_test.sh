@@ -30,7 +30,7 @@ cat > m.json <<'JSON'
 JSON
 out=$("$glint" check m.json --case golden --update --out out 2>&1)
 grep -q '^blessed golden: wrote golden.exr$' <<<"$out" || fail "blessing the golden: $out"
-out=$("$glint" check m.json --out out 2>&1)
+out=$("$glint" check m.json --out out --report report.html 2>&1)
 rc=$?
 echo "$out"
 [ "$rc" -eq 1 ] || fail "exit $rc, expected 1"
@@ -40,4 +40,9 @@ grep -qE '^FAIL dimmer  .*\(channel [RGB] is shifted by -[0-9.]+ standard errors
   fail "a 3% dimmer light should fail on the shifted mean"
 grep -qE '^FAIL absolute  .*of pixels differ by more than 0.02' <<<"$out" ||
   fail "absolute mode should fail on the noise alone"
+# The report shows EXRs as PNGs tone-mapped by glint's writer: 8-bit RGB of the render's size.
+for f in seed2.golden seed2.new dimmer.diff; do
+  info=$(oiiotool --info "report_images/$f.png" 2>&1)
+  grep -q '64 x   64, 3 channel, uint8 png' <<<"$info" || fail "report image $f.png: $info"
+done
 [ "$failed" -eq 0 ]
