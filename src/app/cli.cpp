@@ -101,8 +101,9 @@ void add_check_options(CLI::App& check, CheckArgs& k) {
     check.add_option("--out", k.out_dir, "Folder for new renders and diffs (default: temporary)");
     check.add_option("--report", k.report, "Write an HTML report (images beside it)");
     check.add_option("--junit", k.junit, "Write a JUnit XML file");
-    check.add_flag("--update", k.update, "Bless the new renders of failing cases as goldens");
-    check.add_flag("--all", k.all, "With --update: bless every case");
+    CLI::Option* update =
+        check.add_flag("--update", k.update, "Bless the new renders of failing cases as goldens");
+    check.add_flag("--all", k.all, "With --update: bless every case")->needs(update);
     check.add_option("--jobs", k.jobs, "Cases rendered at once (default 1: each uses all cores)")
         ->check(CLI::Range(1, 256));
     check.add_option("--case", k.only, "Run only this case (repeatable)");

@@ -54,13 +54,23 @@ std::vector<float> difference_variance(const ChannelImage& actual, const Channel
             "noise mode needs the variance.R/G/B channels in the new render or the golden; "
             "render to .exr with a glint that writes them, or use mode \"absolute\"");
     std::vector<float> var(actual.pixels() * 3, 0.0f);
+    std::size_t unknown = 0;
     for (const ChannelImage* image : {&actual, &golden}) {
         if (image->find(variance_names[0]) < 0) continue;
         const ChannelImage v =
             select_channels(*image, variance_names, image == &actual ? "new render" : "golden");
         const float scale = in_actual && in_golden ? 1.0f : 2.0f;
-        for (std::size_t i = 0; i < var.size(); ++i) var[i] += scale * v.values[i];
+        for (std::size_t i = 0; i < var.size(); ++i) {
+            var[i] += scale * v.values[i];
+            unknown += !std::isfinite(v.values[i]);
+        }
     }
+    // glint writes +inf for a pixel with fewer than 2 samples: with it no difference would be
+    // significant, and the case would pass whatever it shows.
+    if (unknown)
+        throw Error("noise mode: " + std::to_string(unknown) +
+                    " variance values are infinite or NaN (pixels with fewer than 2 samples); "
+                    "render with --spp 2 or more");
     return var;
 }
 
@@ -165,6 +175,14 @@ Comparison compare_case(const ChannelImage& actual, const ChannelImage& golden,
     const ChannelImage b = select_channels(golden, rgb_names, "golden");
     Comparison out;
     out.status = Status::pass;
+    // NaN compares false with every threshold, so it would pass silently: count it as failing.
+    for (const auto& [image, what] : {std::pair{&a, "new render"}, std::pair{&b, "golden"}}) {
+        const auto bad = std::count_if(image->values.begin(), image->values.end(),
+                                       [](float v) { return !std::isfinite(v); });
+        if (bad)
+            throw Error(std::string(what) + " has " + std::to_string(bad) +
+                        " infinite or NaN colour values");
+    }
     CompareSettings settings;
     settings.fail_threshold = float(t.fail);
     settings.warn_threshold = float(t.warn);

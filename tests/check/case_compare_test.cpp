@@ -166,6 +166,28 @@ TEST(AbsoluteCompare, FollowsIdiffSemantics) {
     EXPECT_EQ(compare_case(actual, golden, t).status, Status::pass);
 }
 
+TEST(NoiseCompare, InfiniteVarianceIsAnErrorNotAPass) {
+    const ChannelImage golden = noisy_exr({.seed = 1}, "golden");
+    ChannelImage actual = noisy_exr({.seed = 2, .patch = true}, "patch");
+    const int v = actual.find("variance.G");
+    actual.values[std::size_t(3) * actual.channels() + v] = INFINITY;  // A 1-sample pixel.
+    try {
+        compare_case(actual, golden, noise_mode());
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("1 variance values are infinite"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(AbsoluteCompare, NanInTheRenderFails) {
+    const ChannelImage golden = noisy_exr({.noise = false}, "clean");
+    ChannelImage actual = golden;
+    actual.values[2] = NAN;
+    EXPECT_THROW(compare_case(actual, golden, Thresholds{}), Error);
+    EXPECT_THROW(compare_case(golden, actual, noise_mode()), Error);
+}
+
 TEST(AbsoluteCompare, DifferentSizesAreAnError) {
     const ChannelImage golden = noisy_exr({.noise = false}, "clean");
     ChannelImage small = golden;

@@ -95,6 +95,7 @@ expect 2 "^glint: error: --out goldens: the new render of 'default' would overwr
 cmp -s goldens/default.png goldens/default.orig.png && pass || fail "--out clobbered a golden"
 expect 2 'manifest' -- check
 expect 2 'jobs' -- check m.json --jobs 0
+expect 2 'all requires --update' -- check m.json --all
 
 # A render that fails is a failed case with the render's message, and is never blessed.
 cat > broken.json <<JSON
