@@ -31,6 +31,9 @@ std::vector<CheckCase> load_cases(const CheckArgs& args) {
     if (args.only.empty()) return cases;
     std::vector<CheckCase> chosen;
     for (const std::string& name : args.only) {
+        if (std::any_of(chosen.begin(), chosen.end(),
+                        [&](const CheckCase& c) { return c.name == name; }))
+            continue;  // Named twice: run it once (two runs would write the same files).
         auto it = std::find_if(cases.begin(), cases.end(),
                                [&](const CheckCase& c) { return c.name == name; });
         if (it == cases.end())

@@ -64,6 +64,10 @@ for f in same.golden same.new changed.golden changed.new changed.diff; do
   [ -s "rep/index_images/$f.png" ] && pass || fail "report image $f.png missing"
   grep -q "src=\"index_images/$f.png\"" rep/index.html && pass || fail "report does not link $f.png"
 done
+if command -v python3 >/dev/null; then  # Well-formed XML, where Python is there to parse it.
+  python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' junit.xml && pass ||
+    fail "junit.xml is not well-formed XML"
+fi
 # Failures first in the report.
 [ "$(grep -o 'id="[a-z]*"' rep/index.html | tr '\n' ' ')" = 'id="changed" id="same" ' ] && pass ||
   fail "report order: $(grep -o 'id="[a-z]*"' rep/index.html)"
@@ -71,7 +75,8 @@ done
 # The same with two cases at once, and only the passing case.
 expect 1 '^FAIL changed' -- check m.json --jobs 2
 has '^PASS same'
-expect 0 '^PASS same' -- check m.json --case same
+expect 0 '^PASS same' -- check m.json --case same --case same
+[ "$(grep -c '^PASS same' <<<"$out")" -eq 1 ] && pass || fail "--case twice ran the case twice"
 expect 2 '^glint: error: m.json: --case nope: no such case$' -- check m.json --case nope
 
 # Manifest errors: one line naming manifest, case and key; exit 2; nothing rendered.
