@@ -19,17 +19,30 @@ glm::vec3 heat_colour(double t) {
     return glm::vec3(0.0f, 0.0f, 0.12f) * (1.0f - v) + glm::vec3(1.0f, 0.85f, 0.0f) * v;
 }
 
-ChannelImage heat_image(const std::vector<double>& t, int width, int height) {
+/// Noise-mode colour of a pixel's mean standardised difference z (over R, G, B): orange where
+/// the new render is brighter, blue where darker, full at |z| = 2; red where significant. A
+/// global shift shows as one hue dominating.
+glm::vec3 signed_colour(double z, bool significant) {
+    if (significant) return {1.0f, 0.0f, 0.0f};
+    const float v = float(std::min(std::abs(z) / 2.0, 1.0));
+    return z > 0.0 ? glm::vec3(1.0f, 0.55f, 0.0f) * v : glm::vec3(0.1f, 0.45f, 1.0f) * v;
+}
+
+ChannelImage rgb_image(const std::vector<glm::vec3>& colours, int width, int height) {
     ChannelImage heat;
     heat.width = width;
     heat.height = height;
     heat.names = rgb_names;
-    heat.values.reserve(t.size() * 3);
-    for (double v : t) {
-        const glm::vec3 c = heat_colour(v);
-        heat.values.insert(heat.values.end(), {c.r, c.g, c.b});
-    }
+    heat.values.reserve(colours.size() * 3);
+    for (const glm::vec3& c : colours) heat.values.insert(heat.values.end(), {c.r, c.g, c.b});
     return heat;
+}
+
+ChannelImage heat_image(const std::vector<double>& t, int width, int height) {
+    std::vector<glm::vec3> colours;
+    colours.reserve(t.size());
+    for (double v : t) colours.push_back(heat_colour(v));
+    return rgb_image(colours, width, height);
 }
 
 std::string percent(double p) {
@@ -104,17 +117,18 @@ void judge_noise(const ChannelImage& a, const ChannelImage& b, const std::vector
                  const Thresholds& t, Comparison& out) {
     out.noise = true;
     const std::size_t n = a.pixels();
-    std::vector<double> limit(n, 0.0);
+    std::vector<glm::vec3> heat(n);
     std::array<double, 3> sum{}, sum_sq{};
     for (std::size_t p = 0; p < n; ++p) {
         bool significant = false;
+        double z_sum = 0.0;
         for (int c = 0; c < 3; ++c) {
             const double d = double(a.at(p, c)) - double(b.at(p, c));
             // |z| > k  <=>  |d| > k sigma + floor: the floor keeps zero-variance pixels (all
             // samples alike) from failing on rounding.
             const double z = d / (std::sqrt(double(var[p * 3 + c])) + t.floor / t.k);
             significant |= std::abs(z) > t.k;
-            limit[p] = std::max(limit[p], std::abs(z) / t.k);
+            z_sum += z;
             // Clipped so a few outliers cannot dominate; the clip is symmetric, so under "same
             // image" the mean stays zero.
             const double zc = std::clamp(z, -t.k, t.k);
@@ -122,9 +136,10 @@ void judge_noise(const ChannelImage& a, const ChannelImage& b, const std::vector
             sum_sq[c] += zc * zc;
         }
         out.failed += significant;
+        heat[p] = signed_colour(z_sum / 3.0, significant);
     }
     out.failed_percent = 100.0 * double(out.failed) / double(n);
-    out.heat = heat_image(limit, a.width, a.height);
+    out.heat = rgb_image(heat, a.width, a.height);
     int worst = 0;
     for (int c = 0; c < 3; ++c) {
         const double mean = sum[c] / double(n);

@@ -25,7 +25,9 @@ struct Comparison {
     /// Noise mode: per channel, the mean standardised difference in units of its standard error
     /// (a t statistic); a global brightness change shows here before single pixels fail.
     std::array<double, 3> bias{};
-    ChannelImage heat;  ///< Linear RGB heat map: black = equal, yellow = at the limit, red = over.
+    /// Linear RGB heat map. Absolute mode: black = equal, yellow = at the limit, red = over.
+    /// Noise mode: orange = brighter, blue = darker (by the mean z, full at 2), red = significant.
+    ChannelImage heat;
 };
 
 /// Compares the R, G, B channels of `actual` with `golden` under `t`. Noise mode takes the

@@ -114,7 +114,9 @@ std::vector<fs::path> write_html_report(const fs::path& path,
         } panels[] = {
             {"golden", ".golden.png", r->golden},
             {"new", ".new.png", r->rendered ? r->actual : fs::path()},
-            {"diff (black: equal, yellow: at the limit, red: over)", ".diff.png", r->diff}};
+            {r->comparison.noise ? "diff (orange: brighter, blue: darker, by z; red: significant)"
+                                 : "diff (black: equal, yellow: at the limit, red: over)",
+             ".diff.png", r->diff}};
         for (const auto& p : panels) {
             const fs::path rel = images_rel / (r->name + p.suffix);
             const bool ok = write_preview(p.source, dir / rel);

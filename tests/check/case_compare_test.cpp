@@ -83,6 +83,9 @@ TEST(NoiseCompare, TwoRealisationsOfTheSameImagePass) {
     EXPECT_LT(c.failed_percent, 0.2);
     for (double b : c.bias) EXPECT_LT(std::abs(b), 3.0);
     EXPECT_GT(c.metrics.max_error, 0.05);  // The images really are noisy.
+    std::size_t blue = 0;                  // Heat map: about as much darker as brighter.
+    for (std::size_t p = 0; p < c.heat.pixels(); ++p) blue += c.heat.at(p, 2) > c.heat.at(p, 0);
+    EXPECT_NEAR(double(blue) / double(c.heat.pixels()), 0.5, 0.05);
 }
 
 TEST(NoiseCompare, AbsoluteModeFailsOnTheSameNoisyImages) {
@@ -102,6 +105,10 @@ TEST(NoiseCompare, ThreePercentDimmerFailsOnTheShiftedMean) {
     EXPECT_LT(c.failed_percent, 1.0);
     for (double b : c.bias) EXPECT_LT(b, -4.0);
     EXPECT_NE(c.reason.find("shifted"), std::string::npos) << c.reason;
+    // The heat map leans blue (darker) where equal noise would be half orange, half blue.
+    std::size_t blue = 0;
+    for (std::size_t p = 0; p < c.heat.pixels(); ++p) blue += c.heat.at(p, 2) > c.heat.at(p, 0);
+    EXPECT_GT(double(blue) / double(c.heat.pixels()), 0.6);
 }
 
 TEST(NoiseCompare, ChangedPatchFailsAndShowsInTheHeatMap) {
@@ -114,7 +121,7 @@ TEST(NoiseCompare, ChangedPatchFailsAndShowsInTheHeatMap) {
     const std::size_t inside = std::size_t(15) * width + 25, outside = std::size_t(40) * width + 50;
     EXPECT_EQ(c.heat.at(inside, 0), 1.0f);  // Red: over the limit.
     EXPECT_EQ(c.heat.at(inside, 1), 0.0f);
-    EXPECT_LT(c.heat.at(outside, 0), 1.0f);
+    EXPECT_FALSE(c.heat.at(outside, 0) == 1.0f && c.heat.at(outside, 1) == 0.0f);
 }
 
 TEST(NoiseCompare, VarianceFromOneImageIsDoubled) {
