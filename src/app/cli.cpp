@@ -138,8 +138,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         ->check(CLI::Range(-64.0f, 64.0f));
     render
         ->add_option("--tonemap", r.tonemap,
-                     "PNG tone curve: neutral (Khronos PBR Neutral) or none")
-        ->check(CLI::IsMember({"neutral", "none"}));
+                     "PNG tone curve: neutral (Khronos PBR Neutral, default), aces, agx or none")
+        ->check(CLI::IsMember({"neutral", "aces", "agx", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
     render->add_option("--integrator", r.integrator, "direct (default) or path")
         ->check(CLI::IsMember({"direct", "path"}));
@@ -164,6 +164,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
                      "Transparent background: alpha = coverage (PNG straight, EXR premultiplied)");
     render->add_option("--filter", r.filter, "Pixel filter: box (default), gaussian or mitchell")
         ->check(CLI::IsMember({"box", "gaussian", "mitchell"}));
+    render
+        ->add_option("--filter-radius", r.filter_radius,
+                     "Filter radius in pixels (default box 0.5, gaussian 1.5, mitchell 2)")
+        ->check(positive_up_to(16.0));
     render
         ->add_option("--noise", r.noise,
                      "Adaptive sampling: stop a pixel at this relative error (e.g. 0.01)")

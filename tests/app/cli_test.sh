@@ -74,13 +74,22 @@ iinfo -v ok.exr 2>/dev/null | grep -q 'channel list: R, G, B, A, Z, samples, N.X
 # Film options: bad values are usage errors; transparency, budgets and adaptive sampling.
 expect 2 'clamp: expected a number above 0' -- render "$scene" -o a.png --clamp -1
 expect 2 'filter' -- render "$scene" -o a.png --filter lanczos
+expect 2 'filter-radius: expected a number above 0 and at most 16' -- render "$scene" -o a.png --filter-radius 0
 expect 2 'tonemap' -- render "$scene" -o a.png --tonemap filmic
 expect 2 'noise: expected a number above 0 and at most 1' -- render "$scene" -o a.png --noise 0
 expect 2 'noise' -- render "$scene" -o a.png --noise abc
 expect 2 'time' -- render "$scene" -o a.png --time -5
-expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter mitchell
-expect 0 'tr.png' -- render "$src/scenes/default.gltf" -o tr.png --res 40x30 --spp 2 --transparent
+expect 0 'Msamples/s, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2 --clamp 4 --filter gaussian --filter-radius 2
+expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap agx
+expect 0 'ok.png' -- render "$scene" -o ok.png --res 40x30 --spp 1 --tonemap aces
+expect 0 'tr.png' -- render "$src/scenes/textured.gltf" -o tr.png --res 40x30 --spp 2 --transparent
 iinfo tr.png 2>/dev/null | grep -q '40 x   30, 4 channel, uint8 png' && pass || fail "tr.png: $(iinfo tr.png 2>&1)"
+# The sky is see-through: alpha reaches 0 in the PNG and the EXR; opaque renders have A = 1.
+oiiotool tr.png --printstats 2>/dev/null | grep -q 'Stats Min: .* 0 (of 255)' && pass || fail "tr.png has no transparent pixel"
+"$glint" render "$src/scenes/textured.gltf" -o tr.exr --res 40x30 --spp 2 --transparent -q &&
+  oiiotool tr.exr --ch A --printstats 2>/dev/null | grep -q 'Stats Min: 0.000000' && pass || fail "tr.exr has no A = 0"
+"$glint" render "$src/scenes/textured.gltf" -o op.exr --res 40x30 --spp 2 -q &&
+  oiiotool op.exr --ch A --printstats 2>/dev/null | grep -q 'Stats Min: 1.000000' && pass || fail "op.exr is not opaque"
 out=$("$glint" render "$src/scenes/default.gltf" -o budget.exr --res 32x18 --time 0.2 --threads 2 2>&1)
 n=$(sed -n 's/^time budget .*: [0-9]* passes, \([0-9]*\) spp.*/\1/p' <<<"$out")
 if [ -z "$n" ]; then
@@ -90,6 +99,11 @@ else
     idiff -a budget.exr same.exr >/dev/null 2>&1 && pass || fail "--time ($n spp) differs from --spp $n"
 fi
 expect 0 'adaptive sampling: .* samples per pixel on average' -- render "$scene" -o ad.png --res 24x18 --noise 0.1 --spp 128
+# Filters, adaptive sampling and transparency keep the bits independent of the thread count.
+flags=(--res 48x27 --spp 64 --filter mitchell --noise 0.1 --transparent --clamp 8 -q)
+"$glint" render "$src/scenes/textured.gltf" -o f1.exr "${flags[@]}" --threads 1 &&
+  "$glint" render "$src/scenes/textured.gltf" -o f2.exr "${flags[@]}" --threads 2 &&
+  idiff -a f1.exr f2.exr >/dev/null 2>&1 && pass || fail "film options: 1 and 2 threads differ"
 
 # glint info lists what was loaded, including what was skipped.
 expect 0 'triangles +36' -- info "$scene"
