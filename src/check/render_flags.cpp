@@ -19,14 +19,15 @@ struct Flag {
 // them), --quiet (always on) and --save-partial (meaningless without a signal). A new render flag
 // must be added here to be usable from manifests.
 constexpr Flag flags[] = {
-    {"res", Kind::string},          {"spp", Kind::integer},
-    {"threads", Kind::integer},     {"camera", Kind::string_or_integer},
-    {"scene", Kind::integer},       {"seed", Kind::integer},
-    {"exposure", Kind::number},     {"tonemap", Kind::string},
-    {"integrator", Kind::string},   {"max-depth", Kind::integer},
-    {"env", Kind::string},          {"clamp", Kind::number},
-    {"transparent", Kind::boolean}, {"filter", Kind::string},
-    {"noise", Kind::number},        {"time", Kind::number},
+    {"res", Kind::string},           {"spp", Kind::integer},
+    {"threads", Kind::integer},      {"camera", Kind::string_or_integer},
+    {"scene", Kind::integer},        {"seed", Kind::integer},
+    {"exposure", Kind::number},      {"tonemap", Kind::string},
+    {"integrator", Kind::string},    {"max-depth", Kind::integer},
+    {"env", Kind::string},           {"clamp", Kind::number},
+    {"transparent", Kind::boolean},  {"filter", Kind::string},
+    {"noise", Kind::number},         {"time", Kind::number},
+    {"filter-radius", Kind::number},
 };
 
 const char* kind_name(Kind k) {

@@ -98,6 +98,17 @@ JSON
 expect 2 "^glint: error: --out goldens: the new render of 'default' would overwrite its golden goldens/default.png$" \
   -- check clash.json --out goldens
 cmp -s goldens/default.png goldens/default.orig.png && pass || fail "--out clobbered a golden"
+# Every value flag of `glint render` (but the ones check owns) is a manifest setting: a flag added
+# to render without being added to check/render_flags.cpp fails here.
+flags=$("$glint" render --help | grep -oE '^ +--[a-z-]+' | grep -oE -- '--[a-z-]+' | sort -u)
+[ -n "$flags" ] && pass || fail "no flags found in glint render --help"
+for flag in $flags; do
+  [ "$flag" = --save-partial ] && continue
+  echo "{\"cases\": [{$case, \"settings\": {\"${flag#--}\": {}}}]}" > flag.json
+  msg=$("$glint" check flag.json 2>&1)
+  grep -q "settings.${flag#--}: expected " <<<"$msg" && pass ||
+    fail "render flag $flag is not a manifest setting: $msg"
+done
 expect 2 'manifest' -- check
 expect 2 'jobs' -- check m.json --jobs 0
 expect 2 'all requires --update' -- check m.json --all
