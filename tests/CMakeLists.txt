@@ -24,7 +24,20 @@ glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame
            image/exr_parts_test.cpp image/pixel_accumulator_test.cpp)
 glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp app/render_settings_test.cpp)
 glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp scene/tangents_test.cpp)
-glint_test(golden_test golden/golden_test.cpp)
+# Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;
+# new renders, diffs and an HTML report per case land in <build>/test_output/golden/.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json golden_manifest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS golden/manifest.json)
+string(JSON golden_count LENGTH "${golden_manifest}" cases)
+math(EXPR golden_last "${golden_count} - 1")
+set(golden_out ${PROJECT_BINARY_DIR}/test_output/golden)
+foreach(i RANGE ${golden_last})
+  string(JSON golden_name GET "${golden_manifest}" cases ${i} name)
+  add_test(NAME Golden.${golden_name}
+           COMMAND glint check ${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json --case ${golden_name}
+                   --out ${golden_out} --report ${golden_out}/${golden_name}.html)
+  set_tests_properties(Golden.${golden_name} PROPERTIES TIMEOUT 300)
+endforeach()
 
 # The command line as a user meets it: exit codes, messages, untouched outputs.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:glint>
@@ -52,3 +65,17 @@ add_test(NAME distributed_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/distr
          ${PROJECT_BINARY_DIR}/test_output/distributed_parallel parallel)
 set_tests_properties(distributed distributed_parallel PROPERTIES TIMEOUT 120)
 set_tests_properties(distributed_parallel PROPERTIES SKIP_RETURN_CODE 77)
+# glint check: the comparison on synthetic images, manifests, and the command end to end.
+glint_test(check_test check/case_compare_test.cpp check/manifest_test.cpp
+           check/render_jobs_test.cpp)
+target_link_libraries(check_test PRIVATE PkgConfig::OIIO)
+add_test(NAME check_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_cli_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_cli)
+set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
+# The HTML report in headless Chromium; skipped (77) only where Chromium is not installed.
+add_test(NAME check_report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_report_browser_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_browser)
+set_tests_properties(check_report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME check_noise COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_noise_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_noise)
+set_tests_properties(check_noise PROPERTIES TIMEOUT 300)

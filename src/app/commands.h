@@ -18,4 +18,8 @@ int run_bench(const BenchArgs& args);
 /// the exit code; throws Error naming the offending part.
 int run_merge(const MergeArgs& args);
 
+/// `glint check`: render each case of a manifest or folder, compare with its golden, report;
+/// exit 0 when all pass, 1 when any fails, 2 for a bad manifest. Throws Error.
+int run_check(const CheckArgs& args);
+
 }  // namespace glint

@@ -1,10 +1,10 @@
 #pragma once
 
 #include <cstddef>
-#include <filesystem>
-#include <optional>
 
 namespace glint {
+
+struct ChannelImage;
 
 /// Thresholds in the manner of OpenImageIO's idiff: a pixel fails when any channel differs by
 /// more than fail_threshold; the comparison fails when more than fail_percent of pixels fail or
@@ -29,11 +29,9 @@ struct CompareResult {
     std::size_t pixels = 0;
 };
 
-/// Compares `actual` against `expected` (files of the same size; throws Error otherwise).
-/// When diff_path is given and the comparison fails, writes |actual - expected| scaled to be
-/// visible there.
-CompareResult compare_images(const std::filesystem::path& actual,
-                             const std::filesystem::path& expected, const CompareSettings& settings,
-                             const std::optional<std::filesystem::path>& diff_path = {});
+/// Compares `actual` against `expected` over all their channels (same size and channel count;
+/// throws Error otherwise).
+CompareResult compare_images(const ChannelImage& actual, const ChannelImage& expected,
+                             const CompareSettings& settings);
 
 }  // namespace glint
