@@ -26,6 +26,11 @@ float schlick_weight(float c) {
     return m2 * m2 * m;
 }
 
+/// Schlick's Fresnel averaged over the hemisphere with cosine weight: 2 integral F(mu) mu dmu.
+glm::vec3 schlick_average(const glm::vec3& f0) {
+    return f0 + (1.0f - f0) / 21.0f;
+}
+
 glm::vec3 reflect_local(const glm::vec3& w, const glm::vec3& h) {
     return 2.0f * glm::dot(w, h) * h - w;
 }
@@ -51,21 +56,33 @@ Bsdf::Bsdf(const ShadingParams& p, const glm::vec3& normal, const glm::vec3& wo)
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
 
     const float c = wo_.z;
+    float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
     if (!delta_) {
-        compensation_dielectric_ =
-            ggx::energy_compensation(c, alpha_, max_component(dielectric_f0_));
-        compensation_metal_ = ggx::energy_compensation(c, alpha_, average(base_color_));
+        const float e_avg = ggx::average_albedo(alpha_);
+        multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
+                                                      schlick_average(dielectric_f0_), e_avg);
+        multiple_metal_ = ggx::multiple_scattering_fresnel(schlick_average(base_color_), e_avg);
+        single = ggx::directional_albedo(c, alpha_);
     }
-    // Lobe selection in proportion to each lobe's estimated albedo from wo.
-    const float fr = max_component(dielectric_fresnel(c));
-    const float under = (1.0f - metallic_) * (1.0f - specular_weight_ * fr) * average(base_color_);
-    const float spec = average((1.0f - metallic_) * specular_weight_ * dielectric_fresnel(c) +
-                               metallic_ * metal_fresnel(c));
+    // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
+    // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
+    const float lost = std::max(0.0f, 1.0f - single);
+    const float under =
+        (1.0f - metallic_) *
+        std::max(0.0f, 1.0f - specular_weight_ * max_component(dielectric_fresnel(c)) -
+                           max_component(multiple_dielectric_) * lost) *
+        average(base_color_);
+    const float spec =
+        single * average((1.0f - metallic_) * specular_weight_ * dielectric_fresnel(c) +
+                         metallic_ * metal_fresnel(c));
+    const float multiple =
+        lost * average((1.0f - metallic_) * multiple_dielectric_ + metallic_ * multiple_metal_);
     const float diffuse = under * (1.0f - transmission_);
     const float transmitted = under * transmission_;
-    const float total = spec + diffuse + transmitted;
+    const float total = spec + multiple + diffuse + transmitted;
     if (!(total > 0.0f)) return;
     p_specular_ = spec / total;
+    p_multiple_ = multiple / total;
     p_diffuse_ = diffuse / total;
     p_transmission_ = transmitted / total;
 }
@@ -76,6 +93,14 @@ glm::vec3 Bsdf::dielectric_fresnel(float c) const {
 
 glm::vec3 Bsdf::metal_fresnel(float c) const {
     return base_color_ + (1.0f - base_color_) * schlick_weight(c);
+}
+
+float Bsdf::under_weight(float c, float ms) const {
+    // fresnel_mix, with the multiple scattering taken out of the base as well: both depend on
+    // wo and wi symmetrically, so the BSDF stays reciprocal.
+    const float layer = specular_weight_ * max_component(dielectric_fresnel(c)) +
+                        max_component(multiple_dielectric_) * ms;
+    return (1.0f - metallic_) * std::max(0.0f, 1.0f - layer);
 }
 
 glm::vec3 Bsdf::eval(const glm::vec3& wi) const {
@@ -95,25 +120,27 @@ glm::vec3 Bsdf::eval_local(const glm::vec3& wi) const {
     const glm::vec3 h = glm::normalize(wo_ + wr);
     const float c = std::abs(glm::dot(wo_, h));
     const glm::vec3 fr = dielectric_fresnel(c);
-    const float under = (1.0f - metallic_) * (1.0f - specular_weight_ * max_component(fr));
     // The GGX lobe times cos(theta_i): D G2 / (4 cos_o).
     const float ggx = delta_ ? 0.0f
                              : ggx::distribution(h, alpha_) *
                                    ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
+    const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_.z, wr.z, alpha_);
+    const float under = under_weight(c, ms);
     if (!reflected) return under * transmission_ * base_color_ * ggx;
     const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);
-    const glm::vec3 specular =
-        ((1.0f - metallic_) * specular_weight_ * compensation_dielectric_ * fr +
-         metallic_ * compensation_metal_ * metal_fresnel(c)) *
-        ggx;
-    return diffuse + specular;
+    const glm::vec3 single =
+        ((1.0f - metallic_) * specular_weight_ * fr + metallic_ * metal_fresnel(c)) * ggx;
+    const glm::vec3 multiple =
+        ((1.0f - metallic_) * multiple_dielectric_ + metallic_ * multiple_metal_) *
+        (ms * wr.z / pi);
+    return diffuse + single + multiple;
 }
 
 float Bsdf::pdf_local(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);
     if (!(wr.z > 0.0f)) return 0.0f;
-    float pdf = reflected ? p_diffuse_ * wr.z / pi : 0.0f;
+    float pdf = reflected ? (p_diffuse_ + p_multiple_) * wr.z / pi : 0.0f;  // Cosine lobes.
     if (!delta_) {
         // Visible-normal sampling then reflection: pdf(wi) = pdf(h) / (4 |wo.h|).
         const glm::vec3 h = glm::normalize(wo_ + wr);
@@ -126,10 +153,10 @@ float Bsdf::pdf_local(const glm::vec3& wi) const {
 std::optional<BsdfSample> Bsdf::sample(float u_lobe, glm::vec2 u) const {
     if (is_black()) return std::nullopt;
     glm::vec3 wi;
-    if (u_lobe < p_diffuse_) {
-        wi = sample_cosine_hemisphere(u);
+    if (u_lobe < p_diffuse_ + p_multiple_) {
+        wi = sample_cosine_hemisphere(u);  // Diffuse or multiple scattering: both cosine lobes.
     } else {
-        const bool transmit = u_lobe >= p_diffuse_ + p_specular_;
+        const bool transmit = u_lobe >= p_diffuse_ + p_multiple_ + p_specular_;
         if (delta_) {
             // A mirror reflects about the normal; a smooth thin surface passes light straight on.
             const float c = wo_.z;
@@ -139,8 +166,7 @@ std::optional<BsdfSample> Bsdf::sample(float u_lobe, glm::vec2 u) const {
             if (transmit) {
                 wi = -wo_;
                 p = p_transmission_;
-                weight = (1.0f - metallic_) * (1.0f - specular_weight_ * max_component(fr)) *
-                         transmission_ * base_color_;
+                weight = under_weight(c, 0.0f) * transmission_ * base_color_;
             } else {
                 wi = {-wo_.x, -wo_.y, wo_.z};
                 p = p_specular_;

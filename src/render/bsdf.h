@@ -24,8 +24,13 @@ struct BsdfSample {
 ///                KHR_materials_ior's f0) over mix(Lambert diffuse, thin GGX transmission,
 ///                KHR_materials_transmission), as the specification's Appendix B and the
 ///                extensions' reference formulas define it.
-/// The GGX lobes use height-correlated Smith masking, visible-normal sampling and Turquin's
-/// multiple-scattering energy compensation. Roughness near 0 becomes a delta (mirror) lobe.
+/// The GGX lobes use height-correlated Smith masking and visible-normal sampling; the energy
+/// single scattering loses between microfacets comes back through Kulla and Conty's (2017)
+/// multiple-scattering lobe, which is reciprocal and sampled as its own cosine-weighted lobe.
+/// The dielectric's multiple-scattering lobe is part of its specular layer: the base beneath
+/// receives, per pair of directions, what the layer's single and multiple scattering leave, so
+/// a white dielectric reflects no more than a white single-scattering one does.
+/// Roughness near 0 becomes a delta (mirror) lobe.
 /// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
 /// other side without bending, spread by the GGX lobe mirrored through the surface.
 class Bsdf {
@@ -44,12 +49,17 @@ class Bsdf {
     /// Whether every lobe is a delta, so that light sampling cannot contribute.
     bool only_delta_lobes() const { return p_diffuse_ == 0.0f && delta_; }
     /// Whether the BSDF reflects or transmits anything at all.
-    bool is_black() const { return p_diffuse_ + p_specular_ + p_transmission_ == 0.0f; }
+    bool is_black() const {
+        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ == 0.0f;
+    }
 
   private:
     /// Dielectric Fresnel reflectance (RGB) and metal reflectance at cos(theta) = c.
     glm::vec3 dielectric_fresnel(float c) const;
     glm::vec3 metal_fresnel(float c) const;
+    /// The weight of the layer under the dielectric specular one (diffuse and transmission) at
+    /// the half-vector cosine c, for directions whose multiple scattering (times pi) is `ms`.
+    float under_weight(float c, float ms) const;
     /// f cos for a reflected local direction (wi.z > 0) or a transmitted one (wi.z < 0).
     glm::vec3 eval_local(const glm::vec3& wi) const;
     float pdf_local(const glm::vec3& wi) const;
@@ -61,8 +71,11 @@ class Bsdf {
     glm::vec3 dielectric_f0_;
     float alpha_;
     bool delta_;  ///< The GGX lobes are mirrors.
-    float compensation_dielectric_ = 1.0f, compensation_metal_ = 1.0f;
-    float p_diffuse_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f;  ///< Sum to 1 or 0.
+    /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the
+    /// specular weight.
+    glm::vec3 multiple_dielectric_{0.0f}, multiple_metal_{0.0f};
+    /// Lobe probabilities (diffuse, multiple scattering, GGX reflection, GGX transmission).
+    float p_diffuse_ = 0.0f, p_multiple_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f;
 };
 
 }  // namespace glint

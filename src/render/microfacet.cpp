@@ -53,9 +53,11 @@ namespace {
 constexpr int table_size = 32;
 
 /// E(mu, alpha) on a table_size^2 grid over mu, alpha in [0, 1], by stratified visible-normal
-/// sampling: with F = 1 each sample's weight f cos / pdf is exactly G2 / G1(wo).
+/// sampling: with F = 1 each sample's weight f cos / pdf is exactly G2 / G1(wo). E_avg(alpha)
+/// integrates each row exactly as directional_albedo() interpolates it (linearly in mu).
 struct AlbedoTable {
     std::array<float, table_size * table_size> e{};
+    std::array<float, table_size> e_avg{};
 
     AlbedoTable() {
         constexpr int strata = 32;  // 32 x 32 stratified samples per entry.
@@ -75,6 +77,14 @@ struct AlbedoTable {
                     }
                 e[std::size_t(j * table_size + i)] = float(sum / double(strata * strata));
             }
+            double integral = 0.0;  // Of E(mu) mu over [0, 1], one linear segment at a time.
+            for (int i = 0; i + 1 < table_size; ++i) {
+                const double a = double(i) / (table_size - 1), b = double(i + 1) / (table_size - 1);
+                const double ea = e[std::size_t(j * table_size + i)];
+                const double eb = e[std::size_t(j * table_size + i + 1)];
+                integral += (b - a) * (ea * (2.0 * a + b) + eb * (a + 2.0 * b)) / 6.0;
+            }
+            e_avg[std::size_t(j)] = float(2.0 * integral);
         }
     }
 };
@@ -97,9 +107,25 @@ float directional_albedo(float mu, float alpha) {
            fy * ((1.0f - fx) * at(i, j + 1) + fx * at(i + 1, j + 1));
 }
 
-float energy_compensation(float mu, float alpha, float f0) {
-    const float e = directional_albedo(mu, alpha);
-    return e > 0.0f ? 1.0f + f0 * (1.0f - e) / e : 1.0f;
+float average_albedo(float alpha) {
+    const auto& e_avg = albedo_table().e_avg;
+    const float y = std::clamp(alpha, 0.0f, 1.0f) * float(table_size - 1);
+    const int j = std::min(int(y), table_size - 2);
+    const float fy = y - float(j);
+    return (1.0f - fy) * e_avg[std::size_t(j)] + fy * e_avg[std::size_t(j + 1)];
+}
+
+float multiple_scattering(float mu_o, float mu_i, float alpha) {
+    // Near alpha = 0 everything is single scattering and 0 / 0 would be noise of the table.
+    const float lost_avg = 1.0f - average_albedo(alpha);
+    if (!(lost_avg > 1e-4f)) return 0.0f;
+    const float lost_o = std::max(0.0f, 1.0f - directional_albedo(mu_o, alpha));
+    const float lost_i = std::max(0.0f, 1.0f - directional_albedo(mu_i, alpha));
+    return lost_o * lost_i / lost_avg;
+}
+
+glm::vec3 multiple_scattering_fresnel(const glm::vec3& f_avg, float e_avg) {
+    return f_avg * f_avg * e_avg / (1.0f - f_avg * (1.0f - e_avg));
 }
 
 }  // namespace glint::ggx

@@ -34,10 +34,19 @@ float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha);
 /// 1 - E is the energy that single scattering loses to multiple bounces between microfacets.
 float directional_albedo(float mu, float alpha);
 
-/// Turquin's (2019) multiple-scattering compensation: the factor that scales a single-scattering
-/// GGX lobe with normal-incidence reflectance f0 so that it loses no energy when f0 = 1, and
-/// correspondingly less than single scattering does for darker f0.
-float energy_compensation(float mu, float alpha, float f0);
+/// E_avg(alpha) = 2 * integral of E(mu) mu dmu: the cosine-weighted hemispherical average of
+/// directional_albedo(), from a table derived once from E's.
+float average_albedo(float alpha);
+
+/// Kulla and Conty's (2017) multiple-scattering lobe with a perfect Fresnel term, times pi:
+/// (1 - E(mu_o)) (1 - E(mu_i)) / (1 - E_avg). Divided by pi it is a BRDF that is symmetric in
+/// mu_o and mu_i and whose directional albedo is exactly the 1 - E(mu_o) single scattering loses.
+float multiple_scattering(float mu_o, float mu_i, float alpha);
+
+/// The Fresnel factor of the multiple-scattering lobe, per channel: F_avg^2 E_avg /
+/// (1 - F_avg (1 - E_avg)), the geometric series of bounces each reflecting F_avg, of which
+/// all but the first (the single-scattering lobe's) are kept. 1 when F_avg = 1.
+glm::vec3 multiple_scattering_fresnel(const glm::vec3& f_avg, float e_avg);
 
 }  // namespace ggx
 }  // namespace glint

@@ -88,8 +88,9 @@ TEST(Bsdf, SampleReportsItsOwnEvaluationAndDensity) {
     }
 }
 
-TEST(Bsdf, WhiteRoughMetalKeepsItsEnergyThroughCompensation) {
-    // Single-scattering GGX loses up to ~40% at roughness 1; the compensated lobe must not.
+TEST(Bsdf, WhiteRoughMetalKeepsItsEnergyThroughMultipleScattering) {
+    // Single-scattering GGX loses up to ~40% at roughness 1; with the multiple-scattering lobe
+    // the white metal must not.
     for (float roughness : {0.25f, 0.5f, 0.75f, 1.0f})
         for (float c : {0.2f, 0.5f, 1.0f}) {
             ShadingParams p = params(1.0f, roughness);
@@ -135,12 +136,47 @@ TEST(Bsdf, DielectricFollowsTheSpecificationsFresnelMix) {
     const float a2 = alpha * alpha;
     const float D = 1.0f / (float(M_PI) * a2);  // At NdotH = 1.
     const float V = 0.5f / (c * std::sqrt(c * c * (1 - a2) + a2) * 2.0f);
-    const float compensation = ggx::energy_compensation(c, alpha, f0);
-    for (int k = 0; k < 3; ++k) {
-        const float expected =
-            ((1 - F) * p.base_color[k] / float(M_PI) + F * D * V * compensation) * c;
-        EXPECT_NEAR(bsdf.eval(wi)[k], expected, 1e-5f);
+    // Kulla and Conty's multiple scattering, written out from the paper: E_avg = 2 int E mu dmu
+    // (here by a fine midpoint rule over the albedo table), Schlick's F_avg = f0 + (1 - f0) / 21,
+    // F_ms = F_avg^2 E_avg / (1 - F_avg (1 - E_avg)), f_ms = (1 - E)^2 / (pi (1 - E_avg)) F_ms
+    // for mu_o = mu_i = c; glint takes it out of the base's share as well as F.
+    double e_avg = 0.0;
+    constexpr int steps = 4096;
+    for (int i = 0; i < steps; ++i) {
+        const float mu = (float(i) + 0.5f) / steps;
+        e_avg += 2.0 * ggx::directional_albedo(mu, alpha) * mu / steps;
     }
+    const float E = ggx::directional_albedo(c, alpha);
+    const float f_avg = f0 + (1 - f0) / 21.0f;
+    const float f_ms = f_avg * f_avg * float(e_avg) / (1 - f_avg * (1 - float(e_avg)));
+    const float ms = (1 - E) * (1 - E) / (1 - float(e_avg));
+    EXPECT_GT(ms * f_ms, 1e-5f);  // Large enough for the comparison below to see it.
+    for (int k = 0; k < 3; ++k) {
+        const float expected = ((1 - F - f_ms * ms) * p.base_color[k] / float(M_PI) + F * D * V +
+                                f_ms * ms / float(M_PI)) *
+                               c;
+        EXPECT_NEAR(bsdf.eval(wi)[k], expected, 2e-6f);
+    }
+}
+
+TEST(Bsdf, ReflectionIsReciprocal) {
+    // f(wo, wi) = f(wi, wo): eval() / |cos theta_i| must not change when the directions swap.
+    Rng rng(9, 8, 7, 6);
+    for (float metallic : {0.0f, 0.5f, 1.0f})
+        for (float roughness : {0.3f, 0.7f, 1.0f})
+            for (int i = 0; i < 50; ++i) {
+                const glm::vec3 a =
+                    direction(0.05f + 0.95f * rng.next_float(), 6.3f * rng.next_float());
+                const glm::vec3 b =
+                    direction(0.05f + 0.95f * rng.next_float(), 6.3f * rng.next_float());
+                const ShadingParams p = params(metallic, roughness);
+                const glm::vec3 fab = Bsdf(p, {0, 0, 1}, a).eval(b) / b.z;
+                const glm::vec3 fba = Bsdf(p, {0, 0, 1}, b).eval(a) / a.z;
+                for (int k = 0; k < 3; ++k)
+                    ASSERT_NEAR(fab[k], fba[k], 1e-4f * fab[k] + 1e-6f)
+                        << "metallic " << metallic << " roughness " << roughness << " cos " << a.z
+                        << ", " << b.z;
+            }
 }
 
 TEST(Bsdf, ThinTransmissionPassesLightThroughTinted) {

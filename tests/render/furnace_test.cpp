@@ -63,7 +63,8 @@ Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0
 }
 
 struct Stats {
-    double mean = 0, min = 1e9, rms_error = 0;  // Of the green channel, against 1.
+    double mean = 0, min = 1e9, max = -1e9, rms_error = 0;  // Of the green channel, against 1.
+    double stddev = 0;                                      // Of the green channel, per pixel.
 };
 
 Stats stats(const Film& film) {
@@ -74,9 +75,16 @@ Stats stats(const Film& film) {
             const double v = film.at(x, y).rgb.g;
             s.mean += v / n;
             s.min = std::min(s.min, v);
+            s.max = std::max(s.max, v);
             s.rms_error += (v - 1.0) * (v - 1.0) / n;
         }
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) {
+            const double d = film.at(x, y).rgb.g - s.mean;
+            s.stddev += d * d / (n - 1.0);
+        }
     s.rms_error = std::sqrt(s.rms_error);
+    s.stddev = std::sqrt(s.stddev);
     return s;
 }
 
@@ -103,7 +111,7 @@ TEST(Furnace, WhiteMirrorReflectsTheSkyExactly) {
 }
 
 TEST(Furnace, RoughWhiteMetalKeepsItsEnergy) {
-    // Single-scattering GGX would lose up to ~40% at roughness 1; the compensated BSDF not.
+    // Single-scattering GGX would lose up to ~40% at roughness 1; with multiple scattering, not.
     for (float roughness : {0.3f, 0.6f, 1.0f}) {
         const Stats s = stats(furnace(white(1.0f, roughness), 64));
         RecordProperty("mean_roughness_" + std::to_string(roughness), std::to_string(s.mean));
@@ -111,6 +119,19 @@ TEST(Furnace, RoughWhiteMetalKeepsItsEnergy) {
                     s.min);
         EXPECT_NEAR(s.mean, 1.0, 0.02) << "roughness " << roughness;
     }
+}
+
+TEST(Furnace, RoughWhiteMetalIsNotNoisy) {
+    // At roughness 1 about half of the visible-normal reflections point below the surface; a
+    // BSDF that makes up for them by scaling the survivors (Turquin's compensation) leaves each
+    // pixel of this furnace at 16 spp with a standard deviation of 0.198 (values 0.36 to 1.63).
+    // Sampling the lost energy as its own cosine-weighted lobe (Kulla and Conty's) gives 0.125.
+    const Stats s = stats(furnace(white(1.0f, 1.0f), 16, 32, 3));
+    RecordProperty("stddev_16spp", std::to_string(s.stddev));
+    std::printf("rough white metal at 16 spp: mean %.4f, stddev %.4f, range %.3f..%.3f\n", s.mean,
+                s.stddev, s.min, s.max);
+    EXPECT_NEAR(s.mean, 1.0, 0.02);
+    EXPECT_LT(s.stddev, 0.16);
 }
 
 TEST(Furnace, ErrorFallsAsOneOverTheSquareRootOfTheSampleCount) {
