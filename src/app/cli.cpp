@@ -220,16 +220,19 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
                      "Sun height above the horizon in degrees, for --env sky (default 35)")
         ->check(finite_in(0.0f, 90.0f));
     render->add_flag("--save-partial", r.save_partial,
-                     "When interrupted, write the tiles rendered so far (others black)");
+                     "When interrupted, write the rows rendered so far (others black)");
     std::string region, tile;
     CLI::Option* region_option =
         render
             ->add_option("--region", region,
                          "Render only pixels x0 <= x < x1, y0 <= y < y1 of the frame")
             ->check(parser_validator(parse_region, "X0,Y0,X1,Y1 with x0 < x1, y0 < y1"));
-    render->add_option("--tile", tile, "Render only tile I (0-based) of N balanced tiles (a grid)")
-        ->check(parser_validator(parse_tile, "I/N with 0 <= I < N <= 65536"))
-        ->excludes(region_option);
+    CLI::Option* tile_option =
+        render
+            ->add_option("--tile", tile,
+                         "Render only tile I (0-based) of N balanced tiles (a grid)")
+            ->check(parser_validator(parse_tile, "I/N with 0 <= I < N <= 65536"))
+            ->excludes(region_option);
 
     MergeArgs m;
     CLI::App* merge =
@@ -257,7 +260,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     render
         ->add_option("--time", r.time,
                      "Time budget in seconds: render passes until it runs out (--spp caps)")
-        ->check(positive_up_to(1e7));
+        ->check(positive_up_to(1e7))
+        // Parts of one frame must take the same samples; a clock cannot promise that.
+        ->excludes(region_option)
+        ->excludes(tile_option);
 
     InfoArgs i;
     CLI::App* info = app.add_subcommand("info", "Print what a glTF scene contains");

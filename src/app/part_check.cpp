@@ -81,6 +81,8 @@ DisplaySettings recorded_display(const PartHeader& part) {
     if (!exposure_ok || !curve || !parse_tonemap(*curve, display.tonemap))
         throw Error(part.path.string() +
                     ": no valid glint:exposure and glint:tonemap to tone-map it with");
+    const std::string* transparent = setting(part, "glint:transparent");
+    display.alpha = transparent && *transparent == "true";
     return display;
 }
 

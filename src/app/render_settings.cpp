@@ -79,6 +79,10 @@ ImageAttributes render_settings(const RenderArgs& a, int width, int height) {
         {"glint:env", environment_text(a.environment)},
         {"glint:exposure", float_text(a.exposure)},
         {"glint:tonemap", a.tonemap},
+        {"glint:clamp", float_text(a.clamp)},
+        {"glint:transparent", a.transparent ? "true" : "false"},
+        {"glint:filter", a.filter + ", radius " + float_text(a.filter_radius)},
+        {"glint:noise", float_text(a.noise)},
     };
 }
 

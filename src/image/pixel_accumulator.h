@@ -4,12 +4,9 @@
 #include <glm/ext/vector_double4.hpp>
 #include <glm/vec3.hpp>
 
-namespace glint {
+#include "image/luminance.h"
 
-/// Rec. 709 / sRGB relative luminance of linear RGB.
-inline float luminance(const glm::vec3& c) {
-    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
-}
+namespace glint {
 
 /// One pixel's running estimate. The mean is Σ w·L / Σ w over the kept samples, summed in float
 /// in sample order (so a box-filtered pixel has exactly the bits of a plain average); w is the

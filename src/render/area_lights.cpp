@@ -5,13 +5,10 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/ray_offset.h"
+#include "image/luminance.h"
 
 namespace glint {
 namespace {
-
-float luminance(const glm::vec3& c) {
-    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
-}
 
 /// The emission a triangle's material could give, for choosing lights; textures are left out
 /// (they modulate the estimate, not its correctness).

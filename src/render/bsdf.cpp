@@ -156,7 +156,11 @@ std::optional<BsdfSample> Bsdf::sample(float u_lobe, glm::vec2 u) const {
     if (u_lobe < p_diffuse_ + p_multiple_) {
         wi = sample_cosine_hemisphere(u);  // Diffuse or multiple scattering: both cosine lobes.
     } else {
-        const bool transmit = u_lobe >= p_diffuse_ + p_multiple_ + p_specular_;
+        // The probabilities may sum to just under 1: a lobe that does not exist is never picked.
+        const bool transmit =
+            p_transmission_ > 0.0f &&
+            (u_lobe >= p_diffuse_ + p_multiple_ + p_specular_ || !(p_specular_ > 0.0f));
+        if (!transmit && !(p_specular_ > 0.0f)) return std::nullopt;
         if (delta_) {
             // A mirror reflects about the normal; a smooth thin surface passes light straight on.
             const float c = wo_.z;

@@ -34,8 +34,7 @@ SampleResult DebugIntegrator::li(const Ray& ray, Rng& rng) const {
     const Scene& scene = tracer_.scene();
     const SurfacePoint s = surface_at(scene, ray, *hit);
     const ShadingParams params = shading_params(scene, s, camera_cone_.width_at(hit->t));
-    const glm::vec3 ng = s.front_face ? s.geometric_normal : -s.geometric_normal;
-    const glm::vec3 ns = s.front_face ? params.normal : -params.normal;
+    const auto [ng, ns] = facing_normals(s, params.normal, ray);
     out.hit = true;
     out.depth = hit->t;
     out.position = s.position;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "image/luminance.h"
 #include "render/equirect.h"
-#include "render/luminance.h"
 #include "render/sampling.h"
 
 namespace glint {

@@ -18,10 +18,12 @@ constexpr int rr_depth = 3;
 /// textures through a wide footprint, which removes their aliasing noise at no visible cost.
 constexpr float scattered_cone_spread = 0.2f;
 
-/// The power heuristic with beta = 2.
+/// The power heuristic with beta = 2, written as a ratio so that huge densities (near-delta
+/// lobes) cannot overflow to inf / inf.
 float power_heuristic(float pdf_a, float pdf_b) {
-    const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
-    return a / (a + b);
+    if (!(pdf_a > 0.0f)) return 0.0f;
+    const float r = pdf_b / pdf_a;
+    return 1.0f / (1.0f + r * r);
 }
 
 /// A scattering point as the light sampling routines need it.
@@ -131,11 +133,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         const SurfacePoint s = surface_at(scene, ray, *hit);
         const ShadingParams params = shading_params(scene, s, cone.width_at(hit->t));
         const glm::vec3 wo = -glm::normalize(ray.dir);
-        const glm::vec3 ng = s.front_face ? s.geometric_normal : -s.geometric_normal;
-        glm::vec3 ns = s.front_face ? params.normal : -params.normal;
-        // Interpolated or mapped normals can face away from the viewer; shade with the
-        // geometric normal there rather than return black.
-        if (!(glm::dot(ns, wo) > 0.0f)) ns = ng;
+        const auto [ng, ns] = facing_normals(s, params.normal, ray);
         if (depth == 0) {
             out.hit = true;
             out.depth = hit->t;
@@ -187,8 +185,8 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         beta *= bs->weight;
         pdf_bsdf = bs->pdf;
         delta_bounce = bs->delta;
+        cone.width = cone.width_at(hit->t);  // The footprint here, before the cone widens.
         if (!delta_bounce) cone.spread = std::max(cone.spread, scattered_cone_spread);
-        cone.width = cone.width_at(hit->t);
         if (depth + 1 >= rr_depth) {
             const float survive = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
             if (!(rng.next_float() < survive)) break;

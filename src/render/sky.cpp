@@ -4,8 +4,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "image/luminance.h"
 #include "render/equirect.h"
-#include "render/luminance.h"
 #include "render/sampling.h"
 
 namespace glint {

@@ -80,4 +80,10 @@ SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit) {
     return s;
 }
 
+FacingNormals facing_normals(const SurfacePoint& s, const glm::vec3& shading, const Ray& ray) {
+    const glm::vec3 ng = s.front_face ? s.geometric_normal : -s.geometric_normal;
+    const glm::vec3 ns = s.front_face ? shading : -shading;
+    return {ng, glm::dot(ns, ray.dir) < 0.0f ? ns : ng};
+}
+
 }  // namespace glint

@@ -30,6 +30,14 @@ struct SurfacePoint {
     bool front_face;  ///< The ray arrived from the geometric normal's side.
 };
 
+/// The normals to shade a hit with, both turned to the side the ray came from: the geometric
+/// one, and `shading` (interpolated or normal-mapped, given on the geometric normal's side), or
+/// the geometric one where `shading` faces away from the viewer, rather than shade black there.
+struct FacingNormals {
+    glm::vec3 geometric, shading;
+};
+FacingNormals facing_normals(const SurfacePoint& s, const glm::vec3& shading, const Ray& ray);
+
 /// Interpolates the hit's attributes. Degenerate vertex normals fall back to the face normal.
 SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit);
 

@@ -54,6 +54,15 @@ TEST(RenderSettings, RecordsWhatChangesPixelsButNotThreads) {
     b.environment.kind = EnvironmentArgs::Kind::sky;
     EXPECT_NE(render_settings(b, 64, 36), s);
     b.environment = a.environment;
+    for (auto change :
+         {+[](RenderArgs& r) { r.clamp = 4.0f; }, +[](RenderArgs& r) { r.transparent = true; },
+          +[](RenderArgs& r) { r.filter = "mitchell"; },
+          +[](RenderArgs& r) { r.filter_radius = 1.0f; },
+          +[](RenderArgs& r) { r.noise = 0.01f; }}) {
+        RenderArgs c = a;
+        change(c);
+        EXPECT_NE(render_settings(c, 64, 36), s);  // Film flags change pixels too.
+    }
     b.seed = 2;
     EXPECT_NE(render_settings(b, 64, 36), s);
     EXPECT_NE(render_settings(a, 64, 37), s);

@@ -7,7 +7,7 @@
 
 #include "render/environment.h"
 #include "render/equirect.h"
-#include "render/luminance.h"
+#include "image/luminance.h"
 #include "render/sampling.h"
 
 namespace glint {
