@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "accel/wide_bvh_kernels.h"
 
@@ -11,7 +12,6 @@ namespace glint {
 namespace {
 
 constexpr float inf = std::numeric_limits<float>::infinity();
-constexpr uint32_t empty_slot = ~0u;
 // Each level of the tree pops one entry and pushes at most eight; the binary tree the wide one
 // is collapsed from is at most 96 deep, so this bounds the stack with room to spare.
 constexpr int max_stack = 96 * (WideBvh::width - 1) + WideBvh::width;
@@ -23,8 +23,14 @@ void clear_slot(WideBvh::Node& node, int k) {
         node.lo[a][k] = inf;
         node.hi[a][k] = inf;
     }
-    node.child[k] = 0;
-    node.count[k] = empty_slot;
+    node.ref[k] = 0;
+    node.used &= ~(1u << k);
+}
+
+/// A child's packed ref (see WideBvh::Node::ref).
+uint32_t make_ref(uint32_t index, uint32_t count) {
+    if (index > WideBvh::max_ref_index) throw std::length_error("WideBvh: too many triangles");
+    return index << 4 | count;
 }
 
 /// Collapses the binary tree: repeatedly replace the inner child of largest surface area by its
@@ -78,14 +84,13 @@ class Collapser {
             nodes_[wide_index].lo[a][k] = b.bounds.lo[a];
             nodes_[wide_index].hi[a][k] = b.bounds.hi[a];
         }
+        nodes_[wide_index].used |= 1u << k;
         if (b.is_leaf()) {
-            nodes_[wide_index].child[k] = add_leaf(b.first, b.count);
-            nodes_[wide_index].count[k] = b.count;
+            nodes_[wide_index].ref[k] = make_ref(add_leaf(b.first, b.count), b.count);
         } else {
             const uint32_t child = uint32_t(nodes_.size());
             nodes_.emplace_back();  // May reallocate: index, never hold references across it.
-            nodes_[wide_index].child[k] = child;
-            nodes_[wide_index].count[k] = 0;
+            nodes_[wide_index].ref[k] = make_ref(child, 0);
             build(bin_index, child);
         }
     }
@@ -178,17 +183,20 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     const __m128 t_min = _mm_set1_ps(ray.t_min);
     float t_max = ray.t_max;
 
-    struct Entry {
-        uint32_t index;  ///< Node index, or a leaf's first slot.
-        uint32_t count;  ///< count > 0: a leaf's triangles.
-        float t;
+    auto prefetch = [this](uint32_t ref) {
+        const char* p = ref & 15 ? reinterpret_cast<const char*>(&packets_[(ref >> 4) / 4])
+                                 : reinterpret_cast<const char*>(&nodes_[ref >> 4]);
+        for (int line = 0; line < 4; ++line) _mm_prefetch(p + 64 * line, _MM_HINT_T0);
     };
-    std::array<Entry, max_stack> stack;
+    // The stack holds refs and entry distances in two plain arrays.
+    std::array<uint32_t, max_stack> stack_ref;
+    std::array<float, max_stack> stack_t;
     int top = 0;
-    Entry current{0, 0, ray.t_min};
+    uint32_t current = 0;  // The root: inner node 0.
     for (;;) {
-        if (current.count > 0) {
-            const uint32_t first = current.index, count = current.count;
+        const uint32_t count = current & 15;
+        if (count > 0) {
+            const uint32_t first = current >> 4;
             const uint32_t last = (first + count - 1) / 4;
             for (uint32_t p = first / 4; p <= last; ++p) {
                 __m128 t = _mm_setzero_ps(), u = t, v = t;
@@ -207,47 +215,66 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                     }
             }
         } else {
-            const Node& node = nodes_[current.index];
+            const Node& node = nodes_[current >> 4];
             alignas(32) float entry[width];
-            int mask;
+            unsigned mask;
 #ifdef __AVX2__
             if constexpr (isa == NodeIsa::avx2)
-                mask = wide::slab8_avx2(node, r8, ray.t_min, t_max, entry);
+                mask = unsigned(wide::slab8_avx2(node, r8, ray.t_min, t_max, entry));
             else
 #endif
-                mask = wide::slab8_sse(node, r, ray.t_min, t_max, entry);
-            // Insert the children entered into the stack far to near, then continue with the
-            // nearest. Any-hit queries stop at the first hit, wherever it is: no sorting.
-            const int base = top;
-            for (; mask; mask &= mask - 1) {
-                const int k = __builtin_ctz(unsigned(mask));
-                if (node.count[k] == empty_slot) continue;
-                const Entry kid{node.child[k], node.count[k], entry[k]};
-                int j = top++;
-                while (!any_hit && j > base && stack[j - 1].t < kid.t) {
-                    stack[j] = stack[j - 1];
-                    --j;
+                mask = unsigned(wide::slab8_sse(node, r, ray.t_min, t_max, entry));
+            mask &= node.used;
+            if (mask) {
+                // One child entered: go on with it, the stack untouched (the common case).
+                int k = __builtin_ctz(mask);
+                mask &= mask - 1;
+                current = node.ref[k];
+                prefetch(current);
+                if (mask) {
+                    // More: push them all with the first, order that run far to near (any-hit
+                    // queries stop at the first hit, wherever it is: no ordering), and go on
+                    // with the nearest. Every child entered is fetched while the nearest is
+                    // processed: large scenes wait on memory more than they compute.
+                    const int base = top;
+                    float current_t = entry[k];
+                    for (; mask; mask &= mask - 1) {
+                        k = __builtin_ctz(mask);
+                        prefetch(node.ref[k]);
+                        if (!any_hit && entry[k] < current_t) {
+                            stack_ref[top] = current;
+                            stack_t[top++] = current_t;
+                            current = node.ref[k];
+                            current_t = entry[k];
+                        } else {
+                            stack_ref[top] = node.ref[k];
+                            stack_t[top++] = entry[k];
+                        }
+                    }
+                    if (!any_hit && top - base > 1) {
+                        // Insertion sort of the few pushed, farthest at the bottom.
+                        for (int i = base + 1; i < top; ++i) {
+                            const uint32_t ref = stack_ref[i];
+                            const float t = stack_t[i];
+                            int j = i;
+                            for (; j > base && stack_t[j - 1] < t; --j) {
+                                stack_ref[j] = stack_ref[j - 1];
+                                stack_t[j] = stack_t[j - 1];
+                            }
+                            stack_ref[j] = ref;
+                            stack_t[j] = t;
+                        }
+                    }
                 }
-                stack[j] = kid;
-            }
-            // Fetch every child entered while the nearest is processed: large scenes wait on
-            // memory more than they compute.
-            for (int k = base; k < top; ++k) {
-                const char* p = stack[k].count > 0
-                                    ? reinterpret_cast<const char*>(&packets_[stack[k].index / 4])
-                                    : reinterpret_cast<const char*>(&nodes_[stack[k].index]);
-                for (int line = 0; line < 4; ++line) _mm_prefetch(p + 64 * line, _MM_HINT_T0);
-            }
-            if (top > base) {
-                current = stack[--top];
                 continue;
             }
         }
         // Pop until an entry that the (possibly shortened) ray still reaches.
         do {
             if (top == 0) return best;
-            current = stack[--top];
-        } while (current.t > t_max);
+            --top;
+        } while (stack_t[top] > t_max);
+        current = stack_ref[top];
     }
 }
 

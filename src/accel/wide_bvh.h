@@ -47,9 +47,13 @@ class WideBvh final : public Accelerator {
     struct alignas(64) Node {
         float lo[3][width];
         float hi[3][width];
-        uint32_t child[width];  ///< Inner: node index. Leaf: first triangle slot.
-        uint32_t count[width];  ///< Leaf: number of triangles (> 0). Inner: 0. Empty: ~0.
+        /// What each child is, packed so that traversal moves one word per child: an inner
+        /// node's index << 4, or a leaf's first triangle slot << 4 | its triangle count (1-8).
+        uint32_t ref[width];
+        uint32_t used;  ///< Bit k set when slot k holds a child.
     };
+    /// The largest node index or triangle slot a ref can hold.
+    static constexpr uint32_t max_ref_index = (1u << 28) - 1;
 
     std::size_t node_count() const { return nodes_.size(); }
     std::size_t packet_count() const { return packets_.size(); }
