@@ -148,13 +148,19 @@ inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min,
     const __m128 e0 = _mm_sub_ps(_mm_mul_ps(x[1], y[2]), _mm_mul_ps(y[1], x[2]));
     const __m128 e1 = _mm_sub_ps(_mm_mul_ps(x[2], y[0]), _mm_mul_ps(y[2], x[0]));
     const __m128 e2 = _mm_sub_ps(_mm_mul_ps(x[0], y[1]), _mm_mul_ps(y[0], x[1]));
+    // All three e >= 0 or all <= 0, by their minimum and maximum; min and max may drop a NaN
+    // e, but then the sum is NaN and its ordered test against zero rejects the lane, as the
+    // scalar code rejects it.
     const __m128 zero = _mm_setzero_ps();
-    const __m128 pos = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(e0, zero), _mm_cmpge_ps(e1, zero)),
-                                  _mm_cmpge_ps(e2, zero));
-    const __m128 neg = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(e0, zero), _mm_cmple_ps(e1, zero)),
-                                  _mm_cmple_ps(e2, zero));
+    const __m128 pos = _mm_cmpge_ps(_mm_min_ps(_mm_min_ps(e0, e1), e2), zero);
+    const __m128 neg = _mm_cmple_ps(_mm_max_ps(_mm_max_ps(e0, e1), e2), zero);
     const __m128 sum = _mm_add_ps(_mm_add_ps(e0, e1), e2);
-    __m128 mask = _mm_and_ps(_mm_or_ps(pos, neg), _mm_cmpneq_ps(sum, zero));
+#ifdef __AVX__
+    const __m128 nonzero = _mm_cmp_ps(sum, zero, _CMP_NEQ_OQ);
+#else
+    const __m128 nonzero = _mm_or_ps(_mm_cmplt_ps(sum, zero), _mm_cmpgt_ps(sum, zero));
+#endif
+    __m128 mask = _mm_and_ps(_mm_or_ps(pos, neg), nonzero);
     if (_mm_movemask_ps(mask) == 0) return 0;
 
     __m128 n[3], rel0[3];
