@@ -10,6 +10,7 @@
 
 #include "base/error.h"
 #include "render/equirect.h"
+#include "test_output_dir.h"
 
 namespace glint {
 namespace {
@@ -17,9 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test_output" / "environment";
-    fs::create_directories(dir);
-    return dir / name;
+    return test_scratch_dir("environment") / name;
 }
 
 /// Writes a width x height RGB image with OpenImageIO; `pixel(col, row)` gives each texel.

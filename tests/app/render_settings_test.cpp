@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RenderSettings, SceneIdentityIsNameAndContentNotFolder) {
-    const fs::path dir = test_output_dir("render_settings");
+    const fs::path dir = test_scratch_dir("render_settings");
     fs::create_directories(dir / "other");
     auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
     write(dir / "s.gltf", "abc");

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "base/error.h"
+#include "test_output_dir.h"
 
 namespace glint {
 namespace {
@@ -60,8 +61,9 @@ ChannelImage noisy_exr(const Variant& v, const std::string& name) {
             px[3] = 1.0f;
             buf.setpixel(x, y, px.data());
         }
-    const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test_output" / "check_compare";
-    fs::create_directories(dir);
+    // One folder per test: CTest runs the tests of this file in parallel processes, and they
+    // write images of the same names.
+    const fs::path dir = test_scratch_dir("check_compare");
     const fs::path path = dir / (name + ".exr");
     EXPECT_TRUE(buf.write(path.string())) << buf.geterror();
     return read_channels(path);

@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-    return test_output_dir("exr_parts");
+    return test_scratch_dir("exr_parts");
 }
 
 /// A film for window w of a frame whose pixel (x, y) has red x and green y (frame coordinates).

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "base/error.h"
+#include "test_output_dir.h"
 
 namespace glint {
 namespace {
@@ -16,9 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-    const fs::path dir = fs::path(GLINT_BINARY_DIR) / "test_output" / "image_io";
-    fs::create_directories(dir);
-    return dir;
+    return test_scratch_dir("image_io");
 }
 
 Film gradient_film() {
