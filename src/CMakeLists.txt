@@ -2,7 +2,7 @@
 #   geometry <- accel <- scene <- render <- app, with image used by scene and render.
 # A dependency the wrong way fails to link.
 
-add_library(glint_base base/parallel_for.cpp)
+add_library(glint_base base/huge_pages.cpp base/parallel_for.cpp)
 target_include_directories(glint_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_base PUBLIC glm::glm Threads::Threads)
 

@@ -15,6 +15,7 @@ endfunction()
 
 glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp
            geometry/watertight_test.cpp)
+glint_test(base_test base/huge_pages_test.cpp)
 glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp)
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/bsdf_test.cpp render/furnace_test.cpp

@@ -39,7 +39,7 @@ uint32_t make_ref(uint32_t index, uint32_t count) {
 class Collapser {
   public:
     Collapser(const BvhTree& tree, std::span<const Triangle> triangles,
-              std::vector<WideBvh::Node>& nodes, std::vector<WideBvh::Packet>& packets)
+              WideBvh::Array<WideBvh::Node>& nodes, WideBvh::Array<WideBvh::Packet>& packets)
         : bin_(tree.nodes),
           ids_(tree.prim_ids),
           triangles_(triangles),
@@ -116,8 +116,8 @@ class Collapser {
     const std::vector<BvhNode>& bin_;
     const std::vector<uint32_t>& ids_;
     std::span<const Triangle> triangles_;
-    std::vector<WideBvh::Node>& nodes_;
-    std::vector<WideBvh::Packet>& packets_;
+    WideBvh::Array<WideBvh::Node>& nodes_;
+    WideBvh::Array<WideBvh::Packet>& packets_;
     uint32_t next_slot_ = 0;
 };
 

@@ -6,6 +6,7 @@
 
 #include "accel/accelerator.h"
 #include "accel/bvh.h"
+#include "base/huge_pages.h"
 #include "geometry/triangle.h"
 
 namespace glint {
@@ -55,6 +56,10 @@ class WideBvh final : public Accelerator {
     /// The largest node index or triangle slot a ref can hold.
     static constexpr uint32_t max_ref_index = (1u << 28) - 1;
 
+    /// The storage of nodes and packets: huge pages, as traversal reads them at random.
+    template <class T>
+    using Array = std::vector<T, HugePageAllocator<T>>;
+
     std::size_t node_count() const { return nodes_.size(); }
     std::size_t packet_count() const { return packets_.size(); }
 
@@ -64,8 +69,8 @@ class WideBvh final : public Accelerator {
     template <bool any_hit>
     std::optional<Hit> dispatch(const Ray& ray) const;
 
-    std::vector<Node> nodes_;
-    std::vector<Packet> packets_;
+    Array<Node> nodes_;
+    Array<Packet> packets_;
     NodeIsa isa_;
 };
 
