@@ -30,6 +30,8 @@ void clear_slot(WideBvh::Node& node, int k) {
 /// A child's packed ref (see WideBvh::Node::ref).
 uint32_t make_ref(uint32_t index, uint32_t count) {
     if (index > WideBvh::max_ref_index) throw std::length_error("WideBvh: too many triangles");
+    // Leaves hold at most max_leaf_size = 8; only a tree at its depth limit could make more.
+    if (count > 15) throw std::length_error("WideBvh: a leaf of more than 15 triangles");
     return index << 4 | count;
 }
 
@@ -121,13 +123,6 @@ class Collapser {
     uint32_t next_slot_ = 0;
 };
 
-/// Bit k set for the slots [first, first + count) that lie in packet p.
-inline int lane_mask(uint32_t p, uint32_t first, uint32_t count) {
-    const int64_t lo = std::max<int64_t>(0, int64_t(first) - 4 * int64_t(p));
-    const int64_t hi = std::min<int64_t>(4, int64_t(first) + count - 4 * int64_t(p));
-    return (1 << hi) - (1 << lo);
-}
-
 }  // namespace
 
 NodeIsa best_node_isa() {
@@ -163,29 +158,21 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     if (nodes_.empty() || !std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max))
         return best;
     const RayFrame frame = make_ray_frame(ray);
-    const glm::vec3 inv_dir = inverse_direction(ray.dir);
-    wide::SimdRay r;
-    for (int a = 0; a < 3; ++a) {
-        r.origin[a] = _mm_set1_ps(ray.origin[a]);
-        r.inv_dir[a] = _mm_set1_ps(inv_dir[a]);
-        r.dir[a] = _mm_set1_ps(ray.dir[a]);
-    }
-    r.origin_x = r.origin[frame.kx];
-    r.origin_y = r.origin[frame.ky];
-    r.origin_z = r.origin[frame.kz];
-    r.shear_x = _mm_set1_ps(frame.shear_x);
-    r.shear_y = _mm_set1_ps(frame.shear_y);
-    r.shear_z = _mm_set1_ps(frame.shear_z);
-    r.kx = frame.kx, r.ky = frame.ky, r.kz = frame.kz;
+    const wide::SimdRay r = wide::make_simd_ray(ray, frame, inverse_direction(ray.dir));
 #ifdef __AVX2__
     const wide::SimdRay8 r8 = wide::widen_ray(r);
 #endif
     const __m128 t_min = _mm_set1_ps(ray.t_min);
     float t_max = ray.t_max;
+    __m128 t_max4 = _mm_set1_ps(t_max);  // t_max in every lane, updated with it.
 
-    auto prefetch = [this](uint32_t ref) {
-        const char* p = ref & 15 ? reinterpret_cast<const char*>(&packets_[(ref >> 4) / 4])
-                                 : reinterpret_cast<const char*>(&nodes_[ref >> 4]);
+    // A child's address without a branch: which array it is in is as good as random.
+    const char* const node_base = reinterpret_cast<const char*>(nodes_.data());
+    const char* const packet_base = reinterpret_cast<const char*>(packets_.data());
+    auto prefetch = [&](uint32_t ref) {
+        const bool leaf = ref & 15;
+        const char* p = leaf ? packet_base + std::size_t(ref >> 6) * sizeof(Packet)
+                             : node_base + std::size_t(ref >> 4) * sizeof(Node);
         for (int line = 0; line < 4; ++line) _mm_prefetch(p + 64 * line, _MM_HINT_T0);
     };
     // The stack holds refs and entry distances in two plain arrays.
@@ -198,10 +185,12 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
         if (count > 0) {
             const uint32_t first = current >> 4;
             const uint32_t last = (first + count - 1) / 4;
-            for (uint32_t p = first / 4; p <= last; ++p) {
+            // The leaf's lanes, packet after packet, four bits each (count <= 8, so 12 bits).
+            uint32_t lanes = ((1u << count) - 1) << (first % 4);
+            for (uint32_t p = first / 4; p <= last; ++p, lanes >>= 4) {
                 __m128 t = _mm_setzero_ps(), u = t, v = t;
-                int hits = wide::intersect4(packets_[p], r, t_min, _mm_set1_ps(t_max), t, u, v);
-                hits &= lane_mask(p, first, count);
+                int hits = wide::intersect4(packets_[p], r, t_min, t_max4, t, u, v);
+                hits &= int(lanes & 15);
                 if (!hits) continue;
                 alignas(16) float ts[4], us[4], vs[4];
                 _mm_store_ps(ts, t);
@@ -212,6 +201,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                         best = Hit{ts[lane], us[lane], vs[lane], packets_[p].prim[lane]};
                         if constexpr (any_hit) return best;
                         t_max = ts[lane];
+                        t_max4 = _mm_set1_ps(t_max);
                     }
             }
         } else {
@@ -240,16 +230,15 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                     float current_t = entry[k];
                     for (; mask; mask &= mask - 1) {
                         k = __builtin_ctz(mask);
-                        prefetch(node.ref[k]);
-                        if (!any_hit && entry[k] < current_t) {
-                            stack_ref[top] = current;
-                            stack_t[top++] = current_t;
-                            current = node.ref[k];
-                            current_t = entry[k];
-                        } else {
-                            stack_ref[top] = node.ref[k];
-                            stack_t[top++] = entry[k];
-                        }
+                        const uint32_t ref = node.ref[k];
+                        const float t = entry[k];
+                        prefetch(ref);
+                        // Selects rather than branches: which child is nearer is a coin toss.
+                        const bool nearer = !any_hit && t < current_t;
+                        stack_ref[top] = nearer ? current : ref;
+                        stack_t[top++] = nearer ? current_t : t;
+                        current = nearer ? ref : current;
+                        current_t = nearer ? t : current_t;
                     }
                     if (!any_hit && top - base > 1) {
                         // Insertion sort of the few pushed, farthest at the bottom.

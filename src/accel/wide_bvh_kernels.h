@@ -6,6 +6,8 @@
 
 #include <immintrin.h>
 
+#include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "accel/wide_bvh.h"
@@ -18,24 +20,57 @@ struct SimdRay {
     __m128 origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
     __m128 shear_x, shear_y, shear_z;
     int kx, ky, kz;
+    /// Per axis, the byte offset in a node of the bounds the ray crosses first (near) and last
+    /// (far): the low ones when the direction is positive (+0 included), else the high ones.
+    int near[3], far[3];
 };
 
-/// The slab test of geometry/aabb.h for four boxes starting at lane `first` of the node.
-/// Operand order matters: SSE min/max return their second operand when either is NaN, which is
-/// how a NaN bound (a ray in a slab's plane) is ignored exactly as the scalar test ignores it.
+/// The SIMD form of a ray, from its frame (make_ray_frame) and inverse_direction().
+inline SimdRay make_simd_ray(const Ray& ray, const RayFrame& frame, const glm::vec3& inv_dir) {
+    SimdRay r;
+    for (int a = 0; a < 3; ++a) {
+        r.origin[a] = _mm_set1_ps(ray.origin[a]);
+        r.inv_dir[a] = _mm_set1_ps(inv_dir[a]);
+        r.dir[a] = _mm_set1_ps(ray.dir[a]);
+        const int lo = int(offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * a);
+        const int hi = int(offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * a);
+        const bool negative = std::signbit(inv_dir[a]);
+        r.near[a] = negative ? hi : lo;
+        r.far[a] = negative ? lo : hi;
+    }
+    r.origin_x = r.origin[frame.kx];
+    r.origin_y = r.origin[frame.ky];
+    r.origin_z = r.origin[frame.kz];
+    r.shear_x = _mm_set1_ps(frame.shear_x);
+    r.shear_y = _mm_set1_ps(frame.shear_y);
+    r.shear_z = _mm_set1_ps(frame.shear_z);
+    r.kx = frame.kx, r.ky = frame.ky, r.kz = frame.kz;
+    return r;
+}
+
+/// The bounds at byte offset `offset` of a node, from lane `first`.
+inline const float* node_plane(const WideBvh::Node& node, int offset, int first = 0) {
+    return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) + offset) + first;
+}
+
+// The slab test of geometry/aabb.h, with each axis's near and far planes chosen once per ray
+// by the direction's sign instead of sorted per box by min and max: for a positive direction
+// (lo - o) * inv <= (hi - o) * inv whenever neither is NaN, so the distances are the same. A
+// NaN distance (a ray in a slab's plane, 0 * inf) is ignored: SSE min/max return their second
+// operand when either is NaN, and the running bounds are always the second operand.
+
+/// The slab test for four boxes starting at lane `first` of the node.
 inline __m128 slab4(const WideBvh::Node& node, int first, const SimdRay& r, __m128 t_min,
                     __m128 t_max, int& mask) {
     const __m128 widen = _mm_set1_ps(1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon());
     __m128 lo_t = t_min, hi_t = t_max;
     for (int a = 0; a < 3; ++a) {
-        const __m128 t0 =
-            _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.lo[a] + first), r.origin[a]), r.inv_dir[a]);
-        const __m128 t1 =
-            _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.hi[a] + first), r.origin[a]), r.inv_dir[a]);
-        const __m128 near = _mm_min_ps(t1, t0);
-        const __m128 far = _mm_mul_ps(_mm_max_ps(t0, t1), widen);
+        const __m128 near = _mm_mul_ps(
+            _mm_sub_ps(_mm_load_ps(node_plane(node, r.near[a], first)), r.origin[a]), r.inv_dir[a]);
+        const __m128 far = _mm_mul_ps(
+            _mm_sub_ps(_mm_load_ps(node_plane(node, r.far[a], first)), r.origin[a]), r.inv_dir[a]);
         lo_t = _mm_max_ps(near, lo_t);
-        hi_t = _mm_min_ps(far, hi_t);
+        hi_t = _mm_min_ps(_mm_mul_ps(far, widen), hi_t);
     }
     mask = _mm_movemask_ps(_mm_cmple_ps(lo_t, hi_t));
     return lo_t;
@@ -56,6 +91,7 @@ inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, f
 /// Per-ray constants broadcast to AVX lanes, for the node test.
 struct SimdRay8 {
     __m256 origin[3], inv_dir[3];
+    int near[3], far[3];
 };
 
 inline SimdRay8 widen_ray(const SimdRay& r) {
@@ -63,6 +99,8 @@ inline SimdRay8 widen_ray(const SimdRay& r) {
     for (int a = 0; a < 3; ++a) {
         w.origin[a] = _mm256_set_m128(r.origin[a], r.origin[a]);
         w.inv_dir[a] = _mm256_set_m128(r.inv_dir[a], r.inv_dir[a]);
+        w.near[a] = r.near[a];
+        w.far[a] = r.far[a];
     }
     return w;
 }
@@ -74,14 +112,12 @@ inline int slab8_avx2(const WideBvh::Node& node, const SimdRay8& r, float t_min,
     const __m256 widen = _mm256_set1_ps(1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon());
     __m256 lo_t = _mm256_set1_ps(t_min), hi_t = _mm256_set1_ps(t_max);
     for (int a = 0; a < 3; ++a) {
-        const __m256 t0 =
-            _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.lo[a]), r.origin[a]), r.inv_dir[a]);
-        const __m256 t1 =
-            _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.hi[a]), r.origin[a]), r.inv_dir[a]);
-        const __m256 near = _mm256_min_ps(t1, t0);
-        const __m256 far = _mm256_mul_ps(_mm256_max_ps(t0, t1), widen);
+        const __m256 near = _mm256_mul_ps(
+            _mm256_sub_ps(_mm256_load_ps(node_plane(node, r.near[a])), r.origin[a]), r.inv_dir[a]);
+        const __m256 far = _mm256_mul_ps(
+            _mm256_sub_ps(_mm256_load_ps(node_plane(node, r.far[a])), r.origin[a]), r.inv_dir[a]);
         lo_t = _mm256_max_ps(near, lo_t);
-        hi_t = _mm256_min_ps(far, hi_t);
+        hi_t = _mm256_min_ps(_mm256_mul_ps(far, widen), hi_t);
     }
     _mm256_store_ps(enter, lo_t);
     return _mm256_movemask_ps(_mm256_cmp_ps(lo_t, hi_t, _CMP_LE_OQ));

@@ -40,19 +40,7 @@ Cases make_cases() {
 }
 
 wide::SimdRay simd_ray(const Ray& ray) {
-    const RayFrame f = make_ray_frame(ray);
-    const glm::vec3 inv = inverse_direction(ray.dir);
-    wide::SimdRay r;
-    for (int a = 0; a < 3; ++a) {
-        r.origin[a] = _mm_set1_ps(ray.origin[a]);
-        r.inv_dir[a] = _mm_set1_ps(inv[a]);
-        r.dir[a] = _mm_set1_ps(ray.dir[a]);
-    }
-    r.origin_x = r.origin[f.kx], r.origin_y = r.origin[f.ky], r.origin_z = r.origin[f.kz];
-    r.shear_x = _mm_set1_ps(f.shear_x), r.shear_y = _mm_set1_ps(f.shear_y);
-    r.shear_z = _mm_set1_ps(f.shear_z);
-    r.kx = f.kx, r.ky = f.ky, r.kz = f.kz;
-    return r;
+    return wide::make_simd_ray(ray, make_ray_frame(ray), inverse_direction(ray.dir));
 }
 
 void triangle_reference(benchmark::State& state) {

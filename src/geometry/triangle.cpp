@@ -48,20 +48,6 @@ PreparedTriangle prepare(const Triangle& tri) {
     return {tri.p0, tri.p1, tri.p2, glm::vec3(glm::cross(p1 - p0, p2 - p0))};
 }
 
-RayFrame make_ray_frame(const Ray& ray) {
-    RayFrame f;
-    f.origin = ray.origin;
-    f.dir = ray.dir;
-    const glm::vec3 a = glm::abs(ray.dir);
-    f.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-    f.kx = (f.kz + 1) % 3;
-    f.ky = (f.kx + 1) % 3;
-    f.shear_x = -ray.dir[f.kx] / ray.dir[f.kz];
-    f.shear_y = -ray.dir[f.ky] / ray.dir[f.kz];
-    f.shear_z = 1.0f / ray.dir[f.kz];
-    return f;
-}
-
 // Derivation. Cramer's determinants of INTERSECTOR.md (columns A = -Q, B = P1 - P0,
 // C = P2 - P0, D = S - P0) become, with the corners taken relative to the ray origin
 // (a = P0 - S, b = P1 - S, c = P2 - S) and by multilinearity,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <glm/common.hpp>
 #include <optional>
 
 #include "geometry/ray.h"
@@ -42,7 +43,20 @@ struct RayFrame {
     float shear_x, shear_y, shear_z;
 };
 
-RayFrame make_ray_frame(const Ray& ray);
+/// Inline: it is part of every traversal's per-ray set-up.
+inline RayFrame make_ray_frame(const Ray& ray) {
+    RayFrame f;
+    f.origin = ray.origin;
+    f.dir = ray.dir;
+    const glm::vec3 a = glm::abs(ray.dir);
+    f.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    f.kx = f.kz == 2 ? 0 : f.kz + 1;
+    f.ky = f.kx == 2 ? 0 : f.kx + 1;
+    f.shear_x = -ray.dir[f.kx] / ray.dir[f.kz];
+    f.shear_y = -ray.dir[f.ky] / ray.dir[f.kz];
+    f.shear_z = 1.0f / ray.dir[f.kz];
+    return f;
+}
 
 /// The production intersector: Cramer's rule arranged per edge so that it is watertight, for
 /// t in [t_min, t_max]. See triangle.cpp for the derivation and the three documented choices.

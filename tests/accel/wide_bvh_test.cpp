@@ -132,3 +132,27 @@ TEST(WideBvh, LeavesShareFewPacketsAndMemoryStaysUnder64BytesPerTriangle) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// A ray in the plane of a box face, on the face, finds the triangle edge that lies there, for
+// either sign of its zero direction component: the slab tests see 0 * inf = NaN for that face
+// and must ignore it, and -0 must not pick other planes than +0 does.
+TEST(WideBvh, RayAlongABoxFaceHitsTheEdgeOnItForEitherSignOfZero) {
+    const std::vector<Triangle> tris = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}};
+    const WideBvh wide(tris);
+    const Bvh scalar(tris);
+    for (const float zero : {0.0f, -0.0f}) {
+        const Ray ray{{1, 0.5f, 1}, {zero, 0, -1}};
+        ASSERT_TRUE(intersect(tris[0], ray)) << "triangle test, zero " << zero;
+        const auto w = wide.intersect(ray);
+        ASSERT_TRUE(w) << "wide BVH, x direction " << zero;
+        EXPECT_EQ(w->t, 1.0f);
+        EXPECT_TRUE(wide.occluded(ray));
+        EXPECT_TRUE(scalar.intersect(ray)) << "binary BVH, x direction " << zero;
+    }
+}
+
+}  // namespace
+}  // namespace glint
