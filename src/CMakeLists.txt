@@ -35,7 +35,7 @@ add_library(glint_render
   render/sky.cpp render/pixel_filter.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
-add_library(glint_bench bench/ray_sets.cpp bench/bench_runner.cpp)
+add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)
 target_link_libraries(glint_bench PUBLIC glint_render)
 if(GLINT_HAS_EMBREE)
   target_sources(glint_accel PRIVATE accel/embree_accelerator.cpp)

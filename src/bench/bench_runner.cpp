@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
+#include <functional>
 #include <memory>
 #include <type_traits>
 #include <vector>
 
 #include "accel/bvh.h"
 #include "accel/wide_bvh.h"
+#include "bench/alternating_medians.h"
 #include "render/parallel.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
@@ -18,22 +19,6 @@
 
 namespace glint {
 namespace {
-
-using clock = std::chrono::steady_clock;
-
-/// Median of `repeat` timings of fn(), in seconds, after one untimed warm-up run.
-template <typename Fn>
-double median_seconds(int repeat, Fn&& fn) {
-    fn();
-    std::vector<double> times;
-    for (int i = 0; i < repeat; ++i) {
-        const auto start = clock::now();
-        fn();
-        times.push_back(std::chrono::duration<double>(clock::now() - start).count());
-    }
-    std::sort(times.begin(), times.end());
-    return times[times.size() / 2];
-}
 
 /// Traces every ray with query(ray) -> bool (hit) on `threads` threads; returns the hit count.
 /// Chunks of 1024 rays keep scheduling cost negligible and each thread's rays contiguous.
@@ -57,45 +42,117 @@ auto build_threads(int threads) {
         return threads;
 }
 
-/// Measures one kernel: Accel is the concrete type, so its calls are not virtual.
-template <typename Accel, typename Primary>
-KernelFigures measure(const Scene& scene, const std::vector<Triangle>& triangles,
-                      const RaySets& rays, const CameraSpec& camera_spec,
-                      const BenchSettings& settings, int threads, Primary&& primary) {
-    KernelFigures f;
-    f.build_ms = 1e3 * median_seconds(settings.repeat, [&] {
-                     Accel probe(triangles, build_threads<Accel>(threads));
-                 });
-    const Accel accel(triangles, build_threads<Accel>(threads));
-    f.bytes_per_triangle =
-        double(accel.memory_bytes()) / double(std::max<std::size_t>(1, triangles.size()));
-    auto mrays = [&](const std::vector<Ray>& set, auto&& query, uint64_t& hits) {
-        const double s =
-            median_seconds(settings.repeat, [&] { hits = trace_all(set, threads, query); });
-        return set.empty() ? 0.0 : double(set.size()) / s * 1e-6;
-    };
-    f.primary_mrays = mrays(
-        rays.primary, [&](const Ray& r) { return primary(accel, r); }, f.primary_hits);
-    f.diffuse_mrays = mrays(
-        rays.diffuse, [&](const Ray& r) { return accel.intersect(r).has_value(); }, f.diffuse_hits);
-    f.shadow_mrays = mrays(
-        rays.shadow, [&](const Ray& r) { return accel.occluded(r); }, f.shadow_hits);
+/// One kernel's workloads over the scene, ready to be timed.
+class KernelWorkloads {
+  public:
+    virtual ~KernelWorkloads() = default;
+    virtual void build() const = 0;  ///< A build from scratch, thrown away.
+    virtual std::size_t memory_bytes() const = 0;
+    virtual uint64_t primary() const = 0;  ///< Hits among the ray set.
+    virtual uint64_t diffuse() const = 0;
+    virtual uint64_t shadow() const = 0;
+    virtual RenderStats render_frame() const = 0;  ///< The path-traced render at 1 spp.
+};
 
-    const Tracer tracer(scene, accel);
-    const Environment environment = default_environment(scene);
-    // The full path tracer at its default depth: the workload users run, shading included.
-    const PathTracer integrator(tracer, environment, PathOptions{});
-    RenderOptions options;
-    options.width = settings.width;
-    options.height = settings.height;
-    options.spp = 1;
-    options.threads = threads;
-    const Camera camera(camera_spec, settings.width, settings.height);
-    RenderStats stats;  // The same rays every repeat: the render is deterministic.
-    const double s =
-        median_seconds(settings.repeat, [&] { render(camera, integrator, options, &stats); });
-    f.render_msamples = double(settings.width) * settings.height / s * 1e-6;
-    f.render_mrays = double(stats.rays) / s * 1e-6;
+/// The workloads of one kernel: Accel is the concrete type, so its calls are not virtual.
+template <typename Accel, typename Primary>
+class KernelWorkloadsFor final : public KernelWorkloads {
+  public:
+    KernelWorkloadsFor(const Scene& scene, const std::vector<Triangle>& triangles,
+                       const RaySets& rays, const CameraSpec& camera_spec,
+                       const BenchSettings& settings, int threads, Primary primary)
+        : triangles_(triangles),
+          rays_(rays),
+          threads_(threads),
+          primary_(primary),
+          accel_(triangles, build_threads<Accel>(threads)),
+          tracer_(scene, accel_),
+          environment_(default_environment(scene)),
+          // The full path tracer at its default depth: the workload users run, shading included.
+          integrator_(tracer_, environment_, PathOptions{}),
+          camera_(camera_spec, settings.width, settings.height) {
+        options_.width = settings.width;
+        options_.height = settings.height;
+        options_.spp = 1;
+        options_.threads = threads;
+    }
+
+    void build() const override { Accel probe(triangles_, build_threads<Accel>(threads_)); }
+    std::size_t memory_bytes() const override { return accel_.memory_bytes(); }
+    uint64_t primary() const override {
+        return trace_all(rays_.primary, threads_,
+                         [&](const Ray& r) { return primary_(accel_, r); });
+    }
+    uint64_t diffuse() const override {
+        return trace_all(rays_.diffuse, threads_,
+                         [&](const Ray& r) { return accel_.intersect(r).has_value(); });
+    }
+    uint64_t shadow() const override {
+        return trace_all(rays_.shadow, threads_, [&](const Ray& r) { return accel_.occluded(r); });
+    }
+    RenderStats render_frame() const override {
+        RenderStats stats;  // The same rays every repeat: the render is deterministic.
+        render(camera_, integrator_, options_, &stats);
+        return stats;
+    }
+
+  private:
+    const std::vector<Triangle>& triangles_;
+    const RaySets& rays_;
+    int threads_;
+    Primary primary_;
+    Accel accel_;
+    Tracer tracer_;
+    Environment environment_;
+    PathTracer integrator_;
+    Camera camera_;
+    RenderOptions options_;
+};
+
+template <typename Accel, typename Primary>
+std::unique_ptr<KernelWorkloads> make_workloads(const Scene& scene,
+                                                const std::vector<Triangle>& triangles,
+                                                const RaySets& rays, const CameraSpec& camera,
+                                                const BenchSettings& settings, int threads,
+                                                Primary primary) {
+    return std::make_unique<KernelWorkloadsFor<Accel, Primary>>(scene, triangles, rays, camera,
+                                                                settings, threads, primary);
+}
+
+/// Measures every kernel, workload after workload, the kernels taking turns within each.
+std::vector<KernelFigures> measure(const std::vector<std::unique_ptr<KernelWorkloads>>& kernels,
+                                   const RaySets& rays, const BenchSettings& settings,
+                                   std::size_t triangles) {
+    std::vector<KernelFigures> f(kernels.size());
+    auto each = [&](auto&& fn) {
+        std::vector<std::function<void()>> runs;
+        for (std::size_t k = 0; k < kernels.size(); ++k)
+            runs.push_back([&, k] { fn(k, *kernels[k]); });
+        return alternating_medians(settings.repeat, runs);
+    };
+    auto mrays = [](std::size_t n, double s) { return n == 0 ? 0.0 : double(n) / s * 1e-6; };
+
+    std::vector<double> s = each([](std::size_t, const KernelWorkloads& w) { w.build(); });
+    for (std::size_t k = 0; k < kernels.size(); ++k) {
+        f[k].build_ms = 1e3 * s[k];
+        f[k].bytes_per_triangle =
+            double(kernels[k]->memory_bytes()) / double(std::max<std::size_t>(1, triangles));
+    }
+    s = each([&](std::size_t k, const KernelWorkloads& w) { f[k].primary_hits = w.primary(); });
+    for (std::size_t k = 0; k < kernels.size(); ++k)
+        f[k].primary_mrays = mrays(rays.primary.size(), s[k]);
+    s = each([&](std::size_t k, const KernelWorkloads& w) { f[k].diffuse_hits = w.diffuse(); });
+    for (std::size_t k = 0; k < kernels.size(); ++k)
+        f[k].diffuse_mrays = mrays(rays.diffuse.size(), s[k]);
+    s = each([&](std::size_t k, const KernelWorkloads& w) { f[k].shadow_hits = w.shadow(); });
+    for (std::size_t k = 0; k < kernels.size(); ++k)
+        f[k].shadow_mrays = mrays(rays.shadow.size(), s[k]);
+    std::vector<RenderStats> stats(kernels.size());
+    s = each([&](std::size_t k, const KernelWorkloads& w) { stats[k] = w.render_frame(); });
+    for (std::size_t k = 0; k < kernels.size(); ++k) {
+        f[k].render_msamples = double(settings.width) * settings.height / s[k] * 1e-6;
+        f[k].render_mrays = double(stats[k].rays) / s[k] * 1e-6;
+    }
     return f;
 }
 
@@ -127,16 +184,20 @@ BenchReport run_bench(const Scene& scene, const CameraSpec& camera_spec,
     report.diffuse_rays = rays.diffuse.size();
     report.shadow_rays = rays.shadow.size();
 
-    report.glint =
-        measure<WideBvh>(scene, triangles, rays, camera_spec, settings, report.threads,
-                         [](const WideBvh& a, const Ray& r) { return a.intersect(r).has_value(); });
+    std::vector<std::unique_ptr<KernelWorkloads>> kernels;
+    kernels.push_back(make_workloads<WideBvh>(
+        scene, triangles, rays, camera_spec, settings, report.threads,
+        [](const WideBvh& a, const Ray& r) { return a.intersect(r).has_value(); }));
 #ifdef GLINT_HAS_EMBREE
-    report.embree =
-        measure<EmbreeAccelerator>(scene, triangles, rays, camera_spec, settings, report.threads,
-                                   [](const EmbreeAccelerator& a, const Ray& r) {
-                                       return a.intersect_coherent(r).has_value();
-                                   });
+    kernels.push_back(make_workloads<EmbreeAccelerator>(
+        scene, triangles, rays, camera_spec, settings, report.threads,
+        [](const EmbreeAccelerator& a, const Ray& r) {
+            return a.intersect_coherent(r).has_value();
+        }));
 #endif
+    const std::vector<KernelFigures> figures = measure(kernels, rays, settings, triangles.size());
+    report.glint = figures[0];
+    if (figures.size() > 1) report.embree = figures[1];
     return report;
 }
 

@@ -1,3 +1,4 @@
+#include "bench/alternating_medians.h"
 #include "bench/bench_runner.h"
 
 #include <gtest/gtest.h>
@@ -62,6 +63,39 @@ TEST(Bench, ReportsEveryFigureAndKernelsAgreeOnHits) {
         EXPECT_EQ(r.embree->shadow_hits, r.glint.shadow_hits);
         EXPECT_GT(r.embree->primary_mrays, 0.0);
     }
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+TEST(AlternatingMedians, WarmsUpEachRunThenTakesTurns) {
+    std::string order;
+    const std::vector<std::function<void()>> runs = {[&] { order += 'a'; }, [&] { order += 'b'; },
+                                                     [&] { order += 'c'; }};
+    const std::vector<double> medians = alternating_medians(3, runs);
+    EXPECT_EQ(order,
+              "abc"
+              "abc"
+              "abc"
+              "abc");  // Warm-up, then three rounds.
+    ASSERT_EQ(medians.size(), 3u);
+    for (double m : medians) EXPECT_GE(m, 0.0);
+}
+
+TEST(AlternatingMedians, TakesTheMedianOfEachRunsOwnTimes) {
+    // Run 1 does strictly more work than run 0 on every call, so its median is larger whatever
+    // the machine's load (work, not a wall-clock budget, decides).
+    volatile unsigned sink = 0;
+    auto spin = [&](unsigned n) {
+        for (unsigned i = 0; i < n; ++i) sink = sink + i;
+    };
+    const std::vector<double> medians =
+        alternating_medians(5, {[&] { spin(1000); }, [&] { spin(20'000'000); }});
+    ASSERT_EQ(medians.size(), 2u);
+    EXPECT_LT(medians[0], medians[1]);
 }
 
 }  // namespace
