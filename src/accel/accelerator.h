@@ -15,6 +15,13 @@ struct Hit {
     uint32_t prim;
 };
 
+/// Whether a hit at distance t on triangle prim replaces `best`: nearer, or as near and of a
+/// lower index. Ties (a ray through the edge two triangles share) then go the same way whatever
+/// the traversal order, so every kernel and every tree shape returns the same triangle.
+inline bool replaces(const std::optional<Hit>& best, float t, uint32_t prim) {
+    return !best || t < best->t || (t == best->t && prim < best->prim);
+}
+
 /// What the renderer needs from a ray-tracing kernel. The BVH implements it; a faster kernel (or
 /// Embree, for comparison) can replace it without the renderer noticing.
 class Accelerator {

@@ -285,7 +285,8 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
         const Node& node = nodes_[current];
         if (node.is_leaf()) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-                if (auto h = glint::intersect(triangles_[i], frame, ray.t_min, ray.t_max)) {
+                const auto h = glint::intersect(triangles_[i], frame, ray.t_min, ray.t_max);
+                if (h && replaces(best, h->t, prim_ids_[i])) {
                     best = Hit{h->t, h->u, h->v, prim_ids_[i]};
                     if constexpr (any_hit) return best;
                     ray.t_max = h->t;

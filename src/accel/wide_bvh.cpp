@@ -135,9 +135,12 @@ NodeIsa best_node_isa() {
 
 WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options, NodeIsa isa)
     : isa_(isa) {
-    // Leaves are priced in packets of four by the SAH, and never hold more than two packets.
+    // A leaf holds up to eight triangles (two packets), and the SAH prices it as one test: the
+    // AVX2 build tests both packets in one register, for about the cost of one. On
+    // MetalRoughSpheres (1M triangles) pricing per packet of four instead made the tree 6%
+    // larger and diffuse rays 6-8% slower.
     BvhOptions binary = options;
-    binary.packet_size = 4;
+    binary.packet_size = 8;
     binary.max_leaf_size = 8;
     const BvhTree tree = build_bvh_tree(triangles, binary);
     nodes_.reserve(tree.nodes.size() / 6 + 1);
@@ -162,9 +165,29 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
 #ifdef __AVX2__
     const wide::SimdRay8 r8 = wide::widen_ray(r);
 #endif
-    const __m128 t_min = _mm_set1_ps(ray.t_min);
     float t_max = ray.t_max;
-    __m128 t_max4 = _mm_set1_ps(t_max);  // t_max in every lane, updated with it.
+
+    // Tests the triangles in the lanes of V (F4: one packet, F8: two) from packet p on, those
+    // of `lanes` only, and keeps the nearest hit; true when an any-hit query is answered.
+    auto test_lanes = [&]<class V>(const wide::RayLanes<V>& lanes_ray, uint32_t p, int lanes) {
+        V t{}, u{}, v{};
+        const int hits = lanes & wide::intersect_lanes(&packets_[p], lanes_ray, V::all(ray.t_min),
+                                                       V::all(t_max), t, u, v);
+        if (!hits) return false;
+        float ts[V::lanes], us[V::lanes], vs[V::lanes];
+        store(ts, t);
+        store(us, u);
+        store(vs, v);
+        for (int lane = 0; lane < V::lanes; ++lane)
+            if (hits >> lane & 1) {
+                const uint32_t prim = packets_[p + lane / 4].prim[lane % 4];
+                if (!replaces(best, ts[lane], prim)) continue;
+                best = Hit{ts[lane], us[lane], vs[lane], prim};
+                if constexpr (any_hit) return true;
+                t_max = ts[lane];
+            }
+        return false;
+    };
 
     // A child's address without a branch: which array it is in is as good as random.
     const char* const node_base = reinterpret_cast<const char*>(nodes_.data());
@@ -184,25 +207,18 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
         const uint32_t count = current & 15;
         if (count > 0) {
             const uint32_t first = current >> 4;
-            const uint32_t last = (first + count - 1) / 4;
-            // The leaf's lanes, packet after packet, four bits each (count <= 8, so 12 bits).
-            uint32_t lanes = ((1u << count) - 1) << (first % 4);
-            for (uint32_t p = first / 4; p <= last; ++p, lanes >>= 4) {
-                __m128 t = _mm_setzero_ps(), u = t, v = t;
-                int hits = wide::intersect4(packets_[p], r, t_min, t_max4, t, u, v);
-                hits &= int(lanes & 15);
-                if (!hits) continue;
-                alignas(16) float ts[4], us[4], vs[4];
-                _mm_store_ps(ts, t);
-                _mm_store_ps(us, u);
-                _mm_store_ps(vs, v);
-                for (int lane = 0; lane < 4; ++lane)
-                    if ((hits >> lane & 1) && ts[lane] <= t_max) {
-                        best = Hit{ts[lane], us[lane], vs[lane], packets_[p].prim[lane]};
-                        if constexpr (any_hit) return best;
-                        t_max = ts[lane];
-                        t_max4 = _mm_set1_ps(t_max);
-                    }
+#ifdef __AVX2__
+            // A leaf of two packets starts at a packet (add_leaf): all eight lanes at once.
+            if (isa == NodeIsa::avx2 && count > 4) {
+                if (test_lanes(r8.tri, first / 4, (1 << count) - 1)) return best;
+            } else
+#endif
+            {
+                // The leaf's lanes, packet after packet, four bits each (count <= 8, so 12 bits).
+                uint32_t lanes = ((1u << count) - 1) << (first % 4);
+                const uint32_t last = (first + count - 1) / 4;
+                for (uint32_t p = first / 4; p <= last; ++p, lanes >>= 4)
+                    if (test_lanes(r.tri, p, int(lanes & 15))) return best;
             }
         } else {
             const Node& node = nodes_[current >> 4];

@@ -21,9 +21,10 @@ NodeIsa best_node_isa();
 /// An 8-wide BVH for fast traversal: the binned-SAH binary tree collapsed so that every node
 /// holds up to eight children, whose boxes are tested together, visited nearest first. Leaf
 /// triangles sit in one SoA array of four-lane packets, packed so that a leaf of n triangles
-/// spans ceil(n / 4) packets (lanes of other leaves are masked off); four lanes are tested at
-/// once by the same per-edge Cramer arithmetic as intersect() in geometry/triangle.h, operation
-/// for operation, so that hits (t and barycentrics) are bit-identical to the scalar one's. Only
+/// spans ceil(n / 4) packets (lanes of other leaves are masked off); a packet's four lanes, or
+/// with AVX2 a two-packet leaf's eight, are tested at once by the same per-edge Cramer
+/// arithmetic as intersect() in geometry/triangle.h, operation for operation, so that hits (t
+/// and barycentrics) are bit-identical to the scalar one's. Only
 /// the corners are stored: the normal, needed only for candidate hits, is recomputed in double
 /// exactly as prepare() computes it.
 class WideBvh final : public Accelerator {

@@ -1,8 +1,9 @@
 #pragma once
 
 // The SIMD kernels of WideBvh: the slab test of eight boxes, and intersect() of
-// geometry/triangle.cpp on a packet of four triangles. Internal to wide_bvh.cpp and its
-// micro-benchmarks; every kernel gives the same bits as the scalar code it mirrors.
+// geometry/triangle.cpp on a packet of four triangles or two packets of eight. Internal to
+// wide_bvh.cpp and its micro-benchmarks; every kernel gives the same bits as the scalar code it
+// mirrors.
 
 #include <immintrin.h>
 
@@ -10,16 +11,24 @@
 #include <cstddef>
 #include <limits>
 
+#include "accel/simd_lanes.h"
 #include "accel/wide_bvh.h"
 
 namespace glint::wide {
 
+/// Per-ray constants of the triangle test, broadcast to the lanes of V (F4 or F8).
+template <class V>
+struct RayLanes {
+    V origin[3], dir[3];
+    V origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
+    V shear_x, shear_y, shear_z;
+    int kx, ky, kz;
+};
+
 /// Per-ray constants broadcast to SSE lanes.
 struct SimdRay {
-    __m128 origin[3], inv_dir[3], dir[3];
-    __m128 origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
-    __m128 shear_x, shear_y, shear_z;
-    int kx, ky, kz;
+    RayLanes<F4> tri;
+    __m128 inv_dir[3];
     /// Per axis, the byte offset in a node of the bounds the ray crosses first (near) and last
     /// (far): the low ones when the direction is positive (+0 included), else the high ones.
     int near[3], far[3];
@@ -28,23 +37,24 @@ struct SimdRay {
 /// The SIMD form of a ray, from its frame (make_ray_frame) and inverse_direction().
 inline SimdRay make_simd_ray(const Ray& ray, const RayFrame& frame, const glm::vec3& inv_dir) {
     SimdRay r;
+    RayLanes<F4>& t = r.tri;
     for (int a = 0; a < 3; ++a) {
-        r.origin[a] = _mm_set1_ps(ray.origin[a]);
+        t.origin[a] = F4::all(ray.origin[a]);
+        t.dir[a] = F4::all(ray.dir[a]);
         r.inv_dir[a] = _mm_set1_ps(inv_dir[a]);
-        r.dir[a] = _mm_set1_ps(ray.dir[a]);
         const int lo = int(offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * a);
         const int hi = int(offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * a);
         const bool negative = std::signbit(inv_dir[a]);
         r.near[a] = negative ? hi : lo;
         r.far[a] = negative ? lo : hi;
     }
-    r.origin_x = r.origin[frame.kx];
-    r.origin_y = r.origin[frame.ky];
-    r.origin_z = r.origin[frame.kz];
-    r.shear_x = _mm_set1_ps(frame.shear_x);
-    r.shear_y = _mm_set1_ps(frame.shear_y);
-    r.shear_z = _mm_set1_ps(frame.shear_z);
-    r.kx = frame.kx, r.ky = frame.ky, r.kz = frame.kz;
+    t.origin_x = t.origin[frame.kx];
+    t.origin_y = t.origin[frame.ky];
+    t.origin_z = t.origin[frame.kz];
+    t.shear_x = F4::all(frame.shear_x);
+    t.shear_y = F4::all(frame.shear_y);
+    t.shear_z = F4::all(frame.shear_z);
+    t.kx = frame.kx, t.ky = frame.ky, t.kz = frame.kz;
     return r;
 }
 
@@ -66,9 +76,11 @@ inline __m128 slab4(const WideBvh::Node& node, int first, const SimdRay& r, __m1
     __m128 lo_t = t_min, hi_t = t_max;
     for (int a = 0; a < 3; ++a) {
         const __m128 near = _mm_mul_ps(
-            _mm_sub_ps(_mm_load_ps(node_plane(node, r.near[a], first)), r.origin[a]), r.inv_dir[a]);
+            _mm_sub_ps(_mm_load_ps(node_plane(node, r.near[a], first)), r.tri.origin[a].v),
+            r.inv_dir[a]);
         const __m128 far = _mm_mul_ps(
-            _mm_sub_ps(_mm_load_ps(node_plane(node, r.far[a], first)), r.origin[a]), r.inv_dir[a]);
+            _mm_sub_ps(_mm_load_ps(node_plane(node, r.far[a], first)), r.tri.origin[a].v),
+            r.inv_dir[a]);
         lo_t = _mm_max_ps(near, lo_t);
         hi_t = _mm_min_ps(_mm_mul_ps(far, widen), hi_t);
     }
@@ -88,20 +100,33 @@ inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, f
 }
 
 #ifdef __AVX2__
-/// Per-ray constants broadcast to AVX lanes, for the node test.
+/// Per-ray constants broadcast to AVX lanes: the node test's, and the triangle test's for
+/// leaves of two packets.
 struct SimdRay8 {
     __m256 origin[3], inv_dir[3];
     int near[3], far[3];
+    RayLanes<F8> tri;
 };
 
 inline SimdRay8 widen_ray(const SimdRay& r) {
     SimdRay8 w;
+    auto wide = [](F4 x) { return F8::join(x, x); };
+    const RayLanes<F4>& t = r.tri;
     for (int a = 0; a < 3; ++a) {
-        w.origin[a] = _mm256_set_m128(r.origin[a], r.origin[a]);
+        w.origin[a] = wide(t.origin[a]).v;
         w.inv_dir[a] = _mm256_set_m128(r.inv_dir[a], r.inv_dir[a]);
         w.near[a] = r.near[a];
         w.far[a] = r.far[a];
+        w.tri.origin[a] = wide(t.origin[a]);
+        w.tri.dir[a] = wide(t.dir[a]);
     }
+    w.tri.origin_x = wide(t.origin_x);
+    w.tri.origin_y = wide(t.origin_y);
+    w.tri.origin_z = wide(t.origin_z);
+    w.tri.shear_x = wide(t.shear_x);
+    w.tri.shear_y = wide(t.shear_y);
+    w.tri.shear_z = wide(t.shear_z);
+    w.tri.kx = t.kx, w.tri.ky = t.ky, w.tri.kz = t.kz;
     return w;
 }
 
@@ -166,63 +191,86 @@ inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
 #endif
 }
 
-/// intersect() of geometry/triangle.cpp on four triangles: the same operations in the same
-/// order, so each lane's result equals the scalar one bit for bit. Returns the lanes that hit,
-/// with their t, u, v.
-inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min, __m128 t_max,
-                      __m128& t_out, __m128& u_out, __m128& v_out) {
+/// Corner c's coordinate a in the lanes of V: one packet's four, or two consecutive packets'
+/// eight.
+inline F4 corner_lanes(const WideBvh::Packet* pk, int c, int a, F4) {
+    return {_mm_load_ps(pk->p[c][a])};
+}
+/// The lanes' normals, rounded from double as prepare() rounds them.
+inline void normal_lanes(const WideBvh::Packet* pk, F4 n[3]) {
+    __m128 m[3];
+    normal4(*pk, m);
+    for (int a = 0; a < 3; ++a) n[a] = {m[a]};
+}
+#ifdef __AVX__
+inline F8 corner_lanes(const WideBvh::Packet* pk, int c, int a, F8) {
+    return F8::join(corner_lanes(pk, c, a, F4{}), corner_lanes(pk + 1, c, a, F4{}));
+}
+inline void normal_lanes(const WideBvh::Packet* pk, F8 n[3]) {
+    F4 lo[3], hi[3];
+    normal_lanes(pk, lo);
+    normal_lanes(pk + 1, hi);
+    for (int a = 0; a < 3; ++a) n[a] = F8::join(lo[a], hi[a]);
+}
+#endif
+
+/// intersect() of geometry/triangle.cpp on the triangles of one packet (V = F4) or of two
+/// consecutive packets (V = F8): the same operations in the same order, so each lane's result
+/// equals the scalar one bit for bit. Returns the lanes that hit, with their t, u, v.
+template <class V>
+[[gnu::always_inline]] inline int intersect_lanes(const WideBvh::Packet* pk, const RayLanes<V>& r,
+                                                  V t_min, V t_max, V& t_out, V& u_out, V& v_out) {
     // The corners relative to the origin, loaded in the ray's axis order (indexing memory by
     // kx, ky, kz rather than registers keeps them out of the stack).
-    __m128 x[3], y[3], z[3];
+    V x[3], y[3], z[3];
     for (int c = 0; c < 3; ++c) {
-        const __m128 rx = _mm_sub_ps(_mm_load_ps(pk.p[c][r.kx]), r.origin_x);
-        const __m128 ry = _mm_sub_ps(_mm_load_ps(pk.p[c][r.ky]), r.origin_y);
-        z[c] = _mm_sub_ps(_mm_load_ps(pk.p[c][r.kz]), r.origin_z);
-        x[c] = _mm_add_ps(rx, _mm_mul_ps(r.shear_x, z[c]));
-        y[c] = _mm_add_ps(ry, _mm_mul_ps(r.shear_y, z[c]));
+        const V rx = corner_lanes(pk, c, r.kx, V{}) - r.origin_x;
+        const V ry = corner_lanes(pk, c, r.ky, V{}) - r.origin_y;
+        z[c] = corner_lanes(pk, c, r.kz, V{}) - r.origin_z;
+        x[c] = rx + r.shear_x * z[c];
+        y[c] = ry + r.shear_y * z[c];
     }
-    const __m128 e0 = _mm_sub_ps(_mm_mul_ps(x[1], y[2]), _mm_mul_ps(y[1], x[2]));
-    const __m128 e1 = _mm_sub_ps(_mm_mul_ps(x[2], y[0]), _mm_mul_ps(y[2], x[0]));
-    const __m128 e2 = _mm_sub_ps(_mm_mul_ps(x[0], y[1]), _mm_mul_ps(y[0], x[1]));
+    const V e0 = x[1] * y[2] - y[1] * x[2];
+    const V e1 = x[2] * y[0] - y[2] * x[0];
+    const V e2 = x[0] * y[1] - y[0] * x[1];
     // All three e >= 0 or all <= 0, by their minimum and maximum; min and max may drop a NaN
     // e, but then the sum is NaN and its ordered test against zero rejects the lane, as the
     // scalar code rejects it.
-    const __m128 zero = _mm_setzero_ps();
-    const __m128 pos = _mm_cmpge_ps(_mm_min_ps(_mm_min_ps(e0, e1), e2), zero);
-    const __m128 neg = _mm_cmple_ps(_mm_max_ps(_mm_max_ps(e0, e1), e2), zero);
-    const __m128 sum = _mm_add_ps(_mm_add_ps(e0, e1), e2);
-#ifdef __AVX__
-    const __m128 nonzero = _mm_cmp_ps(sum, zero, _CMP_NEQ_OQ);
-#else
-    const __m128 nonzero = _mm_or_ps(_mm_cmplt_ps(sum, zero), _mm_cmpgt_ps(sum, zero));
-#endif
-    __m128 mask = _mm_and_ps(_mm_or_ps(pos, neg), nonzero);
-    if (_mm_movemask_ps(mask) == 0) return 0;
+    const V zero = V::all(0.0f);
+    const V pos = min(min(e0, e1), e2) >= zero;
+    const V neg = max(max(e0, e1), e2) <= zero;
+    const V sum = (e0 + e1) + e2;
+    V mask = (pos | neg) & nonzero(sum);
+    if (bits(mask) == 0) return 0;
 
-    __m128 n[3], rel0[3];
-    normal4(pk, n);
-    for (int a = 0; a < 3; ++a) rel0[a] = _mm_sub_ps(_mm_load_ps(pk.p[0][a]), r.origin[a]);
-    auto dot = [](const __m128 a[3], const __m128 b[3]) {
-        return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a[0], b[0]), _mm_mul_ps(a[1], b[1])),
-                          _mm_mul_ps(a[2], b[2]));
-    };
+    V n[3], rel0[3];
+    normal_lanes(pk, n);
+    for (int a = 0; a < 3; ++a) rel0[a] = corner_lanes(pk, 0, a, V{}) - r.origin[a];
+    auto dot = [](const V a[3], const V b[3]) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; };
     // The two forms of t and the choice between them, as in the scalar code.
-    const __m128 z0 = _mm_mul_ps(r.shear_z, z[0]);
-    const __m128 z1 = _mm_mul_ps(r.shear_z, z[1]);
-    const __m128 z2 = _mm_mul_ps(r.shear_z, z[2]);
-    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), sum);
-    const __m128 t_bary = _mm_mul_ps(
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(e0, z0), _mm_mul_ps(e1, z1)), _mm_mul_ps(e2, z2)), inv);
-    const __m128 t_plane = _mm_div_ps(dot(rel0, n), dot(r.dir, n));
-    const __m128 z_lo = _mm_min_ps(_mm_min_ps(z0, z1), z2);
-    const __m128 z_hi = _mm_max_ps(_mm_max_ps(z0, z1), z2);
-    const __m128 plane_ok = _mm_and_ps(_mm_cmpge_ps(t_plane, z_lo), _mm_cmple_ps(t_plane, z_hi));
-    const __m128 t = _mm_or_ps(_mm_and_ps(plane_ok, t_plane), _mm_andnot_ps(plane_ok, t_bary));
-    mask = _mm_and_ps(mask, _mm_and_ps(_mm_cmpge_ps(t, t_min), _mm_cmple_ps(t, t_max)));
+    const V z0 = r.shear_z * z[0];
+    const V z1 = r.shear_z * z[1];
+    const V z2 = r.shear_z * z[2];
+    const V inv = V::all(1.0f) / sum;
+    const V t_bary = ((e0 * z0 + e1 * z1) + e2 * z2) * inv;
+    const V t_plane = dot(rel0, n) / dot(r.dir, n);
+    const V z_lo = min(min(z0, z1), z2);
+    const V z_hi = max(max(z0, z1), z2);
+    const V t = select((t_plane >= z_lo) & (t_plane <= z_hi), t_plane, t_bary);
+    mask = mask & (t >= t_min) & (t <= t_max);
     t_out = t;
-    u_out = _mm_mul_ps(e1, inv);
-    v_out = _mm_mul_ps(e2, inv);
-    return _mm_movemask_ps(mask);
+    u_out = e1 * inv;
+    v_out = e2 * inv;
+    return bits(mask);
+}
+
+/// intersect_lanes() on one packet, in raw SSE registers.
+inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min, __m128 t_max,
+                      __m128& t_out, __m128& u_out, __m128& v_out) {
+    F4 t{}, u{}, v{};
+    const int hits = intersect_lanes(&pk, r.tri, F4{t_min}, F4{t_max}, t, u, v);
+    t_out = t.v, u_out = u.v, v_out = v.v;
+    return hits;
 }
 
 }  // namespace glint::wide

@@ -22,8 +22,8 @@ std::vector<Triangle> soup(int n, unsigned seed, float size) {
     return tris;
 }
 
-/// The wide BVH must return exactly what the scalar BVH returns: same t, same barycentrics, and
-/// the same triangle unless two triangles are hit at exactly the same t.
+/// The wide BVH must return exactly what the scalar BVH returns: same t, same barycentrics and
+/// the same triangle, even where two triangles are hit at exactly the same t.
 void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays,
                            int min_hits) {
     const Bvh scalar(tris);
@@ -45,10 +45,9 @@ void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int
         if (!a) continue;
         ++hits;
         ASSERT_EQ(a->t, b->t) << "ray " << i;
-        if (a->prim == b->prim) {
-            ASSERT_EQ(a->u, b->u) << "ray " << i;
-            ASSERT_EQ(a->v, b->v) << "ray " << i;
-        }
+        ASSERT_EQ(a->prim, b->prim) << "ray " << i;  // Ties go to the lower index in both.
+        ASSERT_EQ(a->u, b->u) << "ray " << i;
+        ASSERT_EQ(a->v, b->v) << "ray " << i;
     }
     EXPECT_GT(hits, min_hits);  // The rays really exercise hits.
 }
@@ -151,6 +150,31 @@ TEST(WideBvh, RayAlongABoxFaceHitsTheEdgeOnItForEitherSignOfZero) {
         EXPECT_EQ(w->t, 1.0f);
         EXPECT_TRUE(wide.occluded(ray));
         EXPECT_TRUE(scalar.intersect(ray)) << "binary BVH, x direction " << zero;
+    }
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// A ray through the edge two triangles share hits both at the same t; the lower index wins,
+// whatever the order the triangles are listed or stored in.
+TEST(WideBvh, ATieGoesToTheLowerTriangleIndexInEveryKernel) {
+    const Triangle left{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, right{{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    std::vector<Triangle> tris(40, Triangle{{5, 5, 5}, {6, 5, 5}, {5, 6, 5}});  // Far away.
+    for (const auto& [a, b] : {std::pair{3u, 31u}, std::pair{31u, 3u}}) {
+        tris[a] = left;
+        tris[b] = right;
+        const WideBvh wide(tris);
+        const Bvh scalar(tris);
+        const Ray ray{{0.5f, 0.5f, 1}, {0, 0, -1}};  // Through the shared edge's midpoint.
+        const auto w = wide.intersect(ray), s = scalar.intersect(ray);
+        ASSERT_TRUE(w && s);
+        EXPECT_EQ(w->prim, 3u);
+        EXPECT_EQ(s->prim, 3u);
+        tris[a] = tris[b] = tris[0];
     }
 }
 
