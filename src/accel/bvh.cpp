@@ -88,6 +88,11 @@ class SubtreeBuilder {
             const Aabb& bounds = task.bounds;
             nodes[task.node] = {bounds, task.begin, count};
             if (count <= 1 || task.depth >= max_depth) continue;
+            // A split costs at least the traversal cost, so a leaf no dearer than that stays a
+            // leaf without binning: the same tree, and most nodes are that small.
+            if (count <= uint32_t(opt_.max_leaf_size) &&
+                packets(count, opt_) <= opt_.traversal_cost)
+                continue;
 
             const std::span<const uint32_t> range(ids_.data() + task.begin, count);
             const Split split = find_split(range, task.centres);
