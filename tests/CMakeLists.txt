@@ -17,6 +17,13 @@ glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp
            geometry/watertight_test.cpp)
 glint_test(base_test base/huge_pages_test.cpp)
 glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp)
+# GCC silently drops a prefetch-only helper that it deems free of effects (it did, for a whole
+# session of measurements): check that the traversal's prefetches reach the machine code.
+find_program(OBJDUMP_EXECUTABLE objdump)
+if(OBJDUMP_EXECUTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME WideBvh.TraversalPrefetchesInTheBinary
+           COMMAND sh -c "${OBJDUMP_EXECUTABLE} -d '$<TARGET_FILE:glint_accel>' | grep -q prefetcht0")
+endif()
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/bsdf_test.cpp render/furnace_test.cpp
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp

@@ -192,7 +192,9 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     // A child's address without a branch: which array it is in is as good as random.
     const char* const node_base = reinterpret_cast<const char*>(nodes_.data());
     const char* const packet_base = reinterpret_cast<const char*>(packets_.data());
-    auto prefetch = [&](uint32_t ref) {
+    // Inlined by force: GCC takes a function whose only effect is a prefetch for one without
+    // effects, and drops its calls (no prefetch reached the binary before this).
+    auto prefetch = [&](uint32_t ref) __attribute__((always_inline)) {
         const bool leaf = ref & 15;
         const char* p = leaf ? packet_base + std::size_t(ref >> 6) * sizeof(Packet)
                              : node_base + std::size_t(ref >> 4) * sizeof(Node);
