@@ -1,8 +1,10 @@
 #include "accel/bvh.h"
 
+#include <immintrin.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "base/parallel_for.h"
 
@@ -11,11 +13,44 @@ namespace {
 
 // Deep enough for any tree the build makes: it turns a node into a leaf at this depth.
 constexpr int max_depth = 96;
+// Nodes of at least this many triangles are binned on several threads, when the build has them.
+constexpr std::size_t parallel_binning_size = 32768;
 
-struct BuildPrim {
-    Aabb bounds;
-    glm::vec3 centre;
+/// A triangle's box and centroid, each in an SSE register's four lanes (the fourth unused), so
+/// that binning extends a bin's boxes with one min and one max.
+struct alignas(16) BuildPrim {
+    float lo[4], hi[4], centre[4];
+    Aabb bounds() const { return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}}; }
+    glm::vec3 centroid() const { return {centre[0], centre[1], centre[2]}; }
 };
+
+/// A Bin while binning: its boxes in SSE registers. Operands are ordered so that _mm_min_ps
+/// and _mm_max_ps pick what glm::min and glm::max (Aabb::extend) pick, signed zeros included.
+struct SimdBin {
+    __m128 lo = _mm_set1_ps(std::numeric_limits<float>::infinity()), hi = -lo, clo = lo, chi = hi;
+    uint32_t count = 0;
+
+    void extend(__m128 box_lo, __m128 box_hi, __m128 centre) {
+        lo = _mm_min_ps(box_lo, lo);
+        hi = _mm_max_ps(box_hi, hi);
+        clo = _mm_min_ps(centre, clo);
+        chi = _mm_max_ps(centre, chi);
+        ++count;
+    }
+    void extend(const SimdBin& b) {
+        lo = _mm_min_ps(b.lo, lo);
+        hi = _mm_max_ps(b.hi, hi);
+        clo = _mm_min_ps(b.clo, clo);
+        chi = _mm_max_ps(b.chi, chi);
+        count += b.count;
+    }
+};
+
+glm::vec3 xyz(__m128 v) {
+    alignas(16) float f[4];
+    _mm_store_ps(f, v);
+    return {f[0], f[1], f[2]};
+}
 
 struct Bin {
     Aabb bounds;   ///< Of the triangles.
@@ -62,8 +97,16 @@ struct Task {
 /// nodes. Tasks no larger than `defer_size` are not built but handed back, for another thread.
 class SubtreeBuilder {
   public:
-    SubtreeBuilder(std::span<const BuildPrim> prims, std::span<uint32_t> ids, const BvhOptions& opt)
-        : prims_(prims), ids_(ids), opt_(opt), bins_(3 * opt.bins), right_cost_(opt.bins) {}
+    /// `bin_threads` > 1 bins large nodes on that many threads (for the top of the tree, which
+    /// is built before there are subtrees to share out).
+    SubtreeBuilder(std::span<const BuildPrim> prims, std::span<uint32_t> ids, const BvhOptions& opt,
+                   int bin_threads = 1)
+        : prims_(prims),
+          ids_(ids),
+          opt_(opt),
+          bin_threads_(bin_threads),
+          bins_(3 * opt.bins),
+          right_cost_(opt.bins) {}
 
     /// Builds the subtree of `root`, whose node already exists in `nodes`; returns its depth.
     int build(std::vector<BvhNode>& nodes, Task root, uint32_t defer_size,
@@ -81,8 +124,8 @@ class SubtreeBuilder {
             depth = std::max(depth, task.depth);
             if (!task.known) {
                 for (uint32_t i = task.begin; i < task.end; ++i) {
-                    task.bounds.extend(prims_[ids_[i]].bounds);
-                    task.centres.extend(prims_[ids_[i]].centre);
+                    task.bounds.extend(prims_[ids_[i]].bounds());
+                    task.centres.extend(prims_[ids_[i]].centroid());
                 }
             }
             const Aabb& bounds = task.bounds;
@@ -143,22 +186,52 @@ class SubtreeBuilder {
     Split find_split(std::span<const uint32_t> ids, const Aabb& centres) {
         Split best;
         const int n = opt_.bins;
-        std::fill(bins_.begin(), bins_.end(), Bin{});
         glm::vec3 scale;
         for (int axis = 0; axis < 3; ++axis) {
             const float extent = centres.hi[axis] - centres.lo[axis];
             scale[axis] = extent > 0.0f ? float(n) / extent : 0.0f;
         }
-        for (uint32_t id : ids) {
-            const BuildPrim& prim = prims_[id];
-            for (int axis = 0; axis < 3; ++axis) {
-                Bin& bin =
-                    bins_[axis * n + bin_of(prim.centre[axis], centres.lo[axis], scale[axis], n)];
-                bin.bounds.extend(prim.bounds);
-                bin.centres.extend(prim.centre);
-                ++bin.count;
+        // bin_of() for three axes at once: max returns its second operand, 0, for a NaN.
+        const __m128 lo = _mm_setr_ps(centres.lo.x, centres.lo.y, centres.lo.z, 0.0f);
+        const __m128 to_bin = _mm_setr_ps(scale.x, scale.y, scale.z, 0.0f);
+        const __m128 last_bin = _mm_set1_ps(float(n - 1));
+        auto bin_range = [&](std::span<const uint32_t> range, std::span<SimdBin> bins) {
+            for (uint32_t id : range) {
+                const BuildPrim& prim = prims_[id];
+                const __m128 centre = _mm_load_ps(prim.centre);
+                const __m128 box_lo = _mm_load_ps(prim.lo), box_hi = _mm_load_ps(prim.hi);
+                const __m128 b = _mm_mul_ps(_mm_sub_ps(centre, lo), to_bin);
+                alignas(16) int index[4];
+                _mm_store_si128(
+                    reinterpret_cast<__m128i*>(index),
+                    _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(b, _mm_setzero_ps()), last_bin)));
+                for (int axis = 0; axis < 3; ++axis)
+                    bins[axis * n + index[axis]].extend(box_lo, box_hi, centre);
             }
+        };
+        std::vector<SimdBin> binned(bins_.size());
+        if (bin_threads_ > 1 && ids.size() >= parallel_binning_size) {
+            // Chunks bin into bins of their own, merged after: boxes merge by min and max and
+            // counts by sums, so the bins (and the tree) are exactly the sequential ones.
+            const std::size_t chunks = 4 * std::size_t(bin_threads_);
+            const std::size_t chunk = (ids.size() + chunks - 1) / chunks;
+            std::vector<SimdBin> local(chunks * bins_.size());
+            parallel_for_index(int(chunks), bin_threads_, [&](int c) {
+                const std::size_t begin = std::min(ids.size(), c * chunk);
+                const std::size_t end = std::min(ids.size(), begin + chunk);
+                bin_range(ids.subspan(begin, end - begin),
+                          std::span<SimdBin>(local).subspan(c * bins_.size(), bins_.size()));
+            });
+            for (std::size_t c = 0; c < chunks; ++c)
+                for (std::size_t b = 0; b < bins_.size(); ++b)
+                    binned[b].extend(local[c * bins_.size() + b]);
+        } else {
+            bin_range(ids, binned);
         }
+        for (std::size_t b = 0; b < bins_.size(); ++b)
+            bins_[b] = {{xyz(binned[b].lo), xyz(binned[b].hi)},
+                        {xyz(binned[b].clo), xyz(binned[b].chi)},
+                        binned[b].count};
         for (int axis = 0; axis < 3; ++axis) {
             if (!(centres.hi[axis] - centres.lo[axis] > 0.0f)) continue;
             const Bin* bins = &bins_[axis * n];
@@ -185,6 +258,7 @@ class SubtreeBuilder {
     std::span<const BuildPrim> prims_;
     std::span<uint32_t> ids_;
     const BvhOptions& opt_;
+    int bin_threads_;
     std::vector<Bin> bins_;  ///< bins per axis, axis after axis.
     std::vector<float> right_cost_;
 };
@@ -198,27 +272,41 @@ uint32_t deferred_subtree_size(std::size_t n) {
 }  // namespace
 
 BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& opt) {
+    const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
     std::vector<BuildPrim> prims(triangles.size());
+    std::vector<char> finite(triangles.size());
+    parallel_for_chunks(triangles.size(), 65536, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Triangle& t = triangles[i];
+            finite[i] = is_finite(t);  // NaN/Inf corners can never be hit; keep them out.
+            if (!finite[i]) continue;
+            Aabb box;
+            box.extend(t.p0);
+            box.extend(t.p1);
+            box.extend(t.p2);
+            const glm::vec3 centre = box.centre();
+            for (int a = 0; a < 3; ++a) {
+                prims[i].lo[a] = box.lo[a];
+                prims[i].hi[a] = box.hi[a];
+                prims[i].centre[a] = centre[a];
+            }
+            prims[i].lo[3] = prims[i].hi[3] = prims[i].centre[3] = 0.0f;
+        }
+    });
     BvhTree tree;
     std::vector<uint32_t>& ids = tree.prim_ids;
     ids.reserve(triangles.size());
-    for (uint32_t i = 0; i < triangles.size(); ++i) {
-        const Triangle& t = triangles[i];
-        if (!is_finite(t)) continue;  // NaN/Inf corners can never be hit; keep them out.
-        prims[i].bounds.extend(t.p0);
-        prims[i].bounds.extend(t.p1);
-        prims[i].bounds.extend(t.p2);
-        prims[i].centre = prims[i].bounds.centre();
-        ids.push_back(i);
-    }
+    for (uint32_t i = 0; i < triangles.size(); ++i)
+        if (finite[i]) ids.push_back(i);
     if (ids.empty()) return tree;  // Nothing to hit; traversal checks for the empty tree.
 
-    // The top of the tree, sequentially; subtrees below the deferral size are collected.
+    // The top of the tree, one node at a time (each binned on all threads); subtrees below the
+    // deferral size are collected.
     std::vector<BvhNode>& nodes = tree.nodes;
     nodes.reserve(2 * ids.size() / std::max(1, opt.max_leaf_size / 2) + 1);
     nodes.push_back({});
     std::vector<Task> deferred;
-    tree.depth = SubtreeBuilder(prims, ids, opt)
+    tree.depth = SubtreeBuilder(prims, ids, opt, threads)
                      .build(nodes, {0, 0, uint32_t(ids.size()), 1, {}, {}, false},
                             deferred_subtree_size(ids.size()), &deferred);
 
@@ -228,7 +316,6 @@ BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& op
         int depth = 0;
     };
     std::vector<Subtree> subtrees(deferred.size());
-    const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
     parallel_for_index(int(deferred.size()), threads, [&](int i) {
         const Task& task = deferred[i];
         Subtree& sub = subtrees[i];
