@@ -169,7 +169,8 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
 
     // Tests the triangles in the lanes of V (F4: one packet, F8: two) from packet p on, those
     // of `lanes` only, and keeps the nearest hit; true when an any-hit query is answered.
-    auto test_lanes = [&]<class V>(const wide::RayLanes<V>& lanes_ray, uint32_t p, int lanes) {
+    auto test_lanes = [&]<class V>(const wide::RayLanes<V>& lanes_ray, uint32_t p, int lanes)
+        __attribute__((always_inline)) {
         V t{}, u{}, v{};
         const int hits = lanes & wide::intersect_lanes(&packets_[p], lanes_ray, V::all(ray.t_min),
                                                        V::all(t_max), t, u, v);
