@@ -8,21 +8,10 @@
 #include <random>
 #include <utility>
 
+#include "random_soup.h"
+
 namespace glint {
 namespace {
-
-std::vector<Triangle> random_soup(int n, unsigned seed, float size = 0.1f) {
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    std::vector<Triangle> tris;
-    for (int i = 0; i < n; ++i) {
-        const glm::vec3 c{u(gen), u(gen), u(gen)};
-        tris.push_back({c + size * glm::vec3{u(gen), u(gen), u(gen)},
-                        c + size * glm::vec3{u(gen), u(gen), u(gen)},
-                        c + size * glm::vec3{u(gen), u(gen), u(gen)}});
-    }
-    return tris;
-}
 
 std::optional<Hit> brute_force(const std::vector<Triangle>& tris, Ray ray) {
     std::optional<Hit> best;

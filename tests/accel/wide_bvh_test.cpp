@@ -6,21 +6,10 @@
 #include <limits>
 #include <random>
 
+#include "random_soup.h"
+
 namespace glint {
 namespace {
-
-std::vector<Triangle> soup(int n, unsigned seed, float size) {
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    std::vector<Triangle> tris;
-    for (int i = 0; i < n; ++i) {
-        const glm::vec3 c{u(gen), u(gen), u(gen)};
-        tris.push_back({c + size * glm::vec3{u(gen), u(gen), u(gen)},
-                        c + size * glm::vec3{u(gen), u(gen), u(gen)},
-                        c + size * glm::vec3{u(gen), u(gen), u(gen)}});
-    }
-    return tris;
-}
 
 /// The wide BVH must return exactly what the scalar BVH returns: same t, same barycentrics and
 /// the same triangle, even where two triangles are hit at exactly the same t.
@@ -53,9 +42,10 @@ void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int
 }
 
 TEST(WideBvh, MatchesTheScalarBvhExactly) {
-    expect_same_as_scalar(soup(20000, 1, 0.05f), 2, 50000, 5000);
-    expect_same_as_scalar(soup(7, 3, 0.8f), 4, 20000, 500);  // Fewer triangles than one leaf.
-    expect_same_as_scalar(soup(1, 5, 1.5f), 6, 5000, 100);
+    expect_same_as_scalar(random_soup(20000, 1, 0.05f), 2, 50000, 5000);
+    expect_same_as_scalar(random_soup(7, 3, 0.8f), 4, 20000,
+                          500);  // Fewer triangles than one leaf.
+    expect_same_as_scalar(random_soup(1, 5, 1.5f), 6, 5000, 100);
 }
 
 TEST(WideBvh, AxisAlignedQuadsAndRaysInTheirPlanes) {
@@ -101,7 +91,7 @@ TEST(WideBvh, EmptyAndNonFiniteInput) {
 
 TEST(WideBvh, SseAndAvx2NodeTestsGiveTheSameHits) {
     if (best_node_isa() != NodeIsa::avx2) GTEST_SKIP() << "built without AVX2 (GLINT_AVX2=OFF)";
-    const auto tris = soup(20000, 11, 0.05f);
+    const auto tris = random_soup(20000, 11, 0.05f);
     const WideBvh sse(tris, {}, NodeIsa::sse), avx2(tris, {}, NodeIsa::avx2);
     std::mt19937 gen(12);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -122,7 +112,7 @@ TEST(WideBvh, SseAndAvx2NodeTestsGiveTheSameHits) {
 }
 
 TEST(WideBvh, LeavesShareFewPacketsAndMemoryStaysUnder64BytesPerTriangle) {
-    const auto tris = soup(100000, 13, 0.01f);
+    const auto tris = random_soup(100000, 13, 0.01f);
     const WideBvh wide(tris);
     // A leaf of n triangles spans ceil(n / 4) packets; packing them leaves few lanes empty.
     EXPECT_GT(double(tris.size()) / (4.0 * double(wide.packet_count())), 0.85);

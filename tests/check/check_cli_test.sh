@@ -4,34 +4,8 @@
 # convention. Small renders of the bundled scenes only.
 # Usage: check_cli_test.sh GLINT SOURCE_DIR WORK_DIR
 set -uo pipefail
-glint=$1
-src=$2
-work=$3
-rm -rf "$work" && mkdir -p "$work"
-cd "$work" || exit 1
-
-passed=0
-failed=0
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-pass() { passed=$((passed + 1)); }
-
-# expect CODE PATTERN -- ARGS...: exit code and an output line matching PATTERN.
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  out=$("$glint" "$@" 2>&1)
-  local rc=$?
-  if [ "$rc" -ne "$code" ]; then
-    fail "glint $* exited $rc, expected $code; output: $out"
-  elif ! grep -qE -- "$pattern" <<<"$out"; then
-    fail "glint $* printed no line matching '$pattern'; output: $out"
-  else
-    pass
-  fi
-}
-# has PATTERN: the last expect's output has a line matching PATTERN.
-has() { grep -qE -- "$1" <<<"$out" && pass || fail "no line matching '$1' in: $out"; }
-hasnt() { grep -qE -- "$1" <<<"$out" && fail "unexpected line matching '$1' in: $out" || pass; }
+# shellcheck source=../app/cli_helpers.sh
+source "$(dirname "$0")/../app/cli_helpers.sh" "$@"
 
 scenes=$src/scenes
 # Goldens at 48x27, 2 spp: one of default, one of textured.
@@ -154,5 +128,4 @@ hasnt unrelated
 echo '{"settings": {"res": "48x27", "spp": 3}}' > dir/room.check.json
 expect 1 '^FAIL room' -- check dir
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
