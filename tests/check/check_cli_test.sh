@@ -6,6 +6,10 @@
 set -uo pipefail
 # shellcheck source=../app/cli_helpers.sh
 source "$(dirname "$0")/../app/cli_helpers.sh" "$@"
+# Runs without --out render into a new temporary folder: keep those in the work folder, which
+# the next run empties, rather than in /tmp for good.
+export TMPDIR=$work/tmp
+mkdir -p "$TMPDIR"
 
 scenes=$src/scenes
 # Goldens at 48x27, 2 spp: one of default, one of textured.
@@ -127,5 +131,6 @@ expect 0 '^PASS room  mean=0 ' -- check dir
 hasnt unrelated
 echo '{"settings": {"res": "48x27", "spp": 3}}' > dir/room.check.json
 expect 1 '^FAIL room' -- check dir
+has "renders in $TMPDIR/glint-check-[A-Za-z0-9]{6}$"  # No --out: a new folder in TMPDIR.
 
 finish
