@@ -12,6 +12,7 @@ struct F4 {
     __m128 v;
     static constexpr int lanes = 4;
     static F4 all(float x) { return {_mm_set1_ps(x)}; }
+    static F4 load(const float* p) { return {_mm_load_ps(p)}; }  ///< 16-byte aligned.
 };
 
 inline F4 operator+(F4 a, F4 b) {
@@ -70,6 +71,7 @@ struct F8 {
     __m256 v;
     static constexpr int lanes = 8;
     static F8 all(float x) { return {_mm256_set1_ps(x)}; }
+    static F8 load(const float* p) { return {_mm256_load_ps(p)}; }  ///< 32-byte aligned.
     /// Lanes 0-3 from lo, 4-7 from hi.
     static F8 join(F4 lo, F4 hi) { return {_mm256_set_m128(hi.v, lo.v)}; }
 };

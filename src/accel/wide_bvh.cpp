@@ -16,8 +16,8 @@ constexpr float inf = std::numeric_limits<float>::infinity();
 // is collapsed from is at most 96 deep, so this bounds the stack with room to spare.
 constexpr int max_stack = 96 * (WideBvh::width - 1) + WideBvh::width;
 
-/// An empty child slot: skipped by its count, never by its box (no box is missed by every ray:
-/// an inverted box has entry -inf and exit +inf).
+/// An empty child slot: skipped by the node's `used` bits, not by its box (a box at +inf is
+/// still entered by a ray whose t_max is +inf).
 void clear_slot(WideBvh::Node& node, int k) {
     for (int a = 0; a < 3; ++a) {
         node.lo[a][k] = inf;

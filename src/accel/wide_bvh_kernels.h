@@ -13,6 +13,7 @@
 
 #include "accel/simd_lanes.h"
 #include "accel/wide_bvh.h"
+#include "geometry/aabb.h"
 
 namespace glint::wide {
 
@@ -28,7 +29,7 @@ struct RayLanes {
 /// Per-ray constants broadcast to SSE lanes.
 struct SimdRay {
     RayLanes<F4> tri;
-    __m128 inv_dir[3];
+    F4 inv_dir[3];
     /// Per axis, the byte offset in a node of the bounds the ray crosses first (near) and last
     /// (far): the low ones when the direction is positive (+0 included), else the high ones.
     int near[3], far[3];
@@ -41,7 +42,7 @@ inline SimdRay make_simd_ray(const Ray& ray, const RayFrame& frame, const glm::v
     for (int a = 0; a < 3; ++a) {
         t.origin[a] = F4::all(ray.origin[a]);
         t.dir[a] = F4::all(ray.dir[a]);
-        r.inv_dir[a] = _mm_set1_ps(inv_dir[a]);
+        r.inv_dir[a] = F4::all(inv_dir[a]);
         const int lo = int(offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * a);
         const int hi = int(offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * a);
         const bool negative = std::signbit(inv_dir[a]);
@@ -63,28 +64,25 @@ inline const float* node_plane(const WideBvh::Node& node, int offset, int first 
     return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) + offset) + first;
 }
 
-// The slab test of geometry/aabb.h, with each axis's near and far planes chosen once per ray
-// by the direction's sign instead of sorted per box by min and max: for a positive direction
-// (lo - o) * inv <= (hi - o) * inv whenever neither is NaN, so the distances are the same. A
-// NaN distance (a ray in a slab's plane, 0 * inf) is ignored: SSE min/max return their second
-// operand when either is NaN, and the running bounds are always the second operand.
-
-/// The slab test for four boxes starting at lane `first` of the node.
-inline __m128 slab4(const WideBvh::Node& node, int first, const SimdRay& r, __m128 t_min,
-                    __m128 t_max, int& mask) {
-    const __m128 widen = _mm_set1_ps(1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon());
-    __m128 lo_t = t_min, hi_t = t_max;
+/// The slab test of geometry/aabb.h for the V::lanes boxes of the node from lane `first`, with
+/// each axis's near and far planes chosen once per ray by the direction's sign instead of
+/// sorted per box by min and max: for a positive direction (lo - o) * inv <= (hi - o) * inv
+/// whenever neither is NaN, so the distances are the same. A NaN distance (a ray in a slab's
+/// plane, 0 * inf) is ignored: min and max return their second operand when either is NaN, and
+/// the running bounds are always the second operand. Returns the entry distances and sets
+/// `mask` to the boxes entered.
+template <class V>
+inline V slab_lanes(const WideBvh::Node& node, int first, const RayLanes<V>& r, const V inv_dir[3],
+                    const int near[3], const int far[3], V t_min, V t_max, int& mask) {
+    const V widen = V::all(slab_exit_widening);
+    V lo_t = t_min, hi_t = t_max;
     for (int a = 0; a < 3; ++a) {
-        const __m128 near = _mm_mul_ps(
-            _mm_sub_ps(_mm_load_ps(node_plane(node, r.near[a], first)), r.tri.origin[a].v),
-            r.inv_dir[a]);
-        const __m128 far = _mm_mul_ps(
-            _mm_sub_ps(_mm_load_ps(node_plane(node, r.far[a], first)), r.tri.origin[a].v),
-            r.inv_dir[a]);
-        lo_t = _mm_max_ps(near, lo_t);
-        hi_t = _mm_min_ps(_mm_mul_ps(far, widen), hi_t);
+        const V near_t = (V::load(node_plane(node, near[a], first)) - r.origin[a]) * inv_dir[a];
+        const V far_t = (V::load(node_plane(node, far[a], first)) - r.origin[a]) * inv_dir[a];
+        lo_t = max(near_t, lo_t);
+        hi_t = min(far_t * widen, hi_t);
     }
-    mask = _mm_movemask_ps(_mm_cmple_ps(lo_t, hi_t));
+    mask = bits(lo_t <= hi_t);
     return lo_t;
 }
 
@@ -92,10 +90,10 @@ inline __m128 slab4(const WideBvh::Node& node, int first, const SimdRay& r, __m1
 /// entry distances.
 inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, float t_max,
                      float* enter) {
-    const __m128 lo = _mm_set1_ps(t_min), hi = _mm_set1_ps(t_max);
+    const F4 lo = F4::all(t_min), hi = F4::all(t_max);
     int m0, m1;
-    _mm_store_ps(enter, slab4(node, 0, r, lo, hi, m0));
-    _mm_store_ps(enter + 4, slab4(node, 4, r, lo, hi, m1));
+    store(enter, slab_lanes(node, 0, r.tri, r.inv_dir, r.near, r.far, lo, hi, m0));
+    store(enter + 4, slab_lanes(node, 4, r.tri, r.inv_dir, r.near, r.far, lo, hi, m1));
     return m0 | m1 << 4;
 }
 
@@ -103,9 +101,9 @@ inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, f
 /// Per-ray constants broadcast to AVX lanes: the node test's, and the triangle test's for
 /// leaves of two packets.
 struct SimdRay8 {
-    __m256 origin[3], inv_dir[3];
-    int near[3], far[3];
     RayLanes<F8> tri;
+    F8 inv_dir[3];
+    int near[3], far[3];
 };
 
 inline SimdRay8 widen_ray(const SimdRay& r) {
@@ -113,8 +111,7 @@ inline SimdRay8 widen_ray(const SimdRay& r) {
     auto wide = [](F4 x) { return F8::join(x, x); };
     const RayLanes<F4>& t = r.tri;
     for (int a = 0; a < 3; ++a) {
-        w.origin[a] = wide(t.origin[a]).v;
-        w.inv_dir[a] = _mm256_set_m128(r.inv_dir[a], r.inv_dir[a]);
+        w.inv_dir[a] = wide(r.inv_dir[a]);
         w.near[a] = r.near[a];
         w.far[a] = r.far[a];
         w.tri.origin[a] = wide(t.origin[a]);
@@ -130,22 +127,13 @@ inline SimdRay8 widen_ray(const SimdRay& r) {
     return w;
 }
 
-/// slab8_sse in one AVX register: the same operations lane for lane (min/max keep SSE's
-/// second-operand rule for NaN).
+/// slab8_sse in one AVX register: the same operations lane for lane.
 inline int slab8_avx2(const WideBvh::Node& node, const SimdRay8& r, float t_min, float t_max,
                       float* enter) {
-    const __m256 widen = _mm256_set1_ps(1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon());
-    __m256 lo_t = _mm256_set1_ps(t_min), hi_t = _mm256_set1_ps(t_max);
-    for (int a = 0; a < 3; ++a) {
-        const __m256 near = _mm256_mul_ps(
-            _mm256_sub_ps(_mm256_load_ps(node_plane(node, r.near[a])), r.origin[a]), r.inv_dir[a]);
-        const __m256 far = _mm256_mul_ps(
-            _mm256_sub_ps(_mm256_load_ps(node_plane(node, r.far[a])), r.origin[a]), r.inv_dir[a]);
-        lo_t = _mm256_max_ps(near, lo_t);
-        hi_t = _mm256_min_ps(_mm256_mul_ps(far, widen), hi_t);
-    }
-    _mm256_store_ps(enter, lo_t);
-    return _mm256_movemask_ps(_mm256_cmp_ps(lo_t, hi_t, _CMP_LE_OQ));
+    int mask;
+    store(enter, slab_lanes(node, 0, r.tri, r.inv_dir, r.near, r.far, F8::all(t_min),
+                            F8::all(t_max), mask));
+    return mask;
 }
 #endif
 

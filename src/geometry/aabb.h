@@ -43,6 +43,11 @@ inline glm::vec3 inverse_direction(const glm::vec3& d) {
     return 1.0f / (d + glm::vec3(0.0f));
 }
 
+/// pbrt's robust bound, shared by every slab test: each exit distance is widened by 2 gamma(3)
+/// so that rounding never culls a grazing hit.
+inline constexpr float slab_exit_widening =
+    1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon();
+
 /// The one slab test, in pbrt's form, with inv_dir from inverse_direction(). Returns the entry
 /// distance, or +inf when the segment [t_min, t_max] misses the box.
 /// A ray parallel to a slab whose origin lies exactly on one of its planes gives 0 * inf = NaN
@@ -51,14 +56,12 @@ inline glm::vec3 inverse_direction(const glm::vec3& d) {
 /// ray is therefore not rejected here: callers reject it once per ray.
 inline float slab_entry(const Aabb& box, const glm::vec3& origin, const glm::vec3& inv_dir,
                         float t_min, float t_max) {
-    // pbrt's robust bound: widen each exit by 2 gamma(3) so rounding never culls a grazing hit.
-    constexpr float widen = 1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon();
     float enter = t_min, exit = t_max;
     for (int axis = 0; axis < 3; ++axis) {
         float near = (box.lo[axis] - origin[axis]) * inv_dir[axis];
         float far = (box.hi[axis] - origin[axis]) * inv_dir[axis];
         if (near > far) std::swap(near, far);
-        far *= widen;
+        far *= slab_exit_widening;
         enter = near > enter ? near : enter;
         exit = far < exit ? far : exit;
     }
