@@ -38,12 +38,13 @@ if(GLINT_SANITIZE)
   add_link_options(${glint_sanitizers})
 endif()
 
-# AVX2 for the BVH's node tests: on by default when the building machine has it (the binary then
-# needs AVX2 too); -DGLINT_AVX2=OFF gives a portable SSE2 build with identical results.
+# AVX2 and FMA for the BVH's node tests: on by default when the building machine has them (the
+# binary then needs them too); -DGLINT_AVX2=OFF gives a portable SSE2 build with identical hits.
 include(CheckCXXSourceRuns)
-check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }"
-                      GLINT_HOST_HAS_AVX2)
-option(GLINT_AVX2 "Test BVH nodes with AVX2 (the binary needs an AVX2 CPU)" ${GLINT_HOST_HAS_AVX2})
+check_cxx_source_runs(
+  "int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+  GLINT_HOST_HAS_AVX2)
+option(GLINT_AVX2 "Test BVH nodes with AVX2 and FMA (the binary needs such a CPU)" ${GLINT_HOST_HAS_AVX2})
 message(STATUS "AVX2 node tests: ${GLINT_AVX2}")
 
 find_package(PkgConfig REQUIRED)

@@ -14,7 +14,7 @@ target_link_libraries(glint_accel PUBLIC glint_geometry)
 # 8-wide node tests in one AVX2 register instead of two SSE halves (same results). PUBLIC, so
 # that every part of the program is compiled for the same instruction set.
 if(GLINT_AVX2)
-  target_compile_options(glint_accel PUBLIC -mavx2)
+  target_compile_options(glint_accel PUBLIC -mavx2 -mfma)
 endif()
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp

@@ -22,6 +22,15 @@ inline bool replaces(const std::optional<Hit>& best, float t, uint32_t prim) {
     return !best || t < best->t || (t == best->t && prim < best->prim);
 }
 
+/// Whether the accelerators test boxes in the fused form (geometry/aabb.h's fused_slab_entry):
+/// in builds with FMA (GLINT_AVX2), where it is faster, and then in every accelerator and node
+/// kernel alike, so that all of them visit the same leaves and return the same hits.
+#ifdef __FMA__
+inline constexpr bool fused_slab_tests = true;
+#else
+inline constexpr bool fused_slab_tests = false;
+#endif
+
 /// What the renderer needs from a ray-tracing kernel. The BVH implements it; a faster kernel (or
 /// Embree, for comparison) can replace it without the renderer noticing.
 class Accelerator {

@@ -362,9 +362,13 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
         return best;
     const glm::vec3 inv_dir = inverse_direction(ray.dir);
     const RayFrame frame = make_ray_frame(ray);
-    if (slab_entry(nodes_[0].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max) ==
-        std::numeric_limits<float>::infinity())
-        return best;
+    const std::optional<FusedSlabRay> fused =
+        fused_slab_tests ? fused_slab_ray(ray.origin, inv_dir) : std::nullopt;
+    auto entry = [&](const Aabb& box) {
+        return fused ? fused_slab_entry(box, *fused, ray.t_min, ray.t_max)
+                     : slab_entry(box, ray.origin, inv_dir, ray.t_min, ray.t_max);
+    };
+    if (entry(nodes_[0].bounds) == std::numeric_limits<float>::infinity()) return best;
 
     struct Entry {
         uint32_t node;
@@ -387,8 +391,7 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
         } else {
             // Visit the nearer child first; push the farther one if the ray enters it at all.
             const uint32_t l = node.first, r = node.first + 1;
-            float tl = slab_entry(nodes_[l].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max);
-            float tr = slab_entry(nodes_[r].bounds, ray.origin, inv_dir, ray.t_min, ray.t_max);
+            const float tl = entry(nodes_[l].bounds), tr = entry(nodes_[r].bounds);
             constexpr float miss = std::numeric_limits<float>::infinity();
             if (tl != miss && tr != miss) {
                 const bool left_first = tl <= tr;
@@ -409,7 +412,7 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
         for (;;) {
             if (top == 0) return best;
             const Entry e = stack[--top];
-            if (e.t_enter <= ray.t_max) {
+            if (e.t_enter <= slab_cull_distance(ray.t_max)) {
                 current = e.node;
                 break;
             }

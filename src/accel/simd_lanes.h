@@ -33,6 +33,12 @@ inline F4 operator&(F4 a, F4 b) {
 inline F4 operator|(F4 a, F4 b) {
     return {_mm_or_ps(a.v, b.v)};
 }
+#ifdef __FMA__
+/// a * b - c, rounded once.
+inline F4 fmsub(F4 a, F4 b, F4 c) {
+    return {_mm_fmsub_ps(a.v, b.v, c.v)};
+}
+#endif
 /// SSE's min and max: the second operand when either is NaN.
 inline F4 min(F4 a, F4 b) {
     return {_mm_min_ps(a.v, b.v)};
@@ -46,6 +52,12 @@ inline F4 operator>=(F4 a, F4 b) {
 inline F4 operator<=(F4 a, F4 b) {
     return {_mm_cmple_ps(a.v, b.v)};
 }
+inline F4 operator>(F4 a, F4 b) {
+    return {_mm_cmpgt_ps(a.v, b.v)};
+}
+inline F4 operator==(F4 a, F4 b) {
+    return {_mm_cmpeq_ps(a.v, b.v)};
+}
 /// Lanes that are neither zero nor NaN.
 inline F4 nonzero(F4 a) {
     const __m128 zero = _mm_setzero_ps();
@@ -54,6 +66,10 @@ inline F4 nonzero(F4 a) {
 #else
     return {_mm_or_ps(_mm_cmplt_ps(a.v, zero), _mm_cmpgt_ps(a.v, zero))};
 #endif
+}
+/// ~a & b.
+inline F4 andnot(F4 a, F4 b) {
+    return {_mm_andnot_ps(a.v, b.v)};
 }
 /// a where the mask is set, else b.
 inline F4 select(F4 mask, F4 a, F4 b) {
@@ -94,6 +110,12 @@ inline F8 operator&(F8 a, F8 b) {
 inline F8 operator|(F8 a, F8 b) {
     return {_mm256_or_ps(a.v, b.v)};
 }
+#ifdef __FMA__
+/// a * b - c, rounded once.
+inline F8 fmsub(F8 a, F8 b, F8 c) {
+    return {_mm256_fmsub_ps(a.v, b.v, c.v)};
+}
+#endif
 inline F8 min(F8 a, F8 b) {
     return {_mm256_min_ps(a.v, b.v)};
 }
@@ -106,8 +128,17 @@ inline F8 operator>=(F8 a, F8 b) {
 inline F8 operator<=(F8 a, F8 b) {
     return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OS)};
 }
+inline F8 operator>(F8 a, F8 b) {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OS)};
+}
+inline F8 operator==(F8 a, F8 b) {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)};
+}
 inline F8 nonzero(F8 a) {
     return {_mm256_cmp_ps(a.v, _mm256_setzero_ps(), _CMP_NEQ_OQ)};
+}
+inline F8 andnot(F8 a, F8 b) {
+    return {_mm256_andnot_ps(a.v, b.v)};
 }
 inline F8 select(F8 mask, F8 a, F8 b) {
     return {_mm256_or_ps(_mm256_and_ps(mask.v, a.v), _mm256_andnot_ps(mask.v, b.v))};

@@ -166,6 +166,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     const wide::SimdRay8 r8 = wide::widen_ray(r);
 #endif
     float t_max = ray.t_max;
+    float t_cull = slab_cull_distance(t_max);  // Boxes entered beyond it hold no hit to keep.
 
     // Tests the triangles in the lanes of V (F4: one packet, F8: two) from packet p on, those
     // of `lanes` only, and keeps the nearest hit; true when an any-hit query is answered.
@@ -186,6 +187,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                 best = Hit{ts[lane], us[lane], vs[lane], prim};
                 if constexpr (any_hit) return true;
                 t_max = ts[lane];
+                t_cull = slab_cull_distance(t_max);
             }
         return false;
     };
@@ -229,10 +231,10 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
             unsigned mask;
 #ifdef __AVX2__
             if constexpr (isa == NodeIsa::avx2)
-                mask = unsigned(wide::slab8_avx2(node, r8, ray.t_min, t_max, entry));
+                mask = unsigned(wide::slab8_avx2(node, r8, ray.t_min, t_cull, entry));
             else
 #endif
-                mask = unsigned(wide::slab8_sse(node, r, ray.t_min, t_max, entry));
+                mask = unsigned(wide::slab8_sse(node, r, ray.t_min, t_cull, entry));
             mask &= node.used;
             if (mask) {
                 // One child entered: go on with it, the stack untouched (the common case).
@@ -281,7 +283,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
         do {
             if (top == 0) return best;
             --top;
-        } while (stack_t[top] > t_max);
+        } while (stack_t[top] > t_cull);
         current = stack_ref[top];
     }
 }

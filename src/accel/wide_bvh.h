@@ -12,7 +12,9 @@
 namespace glint {
 
 /// Which instructions test a wide node's eight boxes: two SSE halves (any x86-64), or one AVX2
-/// register when the build enables it (GLINT_AVX2). Both give the same bits.
+/// register with one FMA per plane when the build enables it (GLINT_AVX2). Their entry
+/// distances differ by rounding, but both tests are conservative (geometry/aabb.h), so the hits
+/// are the same.
 enum class NodeIsa { sse, avx2 };
 
 /// The fastest node test this build has.

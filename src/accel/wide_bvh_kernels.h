@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 
 #include "accel/simd_lanes.h"
 #include "accel/wide_bvh.h"
@@ -30,6 +31,9 @@ struct RayLanes {
 struct SimdRay {
     RayLanes<F4> tri;
     F4 inv_dir[3];
+    /// The fused slab test's offsets (FusedSlabRay), when `fused`.
+    F4 entry_offset[3], exit_offset[3];
+    bool fused;
     /// Per axis, the byte offset in a node of the bounds the ray crosses first (near) and last
     /// (far): the low ones when the direction is positive (+0 included), else the high ones.
     int near[3], far[3];
@@ -39,7 +43,12 @@ struct SimdRay {
 inline SimdRay make_simd_ray(const Ray& ray, const RayFrame& frame, const glm::vec3& inv_dir) {
     SimdRay r;
     RayLanes<F4>& t = r.tri;
+    const std::optional<FusedSlabRay> fused =
+        fused_slab_tests ? fused_slab_ray(ray.origin, inv_dir) : std::nullopt;
+    r.fused = fused.has_value();
     for (int a = 0; a < 3; ++a) {
+        r.entry_offset[a] = F4::all(fused ? fused->entry_offset[a] : 0.0f);
+        r.exit_offset[a] = F4::all(fused ? fused->exit_offset[a] : 0.0f);
         t.origin[a] = F4::all(ray.origin[a]);
         t.dir[a] = F4::all(ray.dir[a]);
         r.inv_dir[a] = F4::all(inv_dir[a]);
@@ -71,14 +80,16 @@ inline const float* node_plane(const WideBvh::Node& node, int offset, int first 
 /// plane, 0 * inf) is ignored: min and max return their second operand when either is NaN, and
 /// the running bounds are always the second operand. Returns the entry distances and sets
 /// `mask` to the boxes entered.
-template <class V>
-inline V slab_lanes(const WideBvh::Node& node, int first, const RayLanes<V>& r, const V inv_dir[3],
-                    const int near[3], const int far[3], V t_min, V t_max, int& mask) {
+template <class V, class Ray>
+inline V slab_lanes(const WideBvh::Node& node, int first, const Ray& r, V t_min, V t_max,
+                    int& mask) {
     const V widen = V::all(slab_exit_widening);
     V lo_t = t_min, hi_t = t_max;
     for (int a = 0; a < 3; ++a) {
-        const V near_t = (V::load(node_plane(node, near[a], first)) - r.origin[a]) * inv_dir[a];
-        const V far_t = (V::load(node_plane(node, far[a], first)) - r.origin[a]) * inv_dir[a];
+        const V near_t =
+            (V::load(node_plane(node, r.near[a], first)) - r.tri.origin[a]) * r.inv_dir[a];
+        const V far_t =
+            (V::load(node_plane(node, r.far[a], first)) - r.tri.origin[a]) * r.inv_dir[a];
         lo_t = max(near_t, lo_t);
         hi_t = min(far_t * widen, hi_t);
     }
@@ -86,23 +97,58 @@ inline V slab_lanes(const WideBvh::Node& node, int first, const RayLanes<V>& r, 
     return lo_t;
 }
 
+#ifdef __FMA__
+/// fused_slab_entry of geometry/aabb.h, the same operations lane for lane, for a ray whose
+/// `fused` is set: one FMA per plane, no NaN, the nearest exit widened once.
+template <class V, class Ray>
+inline V fused_slab_lanes(const WideBvh::Node& node, int first, const Ray& r, V t_min, V t_max,
+                          int& mask) {
+    V near_t[3], far_t[3];
+    for (int a = 0; a < 3; ++a) {
+        near_t[a] =
+            fmsub(V::load(node_plane(node, r.near[a], first)), r.inv_dir[a], r.entry_offset[a]);
+        far_t[a] =
+            fmsub(V::load(node_plane(node, r.far[a], first)), r.inv_dir[a], r.exit_offset[a]);
+    }
+    const V lo_t = max(max(near_t[0], near_t[1]), max(near_t[2], t_min));
+    const V exit_t = min(min(far_t[0], far_t[1]), far_t[2]) * V::all(slab_exit_widening);
+    mask = bits(lo_t <= min(exit_t, t_max));
+    return lo_t;
+}
+#endif
+
+/// The slab test in the ray's form, fused or not.
+template <class V, class Ray>
+[[gnu::always_inline]] inline V ray_slab_lanes(const WideBvh::Node& node, int first, const Ray& r,
+                                               V t_min, V t_max, int& mask) {
+#ifdef __FMA__
+    if (r.fused) return fused_slab_lanes(node, first, r, t_min, t_max, mask);
+#endif
+    return slab_lanes(node, first, r, t_min, t_max, mask);
+}
+
 /// All eight boxes with SSE: two halves. Returns the bit mask of boxes entered and stores the
-/// entry distances.
+/// entry distances; t_max is the cull distance (slab_cull_distance).
 inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, float t_max,
                      float* enter) {
     const F4 lo = F4::all(t_min), hi = F4::all(t_max);
     int m0, m1;
-    store(enter, slab_lanes(node, 0, r.tri, r.inv_dir, r.near, r.far, lo, hi, m0));
-    store(enter + 4, slab_lanes(node, 4, r.tri, r.inv_dir, r.near, r.far, lo, hi, m1));
+    store(enter, ray_slab_lanes(node, 0, r, lo, hi, m0));
+    store(enter + 4, ray_slab_lanes(node, 4, r, lo, hi, m1));
     return m0 | m1 << 4;
 }
 
 #ifdef __AVX2__
+#ifndef __FMA__
+#error "The AVX2 node test needs FMA: build with -mfma (every AVX2 CPU has it)"
+#endif
 /// Per-ray constants broadcast to AVX lanes: the node test's, and the triangle test's for
 /// leaves of two packets.
 struct SimdRay8 {
     RayLanes<F8> tri;
     F8 inv_dir[3];
+    F8 entry_offset[3], exit_offset[3];
+    bool fused;
     int near[3], far[3];
 };
 
@@ -110,8 +156,11 @@ inline SimdRay8 widen_ray(const SimdRay& r) {
     SimdRay8 w;
     auto wide = [](F4 x) { return F8::join(x, x); };
     const RayLanes<F4>& t = r.tri;
+    w.fused = r.fused;
     for (int a = 0; a < 3; ++a) {
         w.inv_dir[a] = wide(r.inv_dir[a]);
+        w.entry_offset[a] = wide(r.entry_offset[a]);
+        w.exit_offset[a] = wide(r.exit_offset[a]);
         w.near[a] = r.near[a];
         w.far[a] = r.far[a];
         w.tri.origin[a] = wide(t.origin[a]);
@@ -131,8 +180,7 @@ inline SimdRay8 widen_ray(const SimdRay& r) {
 inline int slab8_avx2(const WideBvh::Node& node, const SimdRay8& r, float t_min, float t_max,
                       float* enter) {
     int mask;
-    store(enter, slab_lanes(node, 0, r.tri, r.inv_dir, r.near, r.far, F8::all(t_min),
-                            F8::all(t_max), mask));
+    store(enter, ray_slab_lanes(node, 0, r, F8::all(t_min), F8::all(t_max), mask));
     return mask;
 }
 #endif
@@ -202,6 +250,12 @@ inline void normal_lanes(const WideBvh::Packet* pk, F8 n[3]) {
 }
 #endif
 
+/// past_start() of geometry/triangle.h, lane by lane.
+template <class V>
+inline V past_start(V t, V t_min) {
+    return (t > t_min) | andnot(t_min == V::all(0.0f), t == t_min);
+}
+
 /// intersect() of geometry/triangle.cpp on the triangles of one packet (V = F4) or of two
 /// consecutive packets (V = F8): the same operations in the same order, so each lane's result
 /// equals the scalar one bit for bit. Returns the lanes that hit, with their t, u, v.
@@ -245,7 +299,7 @@ template <class V>
     const V z_lo = min(min(z0, z1), z2);
     const V z_hi = max(max(z0, z1), z2);
     const V t = select((t_plane >= z_lo) & (t_plane <= z_hi), t_plane, t_bary);
-    mask = mask & (t >= t_min) & (t <= t_max);
+    mask = mask & past_start(t, t_min) & (t <= t_max);
     t_out = t;
     u_out = e1 * inv;
     v_out = e2 * inv;

@@ -140,6 +140,7 @@ void node_avx2(benchmark::State& state) {
     state.SetItemsProcessed(WideBvh::width * state.iterations());
 }
 BENCHMARK(node_avx2);
+
 #endif
 
 /// Whole nearest-hit traversals of random rays through a soup of state.range(0) triangles.

@@ -83,8 +83,8 @@ PreparedTriangle prepare(const Triangle& tri) {
 //    the plane (1e-3 at t = 0.02 on a 5-long needle).
 // Any true hit lies between the nearest and the farthest corner, so the plane form is taken
 // when it does and the barycentric form otherwise (a NaN or infinite plane t included). The
-// result is accepted for t in [t_min, t_max]; every comparison is written so that NaN fails it:
-// NaN rays miss.
+// result is accepted for t in [t_min, t_max] (but not t = 0 for t_min = 0, see past_start);
+// every comparison is written so that NaN fails it: NaN rays miss.
 std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame& ray, float t_min,
                                      float t_max) {
     const glm::vec3 a = tri.p0 - ray.origin;
@@ -110,7 +110,7 @@ std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame
     const float t_plane = glm::dot(a, tri.n) / glm::dot(ray.dir, tri.n);
     const float z_lo = std::min(std::min(az, bz), cz), z_hi = std::max(std::max(az, bz), cz);
     const float t = t_plane >= z_lo && t_plane <= z_hi ? t_plane : t_bary;
-    if (!(t >= t_min && t <= t_max)) return std::nullopt;
+    if (!(past_start(t, t_min) && t <= t_max)) return std::nullopt;
     return TriangleHit{t, e1 * inv, e2 * inv};
 }
 

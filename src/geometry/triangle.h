@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <glm/common.hpp>
 #include <optional>
 
@@ -56,6 +57,14 @@ inline RayFrame make_ray_frame(const Ray& ray) {
     f.shear_y = -ray.dir[f.ky] / ray.dir[f.kz];
     f.shear_z = 1.0f / ray.dir[f.kz];
     return f;
+}
+
+/// Whether t lies on a segment that starts at t_min: t >= t_min, except that a segment from 0
+/// excludes 0 itself. A hit at t = 0 is the ray's own origin up to rounding: a ray leaving a
+/// surface at a coordinate of exactly 0 is offset from it by a subnormal only, and its own
+/// triangle's t then rounds to 0 of either sign, where it must not be hit.
+inline bool past_start(float t, float t_min) {
+    return t > t_min || (t == t_min && t_min != 0.0f);
 }
 
 /// The production intersector: Cramer's rule arranged per edge so that it is watertight, for

@@ -170,3 +170,64 @@ TEST(WideBvh, ATieGoesToTheLowerTriangleIndexInEveryKernel) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+/// The nearest hit by brute force: every triangle through the scalar intersector, a tie going to
+/// the lower index.
+std::optional<Hit> nearest_by_brute_force(const std::vector<Triangle>& tris, const Ray& ray) {
+    std::optional<Hit> best;
+    for (uint32_t i = 0; i < tris.size(); ++i)
+        if (const auto h = intersect(tris[i], ray); h && (!best || h->t < best->t))
+            best = Hit{h->t, h->u, h->v, i};
+    return best;
+}
+
+// A grid of triangles in the plane z = c: every leaf's box is flat in that plane, so a ray
+// enters it exactly where its hits lie, and the box's computed entry distance can round past
+// the hit's t. Such a box must still be visited, or a nearer hit (or a tie's lower index) in it
+// would be lost to whichever box the traversal happened to open first.
+TEST(WideBvh, HitsOnTheFlatBoxesThatHoldThemAreNeverCulled) {
+    std::mt19937 gen(31);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int rays = 0;
+    for (int scene = 0; scene < 8; ++scene) {
+        const float c = 3.1f * u(gen), step = 0.37f + 0.1f * u(gen);
+        std::vector<Triangle> tris;
+        const int n = 24;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const glm::vec3 p{i * step, j * step, c}, q{(i + 1) * step, j * step, c},
+                    r{i * step, (j + 1) * step, c}, s{(i + 1) * step, (j + 1) * step, c};
+                tris.push_back({p, q, s});
+                tris.push_back({p, s, r});
+            }
+        const Bvh scalar(tris);
+        const WideBvh wide(tris, {}, best_node_isa()), sse(tris, {}, NodeIsa::sse);
+        for (int i = 0; i < 4000; ++i, ++rays) {
+            // Aimed at a grid vertex (a tie of up to six triangles) or anywhere on the grid.
+            std::uniform_int_distribution<int> cell(1, n - 1);
+            const glm::vec3 target = i % 2 ? glm::vec3{cell(gen) * step, cell(gen) * step, c}
+                                           : glm::vec3{(n * step) * (0.5f + 0.5f * u(gen)),
+                                                       (n * step) * (0.5f + 0.5f * u(gen)), c};
+            const glm::vec3 origin{n * step * u(gen), n * step * u(gen), c + 10 * u(gen)};
+            const Ray ray{origin, glm::normalize(target - origin)};
+            const auto expected = nearest_by_brute_force(tris, ray);
+            for (const Accelerator* accel :
+                 {static_cast<const Accelerator*>(&scalar), static_cast<const Accelerator*>(&wide),
+                  static_cast<const Accelerator*>(&sse)}) {
+                const auto got = accel->intersect(ray);
+                ASSERT_EQ(got.has_value(), expected.has_value())
+                    << "scene " << scene << " ray " << i;
+                if (!got) continue;
+                ASSERT_EQ(got->prim, expected->prim) << "scene " << scene << " ray " << i;
+                ASSERT_EQ(got->t, expected->t) << "scene " << scene << " ray " << i;
+            }
+        }
+    }
+    EXPECT_EQ(rays, 32000);
+}
+
+}  // namespace
+}  // namespace glint

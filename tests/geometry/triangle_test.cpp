@@ -166,6 +166,29 @@ TEST(Triangle, GrazingRayAlongAnEdgeIsNotHitAtTheOrigin) {
     }
 }
 
+TEST(Triangle, ARayLeavingItsOwnTriangleAtZeroIsNotHitThere) {
+    // A tiny triangle in the plane z = 0 (from MetalRoughSpheres): a ray leaving it is offset by
+    // one subnormal in z, and its t on the triangle underflows to -0 or +0, which a segment from
+    // 0 must not take; beyond the origin, and from a later start, the same t is still a hit.
+    const Triangle t{{-0.000895751989f, 0.0064804689f, 0},
+                     {-0.000898559578f, 0.00649096677f, 0},
+                     {-0.000913330121f, 0.00649096677f, 0}};
+    const glm::vec3 origin{-0.000900284562f, 0.00648631807f, 1.40129846e-45f};
+    for (const glm::vec3 dir : {glm::vec3{-0.303295195f, 0.133364946f, 0.943517804f},
+                                glm::vec3{0.713680387f, -0.107754976f, 0.692133784f}}) {
+        EXPECT_FALSE(intersect(t, Ray{origin, dir})) << dir.x;
+        EXPECT_FALSE(intersect(t, Ray{origin, -dir})) << "backwards, " << dir.x;  // t ~ +1e-45.
+        const auto back = intersect(t, Ray{origin + dir, -dir});
+        ASSERT_TRUE(back) << dir.x;
+        EXPECT_NEAR(back->t, 1.0f, 1e-6f);
+    }
+    // A segment that starts where the hit is still takes it: only a start at 0 is excluded.
+    const glm::vec3 centre = (t.p0 + t.p1 + t.p2) / 3.0f;
+    const auto from_one = intersect(t, Ray{centre + glm::vec3{0, 0, 1}, {0, 0, -1}, 1.0f});
+    ASSERT_TRUE(from_one);
+    EXPECT_EQ(from_one->t, 1.0f);
+}
+
 /// Distance of barycentrics from the triangle's boundary.
 double boundary_distance(const TriangleHit& h) {
     return std::min({double(h.u), double(h.v), 1.0 - double(h.u) - double(h.v)});
