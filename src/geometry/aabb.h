@@ -81,10 +81,11 @@ inline float slab_entry(const Aabb& box, const glm::vec3& origin, const glm::vec
 
 /// x rounded outwards by at least the spacing of floats around it, either way, so that each
 /// bound holds the exact value x is the rounding of: |x| * 2^-23 is at least that spacing (and
-/// exact, a power-of-two scaling), and the smallest subnormal covers x near zero.
+/// exact, a power-of-two scaling), and 2^-100 covers x near zero. That is a normal number, not
+/// the smallest subnormal: a subnormal offset (a camera at x = 0) made every FMA meeting it take
+/// a microcode assist, and primary rays 4x slower.
 inline void round_outwards(float x, float& down, float& up) {
-    const float step = std::abs(x) * std::numeric_limits<float>::epsilon() +
-                       std::numeric_limits<float>::denorm_min();
+    const float step = std::abs(x) * std::numeric_limits<float>::epsilon() + 0x1p-100f;
     down = x - step;
     up = x + step;
 }

@@ -30,13 +30,19 @@ inline glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& p_error,
     glm::vec3 po = p + offset;
     // Step one more float along the normal's side on every axis it has a component on: the
     // error bound is exactly 0 for a plane through a coordinate origin (a floor at y = 0), and
-    // the origin must still end up strictly on the chosen side.
+    // the origin must still end up strictly on the chosen side. There, one float is a
+    // subnormal, and a subnormal origin makes the arithmetic of every box and triangle test
+    // that meets it take a microcode assist (rays from the default scene's floor ran at half
+    // speed), so such a coordinate goes to +-2^-100 instead: still far below anything a scene
+    // resolves, and normal.
+    constexpr float tiny = 0x1p-100f;
     for (int i = 0; i < 3; ++i) {
         const float dir = side * n[i];
         if (dir > 0.0f)
             po[i] = std::nextafter(po[i], std::numeric_limits<float>::infinity());
         else if (dir < 0.0f)
             po[i] = std::nextafter(po[i], -std::numeric_limits<float>::infinity());
+        if (dir != 0.0f && std::abs(po[i]) < tiny) po[i] = dir > 0.0f ? tiny : -tiny;
     }
     return po;
 }

@@ -72,8 +72,21 @@ TEST(Aabb, RoundOutwardsBracketsTheExactProductTightly) {
         round_outwards(a * b, down, up);
         ASSERT_LE(double(down), exact) << a << " * " << b;
         ASSERT_GE(double(up), exact) << a << " * " << b;
-        const double spacing = std::abs(exact) * 0x1p-22 + 0x1p-148;
+        const double spacing = std::abs(exact) * 0x1p-22 + 0x1p-99;
         ASSERT_LE(double(up) - double(down), 2 * spacing) << a << " * " << b;
+    }
+}
+
+// The offsets feed an FMA per box: a subnormal one (an origin at 0, or 1e-45 off a surface at
+// 0) would make each of them take a microcode assist.
+TEST(Aabb, RoundOutwardsNeverGivesASubnormal) {
+    for (const float x : {0.0f, -0.0f, 1e-45f, -1e-45f, 1e-38f, 0x1p-100f, -0x1p-100f}) {
+        float down, up;
+        round_outwards(x, down, up);
+        EXPECT_EQ(std::fpclassify(down), FP_NORMAL) << x;
+        EXPECT_EQ(std::fpclassify(up), FP_NORMAL) << x;
+        EXPECT_LT(down, x);
+        EXPECT_GT(up, x);
     }
 }
 
