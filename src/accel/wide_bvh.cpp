@@ -160,20 +160,16 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     const glm::vec3 sum = ray.origin + ray.dir;
     if (nodes_.empty() || !std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max))
         return best;
-    const RayFrame frame = make_ray_frame(ray);
-    const wide::SimdRay r = wide::make_simd_ray(ray, frame, inverse_direction(ray.dir));
-#ifdef __AVX2__
-    const wide::SimdRay8 r8 = wide::widen_ray(r);
-#endif
+    const wide::SimdRay r = wide::make_simd_ray(ray);
     float t_max = ray.t_max;
     float t_cull = slab_cull_distance(t_max);  // Boxes entered beyond it hold no hit to keep.
 
-    // Tests the triangles in the lanes of V (F4: one packet, F8: two) from packet p on, those
-    // of `lanes` only, and keeps the nearest hit; true when an any-hit query is answered.
-    auto test_lanes = [&]<class V>(const wide::RayLanes<V>& lanes_ray, uint32_t p, int lanes)
-        __attribute__((always_inline)) {
+    // Tests the triangles in the lanes of V (F4: one packet, F8: two; the argument only names
+    // the type) from packet p on, those of `lanes` only, and keeps the nearest hit; true when an
+    // any-hit query is answered.
+    auto test_lanes = [&]<class V>(uint32_t p, int lanes, V) __attribute__((always_inline)) {
         V t{}, u{}, v{};
-        const int hits = lanes & wide::intersect_lanes(&packets_[p], lanes_ray, V::all(ray.t_min),
+        const int hits = lanes & wide::intersect_lanes(&packets_[p], r.tri, V::all(ray.t_min),
                                                        V::all(t_max), t, u, v);
         if (!hits) return false;
         float ts[V::lanes], us[V::lanes], vs[V::lanes];
@@ -215,7 +211,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
 #ifdef __AVX2__
             // A leaf of two packets starts at a packet (add_leaf): all eight lanes at once.
             if (isa == NodeIsa::avx2 && count > 4) {
-                if (test_lanes(r8.tri, first / 4, (1 << count) - 1)) return best;
+                if (test_lanes(first / 4, (1 << count) - 1, wide::F8{})) return best;
             } else
 #endif
             {
@@ -223,7 +219,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                 uint32_t lanes = ((1u << count) - 1) << (first % 4);
                 const uint32_t last = (first + count - 1) / 4;
                 for (uint32_t p = first / 4; p <= last; ++p, lanes >>= 4)
-                    if (test_lanes(r.tri, p, int(lanes & 15))) return best;
+                    if (test_lanes(p, int(lanes & 15), wide::F4{})) return best;
             }
         } else {
             const Node& node = nodes_[current >> 4];
@@ -231,7 +227,7 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
             unsigned mask;
 #ifdef __AVX2__
             if constexpr (isa == NodeIsa::avx2)
-                mask = unsigned(wide::slab8_avx2(node, r8, ray.t_min, t_cull, entry));
+                mask = unsigned(wide::slab8_avx2(node, r, ray.t_min, t_cull, entry));
             else
 #endif
                 mask = unsigned(wide::slab8_sse(node, r, ray.t_min, t_cull, entry));

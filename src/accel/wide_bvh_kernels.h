@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <glm/common.hpp>
 #include <limits>
 #include <optional>
 
@@ -18,53 +19,80 @@
 
 namespace glint::wide {
 
-/// Per-ray constants of the triangle test, broadcast to the lanes of V (F4 or F8).
-template <class V>
-struct RayLanes {
-    V origin[3], dir[3];
-    V origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
-    V shear_x, shear_y, shear_z;
+/// Per-ray constants of the triangle test. They are kept as scalars and broadcast where a
+/// kernel uses them (a broadcast from memory costs what a vector load does), so that one ray
+/// serves kernels of every width and setting a ray up stores 20 floats, not 20 vectors.
+struct TriangleRay {
+    float origin[3], dir[3];
+    float origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
+    float shear_x, shear_y, shear_z;
     int kx, ky, kz;
 };
 
-/// Per-ray constants broadcast to SSE lanes.
+/// Per-ray constants of the node and triangle tests.
 struct SimdRay {
-    RayLanes<F4> tri;
-    F4 inv_dir[3];
+    TriangleRay tri;
+    float inv_dir[3];
     /// The fused slab test's offsets (FusedSlabRay), when `fused`.
-    F4 entry_offset[3], exit_offset[3];
+    float entry_offset[3], exit_offset[3];
     bool fused;
     /// Per axis, the byte offset in a node of the bounds the ray crosses first (near) and last
     /// (far): the low ones when the direction is positive (+0 included), else the high ones.
     int near[3], far[3];
 };
 
-/// The SIMD form of a ray, from its frame (make_ray_frame) and inverse_direction().
-inline SimdRay make_simd_ray(const Ray& ray, const RayFrame& frame, const glm::vec3& inv_dir) {
+/// The SIMD form of a ray: make_ray_frame(), inverse_direction() and fused_slab_ray() of the
+/// scalar code, computed together in SSE lanes (one division for 1/d, one for the shear) with
+/// the same IEEE operations, so the same bits. This set-up is a large part of the cost of a ray
+/// that misses early.
+inline SimdRay make_simd_ray(const Ray& ray) {
     SimdRay r;
-    RayLanes<F4>& t = r.tri;
-    const std::optional<FusedSlabRay> fused =
-        fused_slab_tests ? fused_slab_ray(ray.origin, inv_dir) : std::nullopt;
-    r.fused = fused.has_value();
-    for (int a = 0; a < 3; ++a) {
-        r.entry_offset[a] = F4::all(fused ? fused->entry_offset[a] : 0.0f);
-        r.exit_offset[a] = F4::all(fused ? fused->exit_offset[a] : 0.0f);
-        t.origin[a] = F4::all(ray.origin[a]);
-        t.dir[a] = F4::all(ray.dir[a]);
-        r.inv_dir[a] = F4::all(inv_dir[a]);
-        const int lo = int(offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * a);
-        const int hi = int(offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * a);
-        const bool negative = std::signbit(inv_dir[a]);
-        r.near[a] = negative ? hi : lo;
-        r.far[a] = negative ? lo : hi;
+    TriangleRay& t = r.tri;
+    const glm::vec3 a = glm::abs(ray.dir);
+    t.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    t.kx = t.kz == 2 ? 0 : t.kz + 1;
+    t.ky = t.kx == 2 ? 0 : t.kx + 1;
+    // shear = (-d[kx], -d[ky], 1) / d[kz].
+    alignas(16) float shear[4];
+    _mm_store_ps(shear, _mm_div_ps(_mm_setr_ps(-ray.dir[t.kx], -ray.dir[t.ky], 1.0f, 1.0f),
+                                   _mm_set1_ps(ray.dir[t.kz])));
+    t.shear_x = shear[0], t.shear_y = shear[1], t.shear_z = shear[2];
+    t.origin_x = ray.origin[t.kx];
+    t.origin_y = ray.origin[t.ky];
+    t.origin_z = ray.origin[t.kz];
+
+    const __m128 d = _mm_setr_ps(ray.dir.x, ray.dir.y, ray.dir.z, 1.0f);
+    const __m128 o = _mm_setr_ps(ray.origin.x, ray.origin.y, ray.origin.z, 0.0f);
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_add_ps(d, _mm_setzero_ps()));
+    // round_outwards(o * inv) lane by lane.
+    const __m128 q = _mm_mul_ps(o, inv);
+    const __m128 abs_q = _mm_andnot_ps(_mm_set1_ps(-0.0f), q);
+    const __m128 step =
+        _mm_add_ps(_mm_mul_ps(abs_q, _mm_set1_ps(std::numeric_limits<float>::epsilon())),
+                   _mm_set1_ps(0x1p-100f));
+    const __m128 down = _mm_sub_ps(q, step), up = _mm_add_ps(q, step);
+    // Finite: |x| < inf, which NaN fails too.
+    const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+    auto finite = [&](__m128 x) { return _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x), inf); };
+    const int all_finite =
+        _mm_movemask_ps(_mm_and_ps(_mm_and_ps(finite(inv), finite(down)), finite(up)));
+    r.fused = fused_slab_tests && (all_finite & 7) == 7;
+    alignas(16) float inv_f[4], down_f[4], up_f[4];
+    _mm_store_ps(inv_f, inv);
+    _mm_store_ps(down_f, down);
+    _mm_store_ps(up_f, up);
+    const int negative = _mm_movemask_ps(inv);
+    for (int k = 0; k < 3; ++k) {
+        t.origin[k] = ray.origin[k];
+        t.dir[k] = ray.dir[k];
+        r.inv_dir[k] = inv_f[k];
+        r.entry_offset[k] = up_f[k];
+        r.exit_offset[k] = down_f[k];
+        const int lo = int(offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * k);
+        const int hi = int(offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * k);
+        r.near[k] = negative >> k & 1 ? hi : lo;
+        r.far[k] = negative >> k & 1 ? lo : hi;
     }
-    t.origin_x = t.origin[frame.kx];
-    t.origin_y = t.origin[frame.ky];
-    t.origin_z = t.origin[frame.kz];
-    t.shear_x = F4::all(frame.shear_x);
-    t.shear_y = F4::all(frame.shear_y);
-    t.shear_z = F4::all(frame.shear_z);
-    t.kx = frame.kx, t.ky = frame.ky, t.kz = frame.kz;
     return r;
 }
 
@@ -80,16 +108,15 @@ inline const float* node_plane(const WideBvh::Node& node, int offset, int first 
 /// plane, 0 * inf) is ignored: min and max return their second operand when either is NaN, and
 /// the running bounds are always the second operand. Returns the entry distances and sets
 /// `mask` to the boxes entered.
-template <class V, class Ray>
-inline V slab_lanes(const WideBvh::Node& node, int first, const Ray& r, V t_min, V t_max,
+template <class V>
+inline V slab_lanes(const WideBvh::Node& node, int first, const SimdRay& r, V t_min, V t_max,
                     int& mask) {
     const V widen = V::all(slab_exit_widening);
     V lo_t = t_min, hi_t = t_max;
     for (int a = 0; a < 3; ++a) {
-        const V near_t =
-            (V::load(node_plane(node, r.near[a], first)) - r.tri.origin[a]) * r.inv_dir[a];
-        const V far_t =
-            (V::load(node_plane(node, r.far[a], first)) - r.tri.origin[a]) * r.inv_dir[a];
+        const V origin = V::all(r.tri.origin[a]), inv = V::all(r.inv_dir[a]);
+        const V near_t = (V::load(node_plane(node, r.near[a], first)) - origin) * inv;
+        const V far_t = (V::load(node_plane(node, r.far[a], first)) - origin) * inv;
         lo_t = max(near_t, lo_t);
         hi_t = min(far_t * widen, hi_t);
     }
@@ -100,15 +127,15 @@ inline V slab_lanes(const WideBvh::Node& node, int first, const Ray& r, V t_min,
 #ifdef __FMA__
 /// fused_slab_entry of geometry/aabb.h, the same operations lane for lane, for a ray whose
 /// `fused` is set: one FMA per plane, no NaN, the nearest exit widened once.
-template <class V, class Ray>
-inline V fused_slab_lanes(const WideBvh::Node& node, int first, const Ray& r, V t_min, V t_max,
+template <class V>
+inline V fused_slab_lanes(const WideBvh::Node& node, int first, const SimdRay& r, V t_min, V t_max,
                           int& mask) {
     V near_t[3], far_t[3];
     for (int a = 0; a < 3; ++a) {
+        const V inv = V::all(r.inv_dir[a]);
         near_t[a] =
-            fmsub(V::load(node_plane(node, r.near[a], first)), r.inv_dir[a], r.entry_offset[a]);
-        far_t[a] =
-            fmsub(V::load(node_plane(node, r.far[a], first)), r.inv_dir[a], r.exit_offset[a]);
+            fmsub(V::load(node_plane(node, r.near[a], first)), inv, V::all(r.entry_offset[a]));
+        far_t[a] = fmsub(V::load(node_plane(node, r.far[a], first)), inv, V::all(r.exit_offset[a]));
     }
     const V lo_t = max(max(near_t[0], near_t[1]), max(near_t[2], t_min));
     const V exit_t = min(min(far_t[0], far_t[1]), far_t[2]) * V::all(slab_exit_widening);
@@ -118,9 +145,9 @@ inline V fused_slab_lanes(const WideBvh::Node& node, int first, const Ray& r, V 
 #endif
 
 /// The slab test in the ray's form, fused or not.
-template <class V, class Ray>
-[[gnu::always_inline]] inline V ray_slab_lanes(const WideBvh::Node& node, int first, const Ray& r,
-                                               V t_min, V t_max, int& mask) {
+template <class V>
+[[gnu::always_inline]] inline V ray_slab_lanes(const WideBvh::Node& node, int first,
+                                               const SimdRay& r, V t_min, V t_max, int& mask) {
 #ifdef __FMA__
     if (r.fused) return fused_slab_lanes(node, first, r, t_min, t_max, mask);
 #endif
@@ -142,42 +169,8 @@ inline int slab8_sse(const WideBvh::Node& node, const SimdRay& r, float t_min, f
 #ifndef __FMA__
 #error "The AVX2 node test needs FMA: build with -mfma (every AVX2 CPU has it)"
 #endif
-/// Per-ray constants broadcast to AVX lanes: the node test's, and the triangle test's for
-/// leaves of two packets.
-struct SimdRay8 {
-    RayLanes<F8> tri;
-    F8 inv_dir[3];
-    F8 entry_offset[3], exit_offset[3];
-    bool fused;
-    int near[3], far[3];
-};
-
-inline SimdRay8 widen_ray(const SimdRay& r) {
-    SimdRay8 w;
-    auto wide = [](F4 x) { return F8::join(x, x); };
-    const RayLanes<F4>& t = r.tri;
-    w.fused = r.fused;
-    for (int a = 0; a < 3; ++a) {
-        w.inv_dir[a] = wide(r.inv_dir[a]);
-        w.entry_offset[a] = wide(r.entry_offset[a]);
-        w.exit_offset[a] = wide(r.exit_offset[a]);
-        w.near[a] = r.near[a];
-        w.far[a] = r.far[a];
-        w.tri.origin[a] = wide(t.origin[a]);
-        w.tri.dir[a] = wide(t.dir[a]);
-    }
-    w.tri.origin_x = wide(t.origin_x);
-    w.tri.origin_y = wide(t.origin_y);
-    w.tri.origin_z = wide(t.origin_z);
-    w.tri.shear_x = wide(t.shear_x);
-    w.tri.shear_y = wide(t.shear_y);
-    w.tri.shear_z = wide(t.shear_z);
-    w.tri.kx = t.kx, w.tri.ky = t.ky, w.tri.kz = t.kz;
-    return w;
-}
-
 /// slab8_sse in one AVX register: the same operations lane for lane.
-inline int slab8_avx2(const WideBvh::Node& node, const SimdRay8& r, float t_min, float t_max,
+inline int slab8_avx2(const WideBvh::Node& node, const SimdRay& r, float t_min, float t_max,
                       float* enter) {
     int mask;
     store(enter, ray_slab_lanes(node, 0, r, F8::all(t_min), F8::all(t_max), mask));
@@ -260,17 +253,20 @@ inline V past_start(V t, V t_min) {
 /// consecutive packets (V = F8): the same operations in the same order, so each lane's result
 /// equals the scalar one bit for bit. Returns the lanes that hit, with their t, u, v.
 template <class V>
-[[gnu::always_inline]] inline int intersect_lanes(const WideBvh::Packet* pk, const RayLanes<V>& r,
+[[gnu::always_inline]] inline int intersect_lanes(const WideBvh::Packet* pk, const TriangleRay& r,
                                                   V t_min, V t_max, V& t_out, V& u_out, V& v_out) {
     // The corners relative to the origin, loaded in the ray's axis order (indexing memory by
     // kx, ky, kz rather than registers keeps them out of the stack).
+    const V origin_x = V::all(r.origin_x), origin_y = V::all(r.origin_y),
+            origin_z = V::all(r.origin_z);
+    const V shear_x = V::all(r.shear_x), shear_y = V::all(r.shear_y);
     V x[3], y[3], z[3];
     for (int c = 0; c < 3; ++c) {
-        const V rx = corner_lanes(pk, c, r.kx, V{}) - r.origin_x;
-        const V ry = corner_lanes(pk, c, r.ky, V{}) - r.origin_y;
-        z[c] = corner_lanes(pk, c, r.kz, V{}) - r.origin_z;
-        x[c] = rx + r.shear_x * z[c];
-        y[c] = ry + r.shear_y * z[c];
+        const V rx = corner_lanes(pk, c, r.kx, V{}) - origin_x;
+        const V ry = corner_lanes(pk, c, r.ky, V{}) - origin_y;
+        z[c] = corner_lanes(pk, c, r.kz, V{}) - origin_z;
+        x[c] = rx + shear_x * z[c];
+        y[c] = ry + shear_y * z[c];
     }
     const V e0 = x[1] * y[2] - y[1] * x[2];
     const V e1 = x[2] * y[0] - y[2] * x[0];
@@ -285,17 +281,21 @@ template <class V>
     V mask = (pos | neg) & nonzero(sum);
     if (bits(mask) == 0) return 0;
 
-    V n[3], rel0[3];
+    V n[3], rel0[3], dir[3];
     normal_lanes(pk, n);
-    for (int a = 0; a < 3; ++a) rel0[a] = corner_lanes(pk, 0, a, V{}) - r.origin[a];
+    for (int a = 0; a < 3; ++a) {
+        rel0[a] = corner_lanes(pk, 0, a, V{}) - V::all(r.origin[a]);
+        dir[a] = V::all(r.dir[a]);
+    }
     auto dot = [](const V a[3], const V b[3]) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; };
     // The two forms of t and the choice between them, as in the scalar code.
-    const V z0 = r.shear_z * z[0];
-    const V z1 = r.shear_z * z[1];
-    const V z2 = r.shear_z * z[2];
+    const V shear_z = V::all(r.shear_z);
+    const V z0 = shear_z * z[0];
+    const V z1 = shear_z * z[1];
+    const V z2 = shear_z * z[2];
     const V inv = V::all(1.0f) / sum;
     const V t_bary = ((e0 * z0 + e1 * z1) + e2 * z2) * inv;
-    const V t_plane = dot(rel0, n) / dot(r.dir, n);
+    const V t_plane = dot(rel0, n) / dot(dir, n);
     const V z_lo = min(min(z0, z1), z2);
     const V z_hi = max(max(z0, z1), z2);
     const V t = select((t_plane >= z_lo) & (t_plane <= z_hi), t_plane, t_bary);

@@ -40,7 +40,7 @@ Cases make_cases() {
 }
 
 wide::SimdRay simd_ray(const Ray& ray) {
-    return wide::make_simd_ray(ray, make_ray_frame(ray), inverse_direction(ray.dir));
+    return wide::make_simd_ray(ray);
 }
 
 void triangle_reference(benchmark::State& state) {
@@ -129,8 +129,8 @@ BENCHMARK(node_sse);
 void node_avx2(benchmark::State& state) {
     const Cases c = make_cases();
     const std::vector<WideBvh::Node> nodes = random_nodes();
-    std::vector<wide::SimdRay8> rays;
-    for (const Ray& r : c.rays) rays.push_back(wide::widen_ray(simd_ray(r)));
+    std::vector<wide::SimdRay> rays;
+    for (const Ray& r : c.rays) rays.push_back(simd_ray(r));
     alignas(32) float enter[WideBvh::width];
     int i = 0;
     for (auto _ : state) {

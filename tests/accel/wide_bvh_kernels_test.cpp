@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <random>
@@ -12,7 +13,39 @@ namespace {
 constexpr float inf = std::numeric_limits<float>::infinity();
 
 wide::SimdRay simd_ray(const Ray& ray) {
-    return wide::make_simd_ray(ray, make_ray_frame(ray), inverse_direction(ray.dir));
+    return wide::make_simd_ray(ray);
+}
+
+// make_simd_ray computes in SSE lanes what the scalar code computes per component: the frame,
+// 1/d and the fused offsets, bit for bit, for directions with zeros of either sign, subnormal
+// and huge components too.
+TEST(WideKernels, TheSimdRayIsTheScalarSetUpBitForBit) {
+    std::mt19937 gen(24);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const float specials[] = {0.0f, -0.0f, 1e-40f, -3e-39f, 1e30f};
+    for (int i = 0; i < 20000; ++i) {
+        Ray ray{{4 * u(gen), 4 * u(gen), 4 * u(gen)}, {u(gen), u(gen), u(gen)}};
+        if (i % 4 == 1) ray.dir[i % 3] = specials[i % 5];
+        if (i % 6 == 2) ray.origin[(i + 1) % 3] = i % 12 == 2 ? 0.0f : 3e38f;
+        const RayFrame f = make_ray_frame(ray);
+        const glm::vec3 inv = inverse_direction(ray.dir);
+        const auto fused = fused_slab_tests ? fused_slab_ray(ray.origin, inv) : std::nullopt;
+        const wide::SimdRay r = wide::make_simd_ray(ray);
+        auto same = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+        ASSERT_EQ(r.tri.kx, f.kx) << i;
+        ASSERT_EQ(r.tri.ky, f.ky) << i;
+        ASSERT_EQ(r.tri.kz, f.kz) << i;
+        ASSERT_TRUE(same(r.tri.shear_x, f.shear_x) && same(r.tri.shear_y, f.shear_y) &&
+                    same(r.tri.shear_z, f.shear_z))
+            << i;
+        ASSERT_EQ(r.fused, fused.has_value()) << i;
+        for (int a = 0; a < 3; ++a) {
+            ASSERT_TRUE(same(r.inv_dir[a], inv[a])) << i << " axis " << a;
+            if (!fused) continue;
+            ASSERT_TRUE(same(r.entry_offset[a], fused->entry_offset[a])) << i << " axis " << a;
+            ASSERT_TRUE(same(r.exit_offset[a], fused->exit_offset[a])) << i << " axis " << a;
+        }
+    }
 }
 
 // The SIMD node tests must be geometry/aabb.h's slab tests lane for lane: the fused form where
@@ -50,7 +83,7 @@ TEST(WideKernels, NodeTestsAreTheScalarSlabTestsLaneForLane) {
         const int sse = wide::slab8_sse(node, r, ray.t_min, t_cull, sse_enter);
 #ifdef __AVX2__
         alignas(32) float avx_enter[WideBvh::width];
-        const int avx = wide::slab8_avx2(node, wide::widen_ray(r), ray.t_min, t_cull, avx_enter);
+        const int avx = wide::slab8_avx2(node, r, ray.t_min, t_cull, avx_enter);
         ASSERT_EQ(avx, sse) << "ray " << i;
 #endif
         for (int k = 0; k < WideBvh::width; ++k) {
