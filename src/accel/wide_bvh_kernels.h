@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <cstddef>
-#include <glm/common.hpp>
 #include <limits>
 #include <optional>
 
@@ -38,7 +37,8 @@ struct SimdRay {
     bool fused;
     /// Per axis, the byte offset in a node of the bounds the ray crosses first (near) and last
     /// (far): the low ones when the direction is positive (+0 included), else the high ones.
-    int near[3], far[3];
+    /// Pointer-sized, so that a load addresses node + offset without a sign extension and add.
+    std::ptrdiff_t near[3], far[3];
 };
 
 /// The SIMD form of a ray: make_ray_frame(), inverse_direction() and fused_slab_ray() of the
@@ -48,8 +48,9 @@ struct SimdRay {
 inline SimdRay make_simd_ray(const Ray& ray) {
     SimdRay r;
     TriangleRay& t = r.tri;
-    const glm::vec3 a = glm::abs(ray.dir);
-    t.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    // make_ray_frame's axis order (std::abs, one instruction each, not glm::abs's compares).
+    const float ax = std::abs(ray.dir.x), ay = std::abs(ray.dir.y), az = std::abs(ray.dir.z);
+    t.kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
     t.kx = t.kz == 2 ? 0 : t.kz + 1;
     t.ky = t.kx == 2 ? 0 : t.kx + 1;
     // shear = (-d[kx], -d[ky], 1) / d[kz].
@@ -88,8 +89,8 @@ inline SimdRay make_simd_ray(const Ray& ray) {
         r.inv_dir[k] = inv_f[k];
         r.entry_offset[k] = up_f[k];
         r.exit_offset[k] = down_f[k];
-        const int lo = int(offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * k);
-        const int hi = int(offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * k);
+        const std::ptrdiff_t lo = offsetof(WideBvh::Node, lo) + sizeof(float) * WideBvh::width * k;
+        const std::ptrdiff_t hi = offsetof(WideBvh::Node, hi) + sizeof(float) * WideBvh::width * k;
         r.near[k] = negative >> k & 1 ? hi : lo;
         r.far[k] = negative >> k & 1 ? lo : hi;
     }
@@ -97,7 +98,7 @@ inline SimdRay make_simd_ray(const Ray& ray) {
 }
 
 /// The bounds at byte offset `offset` of a node, from lane `first`.
-inline const float* node_plane(const WideBvh::Node& node, int offset, int first = 0) {
+inline const float* node_plane(const WideBvh::Node& node, std::ptrdiff_t offset, int first = 0) {
     return reinterpret_cast<const float*>(reinterpret_cast<const char*>(&node) + offset) + first;
 }
 
