@@ -39,7 +39,8 @@ if(GLINT_SANITIZE)
 endif()
 
 # AVX2 and FMA for the BVH's node tests: on by default when the building machine has them (the
-# binary then needs them too); -DGLINT_AVX2=OFF gives a portable SSE2 build with identical hits.
+# binary then needs them too); -DGLINT_AVX2=OFF gives a portable SSE2 build, whose slab tests
+# round differently (README, Build options).
 include(CheckCXXSourceRuns)
 check_cxx_source_runs(
   "int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"

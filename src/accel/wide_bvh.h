@@ -12,9 +12,8 @@
 namespace glint {
 
 /// Which instructions test a wide node's eight boxes: two SSE halves (any x86-64), or one AVX2
-/// register with one FMA per plane when the build enables it (GLINT_AVX2). Their entry
-/// distances differ by rounding, but both tests are conservative (geometry/aabb.h), so the hits
-/// are the same.
+/// register when the build enables it (GLINT_AVX2). Both compute the build's slab test lane for
+/// lane (fused, one FMA per plane, where the build has FMA), so they give the same bits.
 enum class NodeIsa { sse, avx2 };
 
 /// The fastest node test this build has.

@@ -53,7 +53,9 @@ inline constexpr float slab_exit_widening =
 /// An entry distance can come out above the true one by the rounding that slab_exit_widening
 /// covers, so a box entered exactly where a hit lies (a triangle on the face it bounds) could
 /// otherwise be culled against that hit's t; culling against t_max widened alike keeps every
-/// slab test conservative, so which hit wins never depends on the tree's shape.
+/// slab test conservative. Which hit wins then depends on the tree only where the triangle
+/// test's own t is off the true one by more than those 12 ulps (its barycentric form, on a
+/// needle seen edge-on), not on the slab test's rounding.
 inline float slab_cull_distance(float t_max) {
     return t_max >= 0.0f ? t_max * slab_exit_widening : t_max / slab_exit_widening;
 }
