@@ -14,7 +14,7 @@ function(glint_test name)
 endfunction()
 
 glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp
-           geometry/watertight_test.cpp geometry/ray_offset_test.cpp)
+           geometry/watertight_test.cpp geometry/ray_offset_test.cpp geometry/finite_test.cpp)
 glint_test(base_test base/huge_pages_test.cpp)
 glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp accel/wide_bvh_kernels_test.cpp)
 # GCC silently drops a prefetch-only helper that it deems free of effects (it did, for a whole

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "base/parallel_for.h"
+#include "geometry/finite.h"
 
 namespace glint {
 namespace {
@@ -65,10 +66,7 @@ struct Split {
 };
 
 bool is_finite(const Triangle& t) {
-    auto finite = [](const glm::vec3& p) {
-        return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-    };
-    return finite(t.p0) && finite(t.p1) && finite(t.p2);
+    return glint::is_finite(t.p0) && glint::is_finite(t.p1) && glint::is_finite(t.p2);
 }
 
 /// The bin of centroid coordinate c. Clamped in float before the cast, which would be undefined

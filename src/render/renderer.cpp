@@ -8,16 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "geometry/finite.h"
 #include "image/pixel_accumulator.h"
 #include "render/parallel.h"
 #include "render/sampling.h"
 
 namespace glint {
 namespace {
-
-bool finite(const glm::vec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 /// Per-tile counters, summed into the shared totals once per tile (no false sharing per ray).
 struct Counters {
@@ -64,7 +61,7 @@ void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAcc
             pixel.position = r.position;
         }
         glm::vec3 radiance = r.hit || !c.options.transparent ? r.radiance : glm::vec3(0.0f);
-        if (!finite(radiance)) {
+        if (!is_finite(radiance)) {
             ++counters.dropped;
             acc.drop();
             continue;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "image/luminance.h"
 #include "render/equirect.h"
@@ -11,13 +12,9 @@
 namespace glint {
 namespace {
 
-float radians(float degrees) {
-    return degrees * (pi / 180.0f);
-}
-
 /// cos of the sun's angular radius: directions with a larger dot product see the disc.
 float cos_sun_radius(const SkyModel& sky) {
-    return std::cos(radians(sky.sun_radius_degrees));
+    return std::cos(glm::radians(sky.sun_radius_degrees));
 }
 
 /// The disc's radiance: sun_irradiance over its solid angle 2 pi (1 - cos r), in luminance.
@@ -42,7 +39,8 @@ glm::vec3 smooth_sky(const SkyModel& sky, const glm::vec3& dir, const glm::vec3&
 }  // namespace
 
 glm::vec3 sun_direction(const SkyModel& sky) {
-    const float el = radians(sky.sun_elevation_degrees), az = radians(sky.sun_azimuth_degrees);
+    const float el = glm::radians(sky.sun_elevation_degrees),
+                az = glm::radians(sky.sun_azimuth_degrees);
     return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
 }
 
@@ -60,7 +58,7 @@ RgbaImage tabulate_sky(const SkyModel& sky, int width, int height) {
     // half-diagonal (at most pi / height for a 2:1 map; 2 pi / width bounds wider ones) cannot
     // touch the disc.
     const float reach =
-        radians(sky.sun_radius_degrees) + 2.0f * pi / float(std::min(width, 2 * height));
+        glm::radians(sky.sun_radius_degrees) + 2.0f * pi / float(std::min(width, 2 * height));
     const float cos_reach = std::cos(std::min(reach, pi));
     constexpr int n = 32;  // Stratified points per texel side for the disc's coverage.
     RgbaImage image;

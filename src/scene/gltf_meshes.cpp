@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "geometry/finite.h"
 #include "scene/gltf_accessors.h"
 #include "scene/tangents.h"
 
@@ -46,10 +47,6 @@ std::vector<Vec> to_vectors(const std::vector<float>& f, int stride = N) {
     for (std::size_t i = 0; i < out.size(); ++i)
         for (int c = 0; c < N; ++c) out[i][c] = f[i * stride + c];
     return out;
-}
-
-bool finite(const glm::vec3& p) {
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
 /// Keeps a vertex attribute only if it has one value per vertex.
@@ -173,8 +170,8 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
         // Triangles with a NaN or infinite corner cannot be rendered; drop them, say so once.
         std::size_t dropped = 0;
         std::erase_if(p.triangles, [&](const glm::uvec3& t) {
-            const bool bad =
-                !finite(p.positions[t.x]) || !finite(p.positions[t.y]) || !finite(p.positions[t.z]);
+            const bool bad = !is_finite(p.positions[t.x]) || !is_finite(p.positions[t.y]) ||
+                             !is_finite(p.positions[t.z]);
             dropped += bad;
             return bad;
         });
