@@ -31,10 +31,6 @@ glm::vec3 schlick_average(const glm::vec3& f0) {
     return f0 + (1.0f - f0) / 21.0f;
 }
 
-glm::vec3 reflect_local(const glm::vec3& w, const glm::vec3& h) {
-    return 2.0f * glm::dot(w, h) * h - w;
-}
-
 /// The transmitted direction of a thin surface seen as its reflection mirrored to the far side.
 glm::vec3 mirror_through_surface(const glm::vec3& w) {
     return {w.x, w.y, -w.z};
@@ -179,7 +175,7 @@ std::optional<BsdfSample> Bsdf::sample(float u_lobe, glm::vec2 u) const {
             return BsdfSample{frame_.to_world(wi), weight / p, p, true};
         }
         const glm::vec3 h = ggx::sample_visible_normal(wo_, alpha_, u);
-        wi = reflect_local(wo_, h);
+        wi = -glm::reflect(wo_, h);  // wo mirrored about h: 2 (wo . h) h - wo.
         if (!(wi.z > 0.0f)) return std::nullopt;
         if (transmit) wi = mirror_through_surface(wi);
     }

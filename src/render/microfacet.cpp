@@ -71,7 +71,7 @@ struct AlbedoTable {
                     for (int b = 0; b < strata; ++b) {
                         const glm::vec2 u((float(a) + 0.5f) / strata, (float(b) + 0.5f) / strata);
                         const glm::vec3 h = sample_visible_normal(wo, alpha, u);
-                        const glm::vec3 wi = 2.0f * glm::dot(wo, h) * h - wo;
+                        const glm::vec3 wi = -glm::reflect(wo, h);
                         if (wi.z <= 0.0f) continue;
                         sum += masking_shadowing(wo, wi, alpha) / masking(wo, alpha);
                     }
