@@ -41,43 +41,24 @@ struct SimdRay {
     std::ptrdiff_t near[3], far[3];
 };
 
-/// The SIMD form of a ray: make_ray_frame(), inverse_direction() and fused_slab_ray() of the
-/// scalar code, computed together in SSE lanes (one division for 1/d, one for the shear) with
-/// the same IEEE operations, so the same bits. This set-up is a large part of the cost of a ray
-/// that misses early.
+/// The SIMD form of a ray, from the scalar code's per-ray set-up (make_ray_frame(),
+/// inverse_direction(), fused_slab_ray()), which is a large part of the cost of a ray that
+/// misses early.
 inline SimdRay make_simd_ray(const Ray& ray) {
     SimdRay r;
     TriangleRay& t = r.tri;
-    // make_ray_frame's axis order (std::abs, one instruction each, not glm::abs's compares).
-    const float ax = std::abs(ray.dir.x), ay = std::abs(ray.dir.y), az = std::abs(ray.dir.z);
-    t.kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
-    t.kx = t.kz == 2 ? 0 : t.kz + 1;
-    t.ky = t.kx == 2 ? 0 : t.kx + 1;
-    // shear = (-d[kx], -d[ky], 1) / d[kz].
-    alignas(16) float shear[4];
-    _mm_store_ps(shear, _mm_div_ps(_mm_setr_ps(-ray.dir[t.kx], -ray.dir[t.ky], 1.0f, 1.0f),
-                                   _mm_set1_ps(ray.dir[t.kz])));
-    t.shear_x = shear[0], t.shear_y = shear[1], t.shear_z = shear[2];
+    const RayFrame frame = make_ray_frame(ray);
+    t.kx = frame.kx, t.ky = frame.ky, t.kz = frame.kz;
+    t.shear_x = frame.shear_x, t.shear_y = frame.shear_y, t.shear_z = frame.shear_z;
     t.origin_x = ray.origin[t.kx];
     t.origin_y = ray.origin[t.ky];
     t.origin_z = ray.origin[t.kz];
-
-    const __m128 d = _mm_setr_ps(ray.dir.x, ray.dir.y, ray.dir.z, 1.0f);
-    const __m128 o = _mm_setr_ps(ray.origin.x, ray.origin.y, ray.origin.z, 0.0f);
-    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_add_ps(d, _mm_setzero_ps()));
-    // round_outwards(o * inv) lane by lane.
-    const __m128 q = _mm_mul_ps(o, inv);
-    const __m128 abs_q = _mm_andnot_ps(_mm_set1_ps(-0.0f), q);
-    const __m128 step =
-        _mm_add_ps(_mm_mul_ps(abs_q, _mm_set1_ps(std::numeric_limits<float>::epsilon())),
-                   _mm_set1_ps(0x1p-100f));
-    const __m128 down = _mm_sub_ps(q, step), up = _mm_add_ps(q, step);
-    // Finite: |x| < inf, which NaN fails too.
-    const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-    auto finite = [&](__m128 x) { return _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x), inf); };
-    const int all_finite =
-        _mm_movemask_ps(_mm_and_ps(_mm_and_ps(finite(inv), finite(down)), finite(up)));
-    r.fused = fused_slab_tests && (all_finite & 7) == 7;
+    // inverse_direction() and fused_slab_ray(), kept in SSE lanes rather than unpacked.
+    const __m128 inv = inverse_direction(_mm_setr_ps(ray.dir.x, ray.dir.y, ray.dir.z, 1.0f));
+    __m128 down, up;
+    const int finite = fused_slab_offsets(
+        _mm_setr_ps(ray.origin.x, ray.origin.y, ray.origin.z, 0.0f), inv, down, up);
+    r.fused = fused_slab_tests && (finite & 7) == 7;
     alignas(16) float inv_f[4], down_f[4], up_f[4];
     _mm_store_ps(inv_f, inv);
     _mm_store_ps(down_f, down);
@@ -305,15 +286,6 @@ template <class V>
     u_out = e1 * inv;
     v_out = e2 * inv;
     return bits(mask);
-}
-
-/// intersect_lanes() on one packet, in raw SSE registers.
-inline int intersect4(const WideBvh::Packet& pk, const SimdRay& r, __m128 t_min, __m128 t_max,
-                      __m128& t_out, __m128& u_out, __m128& v_out) {
-    F4 t{}, u{}, v{};
-    const int hits = intersect_lanes(&pk, r.tri, F4{t_min}, F4{t_max}, t, u, v);
-    t_out = t.v, u_out = u.v, v_out = v.v;
-    return hits;
 }
 
 }  // namespace glint::wide

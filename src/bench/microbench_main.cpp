@@ -83,12 +83,13 @@ void triangle_packet4(benchmark::State& state) {
     }
     std::vector<wide::SimdRay> rays;
     for (const Ray& r : c.rays) rays.push_back(simd_ray(r));
-    const __m128 t_min = _mm_setzero_ps(), t_max = _mm_set1_ps(INFINITY);
+    const wide::F4 t_min = wide::F4::all(0.0f), t_max = wide::F4::all(INFINITY);
     int i = 0;
     for (auto _ : state) {
-        __m128 t, u, v;
-        benchmark::DoNotOptimize(wide::intersect4(packets[i / 4], rays[i], t_min, t_max, t, u, v));
-        benchmark::DoNotOptimize(t);
+        wide::F4 t{}, u{}, v{};
+        benchmark::DoNotOptimize(
+            wide::intersect_lanes(&packets[i / 4], rays[i].tri, t_min, t_max, t, u, v));
+        benchmark::DoNotOptimize(t.v);
         i = (i + 4) & (cases - 1);
     }
     state.SetItemsProcessed(4 * state.iterations());

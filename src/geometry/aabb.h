@@ -1,5 +1,7 @@
 #pragma once
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -40,8 +42,15 @@ struct Aabb {
 
 /// 1/d per component for the slab test. Zero components of either sign become +inf (adding
 /// +0 turns -0 into +0), which the slab test below relies on for rays parallel to a slab.
+inline __m128 inverse_direction(__m128 d) {
+    return _mm_div_ps(_mm_set1_ps(1.0f), _mm_add_ps(d, _mm_setzero_ps()));
+}
+/// The same for a vector: one SSE division for the three components (each lane the IEEE
+/// quotient a scalar division gives).
 inline glm::vec3 inverse_direction(const glm::vec3& d) {
-    return 1.0f / (d + glm::vec3(0.0f));
+    alignas(16) float inv[4];
+    _mm_store_ps(inv, inverse_direction(_mm_setr_ps(d.x, d.y, d.z, 1.0f)));
+    return {inv[0], inv[1], inv[2]};
 }
 
 /// pbrt's robust bound, shared by every slab test: each exit distance is widened by 2 gamma(3)
@@ -85,11 +94,22 @@ inline float slab_entry(const Aabb& box, const glm::vec3& origin, const glm::vec
 /// bound holds the exact value x is the rounding of: |x| * 2^-23 is at least that spacing (and
 /// exact, a power-of-two scaling), and 2^-100 covers x near zero. That is a normal number, not
 /// the smallest subnormal: a subnormal offset (a camera at x = 0) made every FMA meeting it take
-/// a microcode assist, and primary rays 4x slower.
+/// a microcode assist, and primary rays 4x slower. Four lanes at once, each its own x.
+inline void round_outwards(__m128 x, __m128& down, __m128& up) {
+    const __m128 abs_x = _mm_andnot_ps(_mm_set1_ps(-0.0f), x);
+    const __m128 step =
+        _mm_add_ps(_mm_mul_ps(abs_x, _mm_set1_ps(std::numeric_limits<float>::epsilon())),
+                   _mm_set1_ps(0x1p-100f));
+    down = _mm_sub_ps(x, step);
+    up = _mm_add_ps(x, step);
+}
+
+/// round_outwards of one value.
 inline void round_outwards(float x, float& down, float& up) {
-    const float step = std::abs(x) * std::numeric_limits<float>::epsilon() + 0x1p-100f;
-    down = x - step;
-    up = x + step;
+    __m128 d, u;
+    round_outwards(_mm_set_ss(x), d, u);
+    down = _mm_cvtss_f32(d);
+    up = _mm_cvtss_f32(u);
 }
 
 /// The per-ray constants of the fused slab test: each plane's distance is bound * inv_dir -
@@ -101,19 +121,34 @@ struct FusedSlabRay {
     glm::vec3 inv_dir, entry_offset, exit_offset;
 };
 
+/// The fused offsets origin * inv_dir rounded down (exit) and up (entry), per SSE lane; returns
+/// the bit mask of the lanes where inv_dir and both offsets are finite (|x| < inf, which NaN
+/// fails too). The FMA would meet inf - inf elsewhere.
+inline int fused_slab_offsets(__m128 origin, __m128 inv_dir, __m128& exit_offset,
+                              __m128& entry_offset) {
+    round_outwards(_mm_mul_ps(origin, inv_dir), exit_offset, entry_offset);
+    auto finite = [](__m128 x) {
+        return _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x),
+                            _mm_set1_ps(std::numeric_limits<float>::infinity()));
+    };
+    return _mm_movemask_ps(
+        _mm_and_ps(_mm_and_ps(finite(inv_dir), finite(exit_offset)), finite(entry_offset)));
+}
+
 /// The fused constants of a ray, or nothing when an inverse direction or an offset is not
-/// finite (a zero or subnormal direction component, or an origin far out): the FMA would then
-/// meet inf - inf, and the ray takes slab_entry's form instead.
+/// finite (a zero or subnormal direction component, or an origin far out): the ray then takes
+/// slab_entry's form instead.
 inline std::optional<FusedSlabRay> fused_slab_ray(const glm::vec3& origin,
                                                   const glm::vec3& inv_dir) {
-    FusedSlabRay r{inv_dir, {}, {}};
-    for (int a = 0; a < 3; ++a) {
-        round_outwards(origin[a] * inv_dir[a], r.exit_offset[a], r.entry_offset[a]);
-        if (!std::isfinite(inv_dir[a]) || !std::isfinite(r.exit_offset[a]) ||
-            !std::isfinite(r.entry_offset[a]))
-            return std::nullopt;
-    }
-    return r;
+    __m128 down, up;
+    if ((fused_slab_offsets(_mm_setr_ps(origin.x, origin.y, origin.z, 0.0f),
+                            _mm_setr_ps(inv_dir.x, inv_dir.y, inv_dir.z, 1.0f), down, up) &
+         7) != 7)
+        return std::nullopt;
+    alignas(16) float d[4], u[4];
+    _mm_store_ps(d, down);
+    _mm_store_ps(u, up);
+    return FusedSlabRay{inv_dir, {u[0], u[1], u[2]}, {d[0], d[1], d[2]}};
 }
 
 /// slab_entry in the fused form. The entry and exit planes are picked by the direction's sign;

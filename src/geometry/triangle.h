@@ -1,5 +1,7 @@
 #pragma once
 
+#include <immintrin.h>
+
 #include <cmath>
 #include <glm/common.hpp>
 #include <optional>
@@ -44,18 +46,22 @@ struct RayFrame {
     float shear_x, shear_y, shear_z;
 };
 
-/// Inline: it is part of every traversal's per-ray set-up.
+/// Inline: it is part of every traversal's per-ray set-up, so it is cheap: std::abs (one
+/// instruction each, where glm::abs compiled to compares) and one SSE division for the shear
+/// (each lane the IEEE quotient a scalar division gives).
 inline RayFrame make_ray_frame(const Ray& ray) {
     RayFrame f;
     f.origin = ray.origin;
     f.dir = ray.dir;
-    const glm::vec3 a = glm::abs(ray.dir);
-    f.kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    const float ax = std::abs(ray.dir.x), ay = std::abs(ray.dir.y), az = std::abs(ray.dir.z);
+    f.kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
     f.kx = f.kz == 2 ? 0 : f.kz + 1;
     f.ky = f.kx == 2 ? 0 : f.kx + 1;
-    f.shear_x = -ray.dir[f.kx] / ray.dir[f.kz];
-    f.shear_y = -ray.dir[f.ky] / ray.dir[f.kz];
-    f.shear_z = 1.0f / ray.dir[f.kz];
+    // shear = (-d[kx], -d[ky], 1) / d[kz].
+    alignas(16) float shear[4];
+    _mm_store_ps(shear, _mm_div_ps(_mm_setr_ps(-ray.dir[f.kx], -ray.dir[f.ky], 1.0f, 1.0f),
+                                   _mm_set1_ps(ray.dir[f.kz])));
+    f.shear_x = shear[0], f.shear_y = shear[1], f.shear_z = shear[2];
     return f;
 }
 
