@@ -45,7 +45,11 @@ std::optional<Hit> Tracer::closest(Ray ray, bool cull_back_faces, Rng* rng) cons
                           (has_masks_ && alpha_masked(scene_, surface_at(scene_, ray, *hit))) ||
                           (has_blends_ && rng && passes_blend(scene_, ray, *hit, *rng));
         if (!skip) return hit;
-        ray.t_min = std::nextafter(hit->t, std::numeric_limits<float>::infinity());
+        // From t_min when the hit lies before it: Embree's t, a reciprocal times a distance,
+        // can come out an ulp short of a t_min its scaled test accepted, and moving on from
+        // that t would find the same hit forever.
+        ray.t_min =
+            std::nextafter(std::max(hit->t, ray.t_min), std::numeric_limits<float>::infinity());
     }
 }
 

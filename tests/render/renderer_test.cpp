@@ -112,6 +112,42 @@ TEST(Tracer, CameraRaysPassTheBackOfSingleSidedFacesOnly) {
     EXPECT_TRUE(tracer.closest(from_below, true));
 }
 
+/// An accelerator that reports each hit's t an ulp short, as Embree can (its t is a reciprocal
+/// times a distance), so that a hit at t_min comes back before it. Counts its queries, and
+/// gives up after `limit`.
+class ShortHitAccelerator final : public Accelerator {
+  public:
+    explicit ShortHitAccelerator(const Accelerator& inner) : inner_(inner) {}
+    std::optional<Hit> intersect(const Ray& ray) const override {
+        if (++queries > limit) return std::nullopt;
+        std::optional<Hit> hit = inner_.intersect(ray);
+        if (hit) hit->t = std::nextafter(hit->t, 0.0f);
+        return hit;
+    }
+    bool occluded(const Ray& ray) const override { return intersect(ray).has_value(); }
+    std::size_t memory_bytes() const override { return 0; }
+    static constexpr int limit = 1000;
+    mutable int queries = 0;
+
+  private:
+    const Accelerator& inner_;
+};
+
+TEST(Tracer, PassingMaskedHitsAlwaysMovesTheRayOn) {
+    Scene scene = small_scene();
+    scene.materials[0].alpha_mode = AlphaMode::mask;
+    scene.materials[0].base_color_factor.a = 0.0f;  // Everything is cut away.
+    const Bvh bvh(scene_triangles(scene));
+    const ShortHitAccelerator accel(bvh);
+    const Tracer tracer(scene, accel);
+    // Through the small triangle (t = 2), then the floor (t = 3). Each is found twice: first
+    // from before it, then from t_min = its reported t + 1 ulp = its true t, after which t_min
+    // moves past it. Moving on from the reported t instead would find it again forever.
+    const Ray down{{0.1f, 3, -0.1f}, {0, -1, 0}};
+    EXPECT_FALSE(tracer.closest(down).has_value());
+    EXPECT_EQ(accel.queries, 5);
+}
+
 TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
     Scene scene = small_scene();
     scene.materials[0].unlit = true;
