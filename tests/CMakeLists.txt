@@ -16,7 +16,8 @@ endfunction()
 glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp
            geometry/watertight_test.cpp geometry/ray_offset_test.cpp geometry/finite_test.cpp)
 glint_test(base_test base/huge_pages_test.cpp)
-glint_test(accel_test accel/bvh_test.cpp accel/wide_bvh_test.cpp accel/wide_bvh_kernels_test.cpp)
+glint_test(accel_test accel/bvh_test.cpp accel/presplit_test.cpp accel/wide_bvh_test.cpp
+           accel/wide_bvh_kernels_test.cpp)
 # GCC silently drops a prefetch-only helper that it deems free of effects (it did, for a whole
 # session of measurements): check that the traversal's prefetches reach the machine code.
 find_program(OBJDUMP_EXECUTABLE objdump)

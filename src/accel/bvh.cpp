@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "accel/presplit.h"
 #include "base/parallel_for.h"
-#include "geometry/finite.h"
 
 namespace glint {
 namespace {
@@ -64,10 +64,6 @@ struct Split {
     int bin = 0;  ///< Primitives in bins [0, bin) go left.
     float cost = std::numeric_limits<float>::infinity();
 };
-
-bool is_finite(const Triangle& t) {
-    return glint::is_finite(t.p0) && glint::is_finite(t.p1) && glint::is_finite(t.p2);
-}
 
 /// The bin of centroid coordinate c. Clamped in float before the cast, which would be undefined
 /// for NaN or out-of-range values: centroids closer than bins / FLT_MAX make scale infinite, and
@@ -271,17 +267,14 @@ uint32_t deferred_subtree_size(std::size_t n) {
 
 BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& opt) {
     const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
-    std::vector<BuildPrim> prims(triangles.size());
-    std::vector<char> finite(triangles.size());
-    parallel_for_chunks(triangles.size(), 65536, threads, [&](std::size_t begin, std::size_t end) {
+    // The build runs over pieces (whole triangles, without a split budget) and maps them back
+    // to triangles at the end.
+    const std::vector<TrianglePiece> pieces =
+        presplit_triangles(triangles, opt.split_budget, threads);
+    std::vector<BuildPrim> prims(pieces.size());
+    parallel_for_chunks(pieces.size(), 65536, threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            const Triangle& t = triangles[i];
-            finite[i] = is_finite(t);  // NaN/Inf corners can never be hit; keep them out.
-            if (!finite[i]) continue;
-            Aabb box;
-            box.extend(t.p0);
-            box.extend(t.p1);
-            box.extend(t.p2);
+            const Aabb& box = pieces[i].bounds;
             const glm::vec3 centre = box.centre();
             for (int a = 0; a < 3; ++a) {
                 prims[i].lo[a] = box.lo[a];
@@ -293,9 +286,8 @@ BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& op
     });
     BvhTree tree;
     std::vector<uint32_t>& ids = tree.prim_ids;
-    ids.reserve(triangles.size());
-    for (uint32_t i = 0; i < triangles.size(); ++i)
-        if (finite[i]) ids.push_back(i);
+    ids.resize(pieces.size());
+    for (uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
     if (ids.empty()) return tree;  // Nothing to hit; traversal checks for the empty tree.
 
     // The top of the tree, one node at a time (each binned on all threads); subtrees below the
@@ -339,6 +331,7 @@ BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& op
         for (std::size_t k = 1; k < sub.size(); ++k) nodes.push_back(relocated(sub[k]));
         tree.depth = std::max(tree.depth, subtrees[i].depth);
     }
+    for (uint32_t& id : ids) id = pieces[id].prim;
     return tree;
 }
 
@@ -418,11 +411,12 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
     }
 }
 
-std::size_t Bvh::estimated_build_bytes(std::size_t n) {
-    // Build temporaries (boxes, centroids, ids) plus the result: prepared triangles, ids, and at
-    // most 2n nodes.
-    return n * (sizeof(BuildPrim) + sizeof(uint32_t) + sizeof(PreparedTriangle) + sizeof(uint32_t) +
-                2 * sizeof(Node));
+std::size_t Bvh::estimated_build_bytes(std::size_t n, float split_budget) {
+    // Build temporaries (pieces, boxes, centroids, ids) plus the result: prepared triangles, ids,
+    // and at most 2 nodes per piece.
+    const auto pieces = std::size_t(double(n) * (1.0 + double(std::max(0.0f, split_budget))));
+    return pieces * (sizeof(TrianglePiece) + sizeof(BuildPrim) + sizeof(uint32_t) +
+                     sizeof(PreparedTriangle) + sizeof(uint32_t) + 2 * sizeof(Node));
 }
 
 std::optional<Hit> Bvh::intersect(const Ray& ray) const {

@@ -18,6 +18,9 @@ struct BvhOptions {
     int packet_size = 1;
     /// Build threads (0 = all hardware threads). The tree is the same for any number.
     int threads = 0;
+    /// Extra pieces, per triangle, that pre-splitting may cut badly fitting triangles into
+    /// (presplit_triangles in accel/presplit.h); 0 builds over whole triangles.
+    float split_budget = 0.0f;
 };
 
 /// A node of a flat binary BVH: children adjacent, left first.
@@ -29,7 +32,8 @@ struct BvhNode {
 };
 
 /// A binary BVH's topology: nodes (nodes[0] is the root; empty: no triangles), the leaf order
-/// of the triangles (leaf order -> the caller's index) and the depth.
+/// of the triangles (leaf order -> the caller's index; with pre-splitting, a triangle may be
+/// in several leaves, and twice in one) and the depth.
 struct BvhTree {
     std::vector<BvhNode> nodes;
     std::vector<uint32_t> prim_ids;
@@ -49,7 +53,8 @@ class Bvh final : public Accelerator {
 
     /// An upper estimate of the memory a build over n triangles needs at its peak, so that
     /// callers can refuse a scene before the kernel kills the process.
-    static std::size_t estimated_build_bytes(std::size_t n);
+    /// With pre-splitting, for the most pieces the budget allows.
+    static std::size_t estimated_build_bytes(std::size_t n, float split_budget = 0.0f);
 
     std::optional<Hit> intersect(const Ray& ray) const override;
     bool occluded(const Ray& ray) const override;

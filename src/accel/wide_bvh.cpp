@@ -27,11 +27,15 @@ void clear_slot(WideBvh::Node& node, int k) {
     node.used &= ~(1u << k);
 }
 
+/// The most triangles a ref's four count bits can hold.
+constexpr uint32_t max_leaf_triangles = 15;
+
 /// A child's packed ref (see WideBvh::Node::ref).
 uint32_t make_ref(uint32_t index, uint32_t count) {
     if (index > WideBvh::max_ref_index) throw std::length_error("WideBvh: too many triangles");
     // Leaves hold at most max_leaf_size = 8; only a tree at its depth limit could make more.
-    if (count > 15) throw std::length_error("WideBvh: a leaf of more than 15 triangles");
+    if (count > max_leaf_triangles)
+        throw std::length_error("WideBvh: a leaf of more than 15 triangles");
     return index << 4 | count;
 }
 
@@ -88,7 +92,7 @@ class Collapser {
         }
         nodes_[wide_index].used |= 1u << k;
         if (b.is_leaf()) {
-            nodes_[wide_index].ref[k] = make_ref(add_leaf(b.first, b.count), b.count);
+            nodes_[wide_index].ref[k] = add_leaf(b.first, b.count);
         } else {
             const uint32_t child = uint32_t(nodes_.size());
             nodes_.emplace_back();  // May reallocate: index, never hold references across it.
@@ -97,22 +101,29 @@ class Collapser {
         }
     }
 
-    /// Places a leaf's triangles at the next free slot from which they span the fewest packets
-    /// (ceil(count / 4)); returns the first slot.
+    /// Places a leaf's triangles, each once (pre-splitting can put two pieces of one triangle
+    /// in a leaf), at the next free slot from which they span the fewest packets
+    /// (ceil(count / 4)); returns the leaf's ref.
     uint32_t add_leaf(uint32_t first, uint32_t count) {
+        std::array<uint32_t, max_leaf_triangles> prims;
+        uint32_t unique = 0;
+        make_ref(0, count);  // Throws for a leaf too large.
+        for (uint32_t i = first; i < first + count; ++i)
+            if (std::find(prims.begin(), prims.begin() + unique, ids_[i]) == prims.begin() + unique)
+                prims[unique++] = ids_[i];
         const uint32_t lane = next_slot_ % 4;
-        if (lane != 0 && (count > 4 || lane + count > 4)) next_slot_ += 4 - lane;
+        if (lane != 0 && (unique > 4 || lane + unique > 4)) next_slot_ += 4 - lane;
         const uint32_t start = next_slot_;
-        for (uint32_t i = 0; i < count; ++i, ++next_slot_) {
+        for (uint32_t i = 0; i < unique; ++i, ++next_slot_) {
             if (next_slot_ / 4 >= packets_.size()) packets_.push_back({});
             WideBvh::Packet& packet = packets_[next_slot_ / 4];
-            const Triangle& t = triangles_[ids_[first + i]];
+            const Triangle& t = triangles_[prims[i]];
             const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
             for (int c = 0; c < 3; ++c)
                 for (int a = 0; a < 3; ++a) packet.p[c][a][next_slot_ % 4] = corners[c][a];
-            packet.prim[next_slot_ % 4] = ids_[first + i];
+            packet.prim[next_slot_ % 4] = prims[i];
         }
-        return start;
+        return make_ref(start, unique);
     }
 
     const std::vector<BvhNode>& bin_;
@@ -142,6 +153,7 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
     BvhOptions binary = options;
     binary.packet_size = 8;
     binary.max_leaf_size = 8;
+    binary.split_budget = options.split_budget;
     const BvhTree tree = build_bvh_tree(triangles, binary);
     nodes_.reserve(tree.nodes.size() / 6 + 1);
     packets_.reserve(triangles.size() / 3 + 1);
@@ -150,8 +162,10 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
     packets_.shrink_to_fit();
 }
 
-std::size_t WideBvh::estimated_build_bytes(std::size_t n) {
-    return Bvh::estimated_build_bytes(n) + n * (sizeof(Packet) / 2 + sizeof(Node) / 4);
+std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {
+    const auto pieces = std::size_t(double(n) * (1.0 + double(std::max(0.0f, split_budget))));
+    return Bvh::estimated_build_bytes(n, split_budget) +
+           pieces * (sizeof(Packet) / 2 + sizeof(Node) / 4);
 }
 
 template <bool any_hit, NodeIsa isa>

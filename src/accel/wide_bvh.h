@@ -37,7 +37,7 @@ class WideBvh final : public Accelerator {
     bool occluded(const Ray& ray) const override;
     std::size_t memory_bytes() const override;
 
-    static std::size_t estimated_build_bytes(std::size_t n);
+    static std::size_t estimated_build_bytes(std::size_t n, float split_budget = 0.0f);
 
     static constexpr int width = 8;
 

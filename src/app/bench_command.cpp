@@ -32,8 +32,10 @@ nlohmann::json ratios(const KernelFigures& g, const KernelFigures& e) {
 }
 
 void print_table(const BenchReport& r) {
-    std::printf("%s: %zu triangles, %dx%d, %d threads, median of %d\n", r.scene.c_str(),
-                r.triangles, r.width, r.height, r.threads, r.repeat);
+    std::printf("%s: %zu triangles, %dx%d, %d threads, median of %d", r.scene.c_str(), r.triangles,
+                r.width, r.height, r.threads, r.repeat);
+    if (r.split_budget > 0.0f) std::printf(", split budget %g", double(r.split_budget));
+    std::printf("\n");
     std::printf("rays: %zu primary, %zu diffuse, %zu shadow\n", r.primary_rays, r.diffuse_rays,
                 r.shadow_rays);
     const KernelFigures* e = r.embree ? &*r.embree : nullptr;
@@ -72,6 +74,7 @@ int run_bench(const BenchArgs& args) {
     settings.height = args.height;
     settings.threads = args.threads;
     settings.repeat = args.repeat;
+    settings.split_budget = args.split_budget;
     const float aspect = float(args.width) / float(args.height);
     const CameraSpec camera = scene.cameras.empty() ? framing_camera(scene.bounds, aspect)
                                                     : select_camera(scene, args.camera);
@@ -85,6 +88,7 @@ int run_bench(const BenchArgs& args) {
                         {"threads", report.threads},
                         {"res", {report.width, report.height}},
                         {"repeat", report.repeat},
+                        {"split_budget", report.split_budget},
                         {"rays", {report.primary_rays, report.diffuse_rays, report.shadow_rays}},
                         {"glint", to_json(report.glint)},
                         {"embree", nullptr},

@@ -177,6 +177,11 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
         ->check(CLI::Range(1, 4096));
     render->add_option("--camera", r.camera,
                        "Camera: index in depth-first node order, or node name");
+    render
+        ->add_option("--split-budget", r.split_budget,
+                     "Extra BVH pieces per triangle for cutting long, slanted triangles (0-16, "
+                     "default 0: off); the image does not change")
+        ->check(CLI::Range(0.0f, 16.0f));
     render->add_option("--scene", r.scene_index, "glTF scene index (default: the file's default)")
         ->check(CLI::NonNegativeNumber);
     render->add_option("--seed", r.seed, "Random seed");
@@ -283,6 +288,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     bench->add_option("--repeat", b.repeat, "Timed repeats after a warm-up; medians are reported")
         ->check(CLI::Range(1, 1000));
     bench->add_flag("--json", b.json, "One JSON object on stdout instead of the table");
+    bench
+        ->add_option("--split-budget", b.split_budget,
+                     "Extra pieces per triangle for glint's BVH pre-splitting (0-16, default 0)")
+        ->check(CLI::Range(0.0f, 16.0f));
 
     CheckArgs k;
     CLI::App* check = app.add_subcommand("check", "Render golden-image test cases and compare");

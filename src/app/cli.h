@@ -52,6 +52,7 @@ struct RenderArgs {
     float filter_radius = 0.0f;         ///< --filter-radius in pixels; 0 = the default.
     float noise = 0.0f;                 ///< --noise: adaptive sampling threshold; 0 = off.
     double time = 0.0;                  ///< --time: render budget in seconds; 0 = off.
+    float split_budget = 0.0f;          ///< --split-budget: BVH pre-splitting; 0 = off.
 };
 
 /// The --spp cap when --noise or --time is given without --spp.
@@ -71,6 +72,7 @@ struct BenchArgs {
     std::string camera = "0";
     int repeat = 5;
     bool json = false;
+    float split_budget = 0.0f;  ///< --split-budget: glint's BVH pre-splitting; 0 = off.
 };
 
 /// `glint merge` arguments.

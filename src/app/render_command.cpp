@@ -30,15 +30,16 @@ std::string gib(std::size_t bytes) {
 }
 
 /// Refuses a render that would not fit in memory, before the kernel's OOM killer decides.
-void check_memory(const Scene& scene, const RenderOptions& options) {
+void check_memory(const Scene& scene, const RenderOptions& options, float split_budget) {
     const std::size_t pixels = options.region.pixels();
     // Film and the renderer's scratch, plus the float copy of the channels and OpenImageIO's
     // buffer made when writing.
     const std::size_t image =
         pixels * (sizeof(FilmPixel) + render_scratch_bytes_per_pixel(options) +
                   2 * linear_channel_count * sizeof(float));
-    const std::size_t needed = WideBvh::estimated_build_bytes(scene.triangles.size()) +
-                               scene.triangles.size() * sizeof(Triangle) + image;
+    const std::size_t needed =
+        WideBvh::estimated_build_bytes(scene.triangles.size(), split_budget) +
+        scene.triangles.size() * sizeof(Triangle) + image;
     const std::size_t available = available_memory();
     if (available && needed > available)
         throw Error(scene.source + ": rendering " + std::to_string(options.region.width()) + "x" +
@@ -119,7 +120,7 @@ int run_render(const RenderArgs& args) {
     RenderOptions options = render_options(args, size);
     const PixelWindow window = render_window(args, size.x, size.y);
     options.region = window;
-    check_memory(scene, options);
+    check_memory(scene, options, args.split_budget);
     const Camera camera(
         camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
         size.y);
@@ -131,6 +132,7 @@ int run_render(const RenderArgs& args) {
                           render_settings(args, size.x, size.y)};
     BvhOptions bvh_options;
     bvh_options.threads = args.threads;  // --threads bounds the build too.
+    bvh_options.split_budget = args.split_budget;
     const WideBvh bvh(scene_triangles(scene), bvh_options);
     const Tracer tracer(scene, bvh);
     const std::unique_ptr<Integrator> integrator =

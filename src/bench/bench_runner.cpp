@@ -33,11 +33,11 @@ uint64_t trace_all(const std::vector<Ray>& rays, int threads, Query&& query) {
     return hits;
 }
 
-/// The build setting that gives a kernel `threads` build threads.
+/// A kernel's build settings: `threads` build threads, and for glint the split budget.
 template <typename Accel>
-auto build_threads(int threads) {
+auto build_settings(int threads, float split_budget) {
     if constexpr (std::is_same_v<Accel, WideBvh>)
-        return BvhOptions{.threads = threads};
+        return BvhOptions{.threads = threads, .split_budget = split_budget};
     else
         return threads;
 }
@@ -65,7 +65,8 @@ class KernelWorkloadsFor final : public KernelWorkloads {
           rays_(rays),
           threads_(threads),
           primary_(primary),
-          accel_(triangles, build_threads<Accel>(threads)),
+          build_(build_settings<Accel>(threads, settings.split_budget)),
+          accel_(triangles, build_),
           tracer_(scene, accel_),
           environment_(default_environment(scene)),
           // The full path tracer at its default depth: the workload users run, shading included.
@@ -77,7 +78,7 @@ class KernelWorkloadsFor final : public KernelWorkloads {
         options_.threads = threads;
     }
 
-    void build() const override { Accel probe(triangles_, build_threads<Accel>(threads_)); }
+    void build() const override { Accel probe(triangles_, build_); }
     std::size_t memory_bytes() const override { return accel_.memory_bytes(); }
     uint64_t primary() const override {
         return trace_all(rays_.primary, threads_,
@@ -101,6 +102,7 @@ class KernelWorkloadsFor final : public KernelWorkloads {
     const RaySets& rays_;
     int threads_;
     Primary primary_;
+    decltype(build_settings<Accel>(0, 0.0f)) build_;
     Accel accel_;
     Tracer tracer_;
     Environment environment_;
@@ -175,6 +177,7 @@ BenchReport run_bench(const Scene& scene, const CameraSpec& camera_spec,
     report.width = settings.width;
     report.height = settings.height;
     report.repeat = settings.repeat;
+    report.split_budget = settings.split_budget;
 
     const std::vector<Triangle> triangles = scene_triangles(scene);
     const Camera camera(camera_spec, settings.width, settings.height);

@@ -23,6 +23,7 @@ struct BenchReport {
     std::string scene;
     std::size_t triangles = 0;
     int threads = 0, width = 0, height = 0, repeat = 0;
+    float split_budget = 0.0f;
     std::size_t primary_rays = 0, diffuse_rays = 0, shadow_rays = 0;
     KernelFigures glint;
     std::optional<KernelFigures> embree;  ///< When glint was built with Embree.
@@ -33,6 +34,7 @@ struct BenchSettings {
     int threads = 0;  ///< 0 = all cores.
     int repeat = 5;
     uint64_t seed = 7;
+    float split_budget = 0.0f;  ///< glint's BVH pre-splitting (BvhOptions::split_budget).
 };
 
 /// Builds each kernel and traces the same ray sets with it, repeat times after a warm-up.

@@ -30,6 +30,7 @@ constexpr Flag flags[] = {
     {"filter-radius", Kind::number}, {"env-intensity", Kind::number},
     {"env-rotate", Kind::number},    {"sun-elevation", Kind::number},
     {"region", Kind::string},        {"tile", Kind::string},
+    {"split-budget", Kind::number},
 };
 
 const char* kind_name(Kind k) {

@@ -6,6 +6,7 @@
 #include <glm/common.hpp>
 #include <optional>
 
+#include "geometry/aabb.h"
 #include "geometry/ray.h"
 
 namespace glint {
@@ -14,6 +15,15 @@ namespace glint {
 struct Triangle {
     glm::vec3 p0, p1, p2;
 };
+
+/// The smallest box that holds the triangle.
+inline Aabb bounds_of(const Triangle& t) {
+    Aabb box;
+    box.extend(t.p0);
+    box.extend(t.p1);
+    box.extend(t.p2);
+    return box;
+}
 
 /// Where a ray meets a triangle: the distance t along the ray and the barycentrics (u, v) of
 /// p1 and p2 (p0's weight is 1 - u - v).

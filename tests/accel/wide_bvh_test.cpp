@@ -13,10 +13,10 @@ namespace {
 
 /// The wide BVH must return exactly what the scalar BVH returns: same t, same barycentrics and
 /// the same triangle, even where two triangles are hit at exactly the same t.
-void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays,
-                           int min_hits) {
+void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays, int min_hits,
+                           const BvhOptions& wide_options = {}) {
     const Bvh scalar(tris);
-    const WideBvh wide(tris);
+    const WideBvh wide(tris, wide_options);
     std::mt19937 gen(seed);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     int hits = 0;
@@ -46,6 +46,17 @@ TEST(WideBvh, MatchesTheScalarBvhExactly) {
     expect_same_as_scalar(random_soup(7, 3, 0.8f), 4, 20000,
                           500);  // Fewer triangles than one leaf.
     expect_same_as_scalar(random_soup(1, 5, 1.5f), 6, 5000, 100);
+}
+
+// Pre-splitting changes only which boxes hold a triangle, never the triangle tested, so the
+// hits are still exactly the scalar BVH's; a piece's box that missed part of its triangle would
+// lose hits there.
+TEST(WideBvh, PreSplitTreesReturnTheSameHits) {
+    const BvhOptions split{.split_budget = 3.0f};
+    EXPECT_GT(WideBvh(sliver_soup(3000, 11), split).packet_count(),
+              WideBvh(sliver_soup(3000, 11)).packet_count() * 3 / 2);  // Really split.
+    expect_same_as_scalar(sliver_soup(3000, 11), 12, 40000, 2500, split);
+    expect_same_as_scalar(random_soup(5000, 13, 0.2f), 14, 20000, 2000, split);
 }
 
 TEST(WideBvh, AxisAlignedQuadsAndRaysInTheirPlanes) {
@@ -204,7 +215,8 @@ TEST(WideBvh, HitsOnTheFlatBoxesThatHoldThemAreNeverCulled) {
                 tris.push_back({p, s, r});
             }
         const Bvh scalar(tris);
-        const WideBvh wide(tris, {}, best_node_isa()), sse(tris, {}, NodeIsa::sse);
+        const WideBvh wide(tris, {}, best_node_isa()), sse(tris, {}, NodeIsa::sse),
+            split(tris, {.split_budget = 2.0f});
         for (int i = 0; i < 4000; ++i, ++rays) {
             // Aimed at a grid vertex (a tie of up to six triangles) or anywhere on the grid.
             std::uniform_int_distribution<int> cell(1, n - 1);
@@ -216,7 +228,7 @@ TEST(WideBvh, HitsOnTheFlatBoxesThatHoldThemAreNeverCulled) {
             const auto expected = nearest_by_brute_force(tris, ray);
             for (const Accelerator* accel :
                  {static_cast<const Accelerator*>(&scalar), static_cast<const Accelerator*>(&wide),
-                  static_cast<const Accelerator*>(&sse)}) {
+                  static_cast<const Accelerator*>(&sse), static_cast<const Accelerator*>(&split)}) {
                 const auto got = accel->intersect(ray);
                 ASSERT_EQ(got.has_value(), expected.has_value())
                     << "scene " << scene << " ray " << i;

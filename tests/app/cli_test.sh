@@ -45,6 +45,11 @@ iinfo -v ok.exr 2>/dev/null | grep -q 'channel list: R, G, B, A, Z, samples, N.X
 "$glint" render "$src/scenes/default.gltf" -o t1.exr --res 64x36 --spp 3 --threads 1 -q &&
   "$glint" render "$src/scenes/default.gltf" -o t2.exr --res 64x36 --spp 3 --threads 2 -q &&
   idiff -a t1.exr t2.exr >/dev/null 2>&1 && pass || fail "renders with 1 and 2 threads differ"
+# Pre-splitting changes only the BVH, never what rays hit.
+"$glint" render "$src/scenes/default.gltf" -o split.exr --res 64x36 --spp 3 --split-budget 3 -q &&
+  idiff -a -fail 0 -warn 0 t1.exr split.exr >/dev/null 2>&1 && pass ||
+  fail "--split-budget changed the image"
+expect 2 'split-budget' -- render "$scene" -o a.png --split-budget 17
 
 # Film options: bad values are usage errors; transparency, budgets and adaptive sampling.
 expect 2 'clamp: expected a number above 0' -- render "$scene" -o a.png --clamp -1
