@@ -212,7 +212,8 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
         for (std::size_t i = begin; i < end; ++i) {
             if (!finite[i]) continue;
             local.clear();
-            split_piece(triangles[i], bounds_of(triangles[i]), splits[i], scene, uint32_t(i), local);
+            split_piece(triangles[i], bounds_of(triangles[i]), splits[i], scene, uint32_t(i),
+                        local);
             std::copy(local.begin(), local.end(), pieces.begin() + std::ptrdiff_t(offset[i]));
             made[i] = uint32_t(local.size());
         }
