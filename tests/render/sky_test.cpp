@@ -5,9 +5,9 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "image/luminance.h"
 #include "render/environment.h"
 #include "render/equirect.h"
-#include "image/luminance.h"
 #include "render/sampling.h"
 
 namespace glint {
