@@ -5,7 +5,6 @@
 #include <glm/geometric.hpp>
 
 #include "base/parallel_for.h"
-#include "geometry/finite.h"
 
 namespace glint {
 namespace {
@@ -150,7 +149,7 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
         for (std::size_t i = begin; i < end; ++i) {
             const Triangle& t = triangles[i];
             // NaN or infinite corners can never be hit; keep them out.
-            finite[i] = is_finite(t.p0) && is_finite(t.p1) && is_finite(t.p2);
+            finite[i] = is_finite(t);
             if (finite[i]) box.extend(bounds_of(t));
         }
     });
@@ -160,10 +159,15 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
     // Each triangle's share of the budget: floor(priority * scale), capped, with the largest
     // scale that spends no more than the budget (Karras and Aila's search), found by bisection.
     // Counts are integers, so the result does not depend on how the sums are split up.
-    std::vector<uint32_t> splits(n, 0);
+    std::vector<float> priority;
+    double scale = 0.0;
+    auto share = [&](std::size_t i) {
+        if (priority.empty()) return 0u;
+        return uint32_t(std::min(double(max_splits), std::floor(double(priority[i]) * scale)));
+    };
     const std::size_t target = std::size_t(double(budget) * double(n));
     if (target > 0) {
-        std::vector<float> priority(n, 0.0f);
+        priority.assign(n, 0.0f);
         std::vector<float> chunk_max(chunks, 0.0f);
         parallel_for_chunks(n, chunk_size, threads, [&](std::size_t begin, std::size_t end) {
             float most = 0.0f;
@@ -175,53 +179,49 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
             chunk_max[begin / chunk_size] = most;
         });
         const float most = *std::max_element(chunk_max.begin(), chunk_max.end());
-        auto share = [&](std::size_t i, double scale) {
-            return uint32_t(std::min(double(max_splits), std::floor(double(priority[i]) * scale)));
-        };
         std::vector<std::size_t> chunk_spent(chunks);
-        auto spent = [&](double scale) {
+        auto spent = [&](double at) {
+            scale = at;
             parallel_for_chunks(n, chunk_size, threads, [&](std::size_t begin, std::size_t end) {
                 std::size_t sum = 0;
-                for (std::size_t i = begin; i < end; ++i) sum += share(i, scale);
+                for (std::size_t i = begin; i < end; ++i) sum += share(i);
                 chunk_spent[begin / chunk_size] = sum;
             });
             std::size_t sum = 0;
-            for (std::size_t s : chunk_spent) sum += s;
+            for (std::size_t c : chunk_spent) sum += c;
             return sum;
         };
+        double lo = 0.0;
         if (most > 0.0f) {
             // At scale lo no more than the budget is spent (at 1 / most, at most one split per
             // triangle with the highest priority); at hi, more is, unless every share is capped.
-            double lo = 0.0, hi = 1.0 / double(most);
+            double hi = 1.0 / double(most);
             for (int i = 0; i < 64 && spent(hi) <= target; ++i) lo = hi, hi *= 2.0;
             for (int i = 0; i < 32; ++i) {
                 const double mid = 0.5 * (lo + hi);
                 (spent(mid) <= target ? lo : hi) = mid;
             }
-            for (std::size_t i = 0; i < n; ++i) splits[i] = share(i, lo);
         }
+        scale = lo;
     }
 
-    // Triangle i's pieces go to [offset[i], offset[i] + splits[i] + 1), then are packed.
-    std::vector<std::size_t> offset(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + (finite[i] ? splits[i] + 1 : 0);
-    std::vector<TrianglePiece> pieces(offset[n]);
-    std::vector<uint32_t> made(n, 0);
+    // Each chunk's pieces, triangle after triangle, then all chunks' in order.
+    std::vector<std::vector<TrianglePiece>> chunk_pieces(chunks);
     parallel_for_chunks(n, chunk_size, threads, [&](std::size_t begin, std::size_t end) {
-        std::vector<TrianglePiece> local;
-        for (std::size_t i = begin; i < end; ++i) {
-            if (!finite[i]) continue;
-            local.clear();
-            split_piece(triangles[i], bounds_of(triangles[i]), splits[i], scene, uint32_t(i),
-                        local);
-            std::copy(local.begin(), local.end(), pieces.begin() + std::ptrdiff_t(offset[i]));
-            made[i] = uint32_t(local.size());
-        }
+        std::vector<TrianglePiece>& out = chunk_pieces[begin / chunk_size];
+        out.reserve(end - begin);
+        for (std::size_t i = begin; i < end; ++i)
+            if (finite[i])
+                split_piece(triangles[i], bounds_of(triangles[i]), share(i), scene, uint32_t(i),
+                            out);
     });
-    std::size_t packed = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        for (uint32_t k = 0; k < made[i]; ++k) pieces[packed++] = pieces[offset[i] + k];
-    pieces.resize(packed);
+    std::vector<std::size_t> offset(chunks + 1, 0);
+    for (std::size_t c = 0; c < chunks; ++c) offset[c + 1] = offset[c] + chunk_pieces[c].size();
+    std::vector<TrianglePiece> pieces(offset[chunks]);
+    parallel_for_index(int(chunks), threads, [&](int c) {
+        std::copy(chunk_pieces[c].begin(), chunk_pieces[c].end(),
+                  pieces.begin() + std::ptrdiff_t(offset[c]));
+    });
     return pieces;
 }
 

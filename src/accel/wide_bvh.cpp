@@ -41,11 +41,14 @@ uint32_t make_ref(uint32_t index, uint32_t count) {
 
 /// Collapses the binary tree: repeatedly replace the inner child of largest surface area by its
 /// two children, until a node has eight children or only leaves (the usual greedy SAH
-/// collapse). Leaves are packed into the packet array as they are met, depth first.
+/// collapse). Leaves are packed into the packet array as they are met, depth first. Run once
+/// without arrays to count the nodes and packets, then with arrays of those sizes: building
+/// into grown arrays and shrinking them after copied 100 MB on a 2M-triangle scene.
 class Collapser {
   public:
     Collapser(const BvhTree& tree, std::span<const Triangle> triangles,
-              WideBvh::Array<WideBvh::Node>& nodes, WideBvh::Array<WideBvh::Packet>& packets)
+              WideBvh::Array<WideBvh::Node>* nodes = nullptr,
+              WideBvh::Array<WideBvh::Packet>* packets = nullptr)
         : bin_(tree.nodes),
           ids_(tree.prim_ids),
           triangles_(triangles),
@@ -54,14 +57,17 @@ class Collapser {
 
     void run() {
         if (bin_.empty()) return;
-        nodes_.emplace_back();
+        node_count_ = 1;
         if (bin_[0].is_leaf()) {  // A single leaf: one wide node with it in slot 0.
-            for (int k = 0; k < WideBvh::width; ++k) clear_slot(nodes_[0], k);
+            clear_node(0);
             set_child(0, 0, 0);
             return;
         }
         build(0, 0);
     }
+
+    std::size_t node_count() const { return node_count_; }
+    std::size_t packet_count() const { return (next_slot_ + 3) / 4; }
 
   private:
     void build(uint32_t bin_index, uint32_t wide_index) {
@@ -80,25 +86,29 @@ class Collapser {
             kids[best] = bin_[split].first;
             kids[n++] = bin_[split].first + 1;
         }
-        for (int k = 0; k < WideBvh::width; ++k) clear_slot(nodes_[wide_index], k);
+        clear_node(wide_index);
         for (int k = 0; k < n; ++k) set_child(wide_index, k, kids[k]);
+    }
+
+    void clear_node(uint32_t wide_index) {
+        if (!nodes_) return;
+        for (int k = 0; k < WideBvh::width; ++k) clear_slot((*nodes_)[wide_index], k);
     }
 
     void set_child(uint32_t wide_index, int k, uint32_t bin_index) {
         const BvhNode& b = bin_[bin_index];
-        for (int a = 0; a < 3; ++a) {
-            nodes_[wide_index].lo[a][k] = b.bounds.lo[a];
-            nodes_[wide_index].hi[a][k] = b.bounds.hi[a];
+        const uint32_t ref =
+            b.is_leaf() ? add_leaf(b.first, b.count) : make_ref(uint32_t(node_count_++), 0);
+        if (nodes_) {
+            WideBvh::Node& node = (*nodes_)[wide_index];
+            for (int a = 0; a < 3; ++a) {
+                node.lo[a][k] = b.bounds.lo[a];
+                node.hi[a][k] = b.bounds.hi[a];
+            }
+            node.used |= 1u << k;
+            node.ref[k] = ref;
         }
-        nodes_[wide_index].used |= 1u << k;
-        if (b.is_leaf()) {
-            nodes_[wide_index].ref[k] = add_leaf(b.first, b.count);
-        } else {
-            const uint32_t child = uint32_t(nodes_.size());
-            nodes_.emplace_back();  // May reallocate: index, never hold references across it.
-            nodes_[wide_index].ref[k] = make_ref(child, 0);
-            build(bin_index, child);
-        }
+        if (!b.is_leaf()) build(bin_index, ref >> 4);
     }
 
     /// Places a leaf's triangles, each once (pre-splitting can put two pieces of one triangle
@@ -114,23 +124,25 @@ class Collapser {
         const uint32_t lane = next_slot_ % 4;
         if (lane != 0 && (unique > 4 || lane + unique > 4)) next_slot_ += 4 - lane;
         const uint32_t start = next_slot_;
-        for (uint32_t i = 0; i < unique; ++i, ++next_slot_) {
-            if (next_slot_ / 4 >= packets_.size()) packets_.push_back({});
-            WideBvh::Packet& packet = packets_[next_slot_ / 4];
+        for (uint32_t i = 0; i < unique && packets_; ++i) {
+            const uint32_t slot = start + i;
+            WideBvh::Packet& packet = (*packets_)[slot / 4];
             const Triangle& t = triangles_[prims[i]];
             const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
             for (int c = 0; c < 3; ++c)
-                for (int a = 0; a < 3; ++a) packet.p[c][a][next_slot_ % 4] = corners[c][a];
-            packet.prim[next_slot_ % 4] = prims[i];
+                for (int a = 0; a < 3; ++a) packet.p[c][a][slot % 4] = corners[c][a];
+            packet.prim[slot % 4] = prims[i];
         }
+        next_slot_ += unique;
         return make_ref(start, unique);
     }
 
     const std::vector<BvhNode>& bin_;
     const std::vector<uint32_t>& ids_;
     std::span<const Triangle> triangles_;
-    WideBvh::Array<WideBvh::Node>& nodes_;
-    WideBvh::Array<WideBvh::Packet>& packets_;
+    WideBvh::Array<WideBvh::Node>* nodes_;  ///< Null: count only.
+    WideBvh::Array<WideBvh::Packet>* packets_;
+    std::size_t node_count_ = 0;
     uint32_t next_slot_ = 0;
 };
 
@@ -155,11 +167,11 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
     binary.max_leaf_size = 8;
     binary.split_budget = options.split_budget;
     const BvhTree tree = build_bvh_tree(triangles, binary);
-    nodes_.reserve(tree.nodes.size() / 6 + 1);
-    packets_.reserve(triangles.size() / 3 + 1);
-    Collapser(tree, triangles, nodes_, packets_).run();
-    nodes_.shrink_to_fit();
-    packets_.shrink_to_fit();
+    Collapser count(tree, triangles);
+    count.run();
+    nodes_.resize(count.node_count());
+    packets_.resize(count.packet_count());
+    Collapser(tree, triangles, &nodes_, &packets_).run();
 }
 
 std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {

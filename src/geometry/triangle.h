@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "geometry/aabb.h"
+#include "geometry/finite.h"
 #include "geometry/ray.h"
 
 namespace glint {
@@ -15,6 +16,12 @@ namespace glint {
 struct Triangle {
     glm::vec3 p0, p1, p2;
 };
+
+/// Whether all three corners are finite (a triangle with a NaN or infinite corner can never be
+/// hit).
+inline bool is_finite(const Triangle& t) {
+    return is_finite(t.p0) && is_finite(t.p1) && is_finite(t.p2);
+}
 
 /// The smallest box that holds the triangle.
 inline Aabb bounds_of(const Triangle& t) {
