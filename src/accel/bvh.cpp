@@ -423,9 +423,9 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
 std::size_t Bvh::estimated_build_bytes(std::size_t n, float split_budget) {
     // Build temporaries (pieces, boxes, centroids, ids) plus the result: prepared triangles, ids,
     // and at most 2 nodes per piece.
-    const auto pieces = std::size_t(double(n) * (1.0 + double(std::max(0.0f, split_budget))));
-    return pieces * (sizeof(TrianglePiece) + sizeof(BuildPrim) + sizeof(uint32_t) +
-                     sizeof(PreparedTriangle) + sizeof(uint32_t) + 2 * sizeof(Node));
+    return max_pieces(n, split_budget) *
+           (sizeof(TrianglePiece) + sizeof(BuildPrim) + sizeof(uint32_t) +
+            sizeof(PreparedTriangle) + sizeof(uint32_t) + 2 * sizeof(Node));
 }
 
 std::optional<Hit> Bvh::intersect(const Ray& ray) const {

@@ -45,7 +45,7 @@ SplitPlane coarsest_plane(const Aabb& box, const Aabb& scene) {
             const float position = float(scene.lo[a] + m / scale * extent);
             const bool coarser =
                 level < best.level ||
-                (level == best.level && box.hi[a] - box.lo[a] > extent_of(box, best.axis));
+                (level == best.level && extent_of(box, a) > extent_of(box, best.axis));
             if (position > box.lo[a] && position < box.hi[a] && coarser)
                 best = {a, level, position};
             break;
@@ -160,11 +160,11 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
     // scale that spends no more than the budget (Karras and Aila's search), found by bisection.
     // Counts are integers, so the result does not depend on how the sums are split up.
     std::vector<float> priority;
-    double scale = 0.0;
-    auto share = [&](std::size_t i) {
+    auto share = [&](std::size_t i, double scale) {
         if (priority.empty()) return 0u;
         return uint32_t(std::min(double(max_splits), std::floor(double(priority[i]) * scale)));
     };
+    double scale = 0.0;
     const std::size_t target = std::size_t(double(budget) * double(n));
     if (target > 0) {
         priority.assign(n, 0.0f);
@@ -181,10 +181,9 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
         const float most = *std::max_element(chunk_max.begin(), chunk_max.end());
         std::vector<std::size_t> chunk_spent(chunks);
         auto spent = [&](double at) {
-            scale = at;
             parallel_for_chunks(n, chunk_size, threads, [&](std::size_t begin, std::size_t end) {
                 std::size_t sum = 0;
-                for (std::size_t i = begin; i < end; ++i) sum += share(i);
+                for (std::size_t i = begin; i < end; ++i) sum += share(i, at);
                 chunk_spent[begin / chunk_size] = sum;
             });
             std::size_t sum = 0;
@@ -212,8 +211,8 @@ std::vector<TrianglePiece> presplit_triangles(std::span<const Triangle> triangle
         out.reserve(end - begin);
         for (std::size_t i = begin; i < end; ++i)
             if (finite[i])
-                split_piece(triangles[i], bounds_of(triangles[i]), share(i), scene, uint32_t(i),
-                            out);
+                split_piece(triangles[i], bounds_of(triangles[i]), share(i, scale), scene,
+                            uint32_t(i), out);
     });
     std::vector<std::size_t> offset(chunks + 1, 0);
     for (std::size_t c = 0; c < chunks; ++c) offset[c + 1] = offset[c] + chunk_pieces[c].size();

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "accel/presplit.h"
 #include "accel/wide_bvh_kernels.h"
 
 namespace glint {
@@ -165,7 +166,6 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
     BvhOptions binary = options;
     binary.packet_size = 8;
     binary.max_leaf_size = 8;
-    binary.split_budget = options.split_budget;
     const BvhTree tree = build_bvh_tree(triangles, binary);
     Collapser count(tree, triangles);
     count.run();
@@ -175,9 +175,8 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
 }
 
 std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {
-    const auto pieces = std::size_t(double(n) * (1.0 + double(std::max(0.0f, split_budget))));
     return Bvh::estimated_build_bytes(n, split_budget) +
-           pieces * (sizeof(Packet) / 2 + sizeof(Node) / 4);
+           max_pieces(n, split_budget) * (sizeof(Packet) / 2 + sizeof(Node) / 4);
 }
 
 template <bool any_hit, NodeIsa isa>
