@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -224,9 +225,15 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                              : node_base + std::size_t(ref >> 4) * sizeof(Node);
         for (int line = 0; line < 4; ++line) _mm_prefetch(p + 64 * line, _MM_HINT_T0);
     };
-    // The stack holds refs and entry distances in two plain arrays.
-    std::array<uint32_t, max_stack> stack_ref;
-    std::array<float, max_stack> stack_t;
+    // A stack entry is a child's entry distance and ref in one word, the distance's bits on
+    // top: one store per push and one load per pop, and since entry distances are not negative
+    // (they start at t_min >= 0), integer order is their order, so ordering children takes
+    // integer min and max, which compile to conditional moves. (A negative t_min only makes
+    // the order worse, not the result: the cull test below compares floats.)
+    auto entry_key = [](float t, uint32_t ref) {
+        return uint64_t(std::bit_cast<uint32_t>(t)) << 32 | ref;
+    };
+    std::array<uint64_t, max_stack> stack;
     int top = 0;
     uint32_t current = 0;  // The root: inner node 0.
     for (;;) {
@@ -269,31 +276,27 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
                     // with the nearest. Every child entered is fetched while the nearest is
                     // processed: large scenes wait on memory more than they compute.
                     const int base = top;
-                    float current_t = entry[k];
+                    uint64_t nearest = entry_key(entry[k], current);
                     for (; mask; mask &= mask - 1) {
                         k = __builtin_ctz(mask);
                         const uint32_t ref = node.ref[k];
-                        const float t = entry[k];
                         prefetch(ref);
-                        // Selects rather than branches: which child is nearer is a coin toss.
-                        const bool nearer = !any_hit && t < current_t;
-                        stack_ref[top] = nearer ? current : ref;
-                        stack_t[top++] = nearer ? current_t : t;
-                        current = nearer ? ref : current;
-                        current_t = nearer ? t : current_t;
+                        const uint64_t other = entry_key(entry[k], ref);
+                        if constexpr (any_hit) {
+                            stack[top++] = other;
+                        } else {
+                            stack[top++] = std::max(nearest, other);
+                            nearest = std::min(nearest, other);
+                        }
                     }
+                    current = uint32_t(nearest);
                     if (!any_hit && top - base > 1) {
                         // Insertion sort of the few pushed, farthest at the bottom.
                         for (int i = base + 1; i < top; ++i) {
-                            const uint32_t ref = stack_ref[i];
-                            const float t = stack_t[i];
+                            const uint64_t key = stack[i];
                             int j = i;
-                            for (; j > base && stack_t[j - 1] < t; --j) {
-                                stack_ref[j] = stack_ref[j - 1];
-                                stack_t[j] = stack_t[j - 1];
-                            }
-                            stack_ref[j] = ref;
-                            stack_t[j] = t;
+                            for (; j > base && stack[j - 1] < key; --j) stack[j] = stack[j - 1];
+                            stack[j] = key;
                         }
                     }
                 }
@@ -301,11 +304,12 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
             }
         }
         // Pop until an entry that the (possibly shortened) ray still reaches.
+        uint64_t key;
         do {
             if (top == 0) return best;
-            --top;
-        } while (stack_t[top] > t_cull);
-        current = stack_ref[top];
+            key = stack[--top];
+        } while (std::bit_cast<float>(uint32_t(key >> 32)) > t_cull);
+        current = uint32_t(key);
     }
 }
 
