@@ -53,7 +53,7 @@ add_library(glint_app
   app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
   app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp app/environment_setup.cpp
   app/frame_region.cpp app/render_settings.cpp app/part_check.cpp app/merge_command.cpp
-  app/check_command.cpp)
+  app/check_command.cpp app/stage_times.cpp)
 target_link_libraries(glint_app PUBLIC glint_render glint_bench glint_check PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 

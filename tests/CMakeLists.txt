@@ -31,7 +31,8 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp render/film_render_test.cpp)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame_tiling_test.cpp
            image/exr_parts_test.cpp image/pixel_accumulator_test.cpp)
-glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp app/render_settings_test.cpp)
+glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp app/render_settings_test.cpp
+           app/stage_times_test.cpp)
 glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp scene/tangents_test.cpp)
 # Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;
 # new renders, diffs and an HTML report per case land in <build>/test_output/golden/.

@@ -192,6 +192,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
                      "PNG tone curve: neutral (Khronos PBR Neutral, default), aces, agx or none")
         ->check(CLI::IsMember({"neutral", "aces", "agx", "none"}));
     render->add_flag("-q,--quiet", r.quiet, "No progress or stats output");
+    render->add_flag("--timings", r.timings,
+                     "Print each stage's wall-clock time: load, environment, bvh, render, write");
     render
         ->add_option("--integrator", r.integrator,
                      "path (default), direct, or a debugging view: ao, normals, albedo, depth")

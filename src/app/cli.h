@@ -40,6 +40,7 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string tonemap = "neutral";
     bool quiet = false;
+    bool timings = false;               ///< --timings: print each stage's wall-clock time.
     bool save_partial = false;          ///< On SIGINT/SIGTERM, write what was rendered so far.
     std::string integrator = "path";    ///< path, direct, ao, normals, albedo or depth.
     int max_depth = 64;                 ///< Path tracer bounces after the first hit.

@@ -12,6 +12,7 @@
 #include "app/progress_display.h"
 #include "app/render_settings.h"
 #include "app/resources.h"
+#include "app/stage_times.h"
 #include "base/error.h"
 #include "image/image_io.h"
 #include "render/debug_integrator.h"
@@ -110,6 +111,8 @@ void print_stats(const RenderArgs& args, const RenderOptions& options, const Ren
 
 int run_render(const RenderArgs& args) {
     const InterruptWatcher interrupt;  // First, so every later thread inherits its signal mask.
+    StageTimes stages;
+    stages.start("load");
     const Scene scene = load_gltf(args.scene, {args.scene_index});
     for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
 
@@ -126,14 +129,17 @@ int run_render(const RenderArgs& args) {
         size.y);
 
     // Before the BVH build, so that an unreadable map fails fast.
+    stages.start("environment");
     const Environment environment = make_environment(args.environment, scene, args.quiet);
     // Recorded before rendering, so the scene's identity is that of the file just loaded.
     const FrameInfo frame{window.x0, window.y0, size.x, size.y,
                           render_settings(args, size.x, size.y)};
+    stages.start("bvh");
     BvhOptions bvh_options;
     bvh_options.threads = args.threads;  // --threads bounds the build too.
     bvh_options.split_budget = args.split_budget;
     const WideBvh bvh(scene_triangles(scene), bvh_options);
+    stages.start("render");
     const Tracer tracer(scene, bvh);
     const std::unique_ptr<Integrator> integrator =
         make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
@@ -161,7 +167,9 @@ int run_render(const RenderArgs& args) {
                   << '\n';
         return 128 + sig;
     }
+    stages.start("write");
     write_image(film, args.output, display, frame);
+    stages.stop();
 
     if (!args.quiet) {
         if (window != PixelWindow{0, 0, size.x, size.y})
@@ -169,6 +177,7 @@ int run_render(const RenderArgs& args) {
                         to_string(window).c_str());
         print_stats(args, options, stats, scene.triangles.size());
     }
+    if (args.timings) std::printf("%s\n", stages.summary().c_str());
     return 0;
 }
 

@@ -16,8 +16,9 @@ struct Flag {
 };
 
 // `glint render` flags a manifest may set. Not here on purpose: the scene and -o (check owns
-// them), --quiet (always on) and --save-partial (meaningless without a signal). A new render flag
-// must be added here to be usable from manifests.
+// them), --quiet (always on), --save-partial (meaningless without a signal) and --timings
+// (check records each case's time itself). A new render flag must be added here to be usable from
+// manifests.
 constexpr Flag flags[] = {
     {"res", Kind::string},           {"spp", Kind::integer},
     {"threads", Kind::integer},      {"camera", Kind::string_or_integer},

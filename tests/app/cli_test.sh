@@ -34,6 +34,9 @@ expect 1 'no such file' -- render nope.gltf -o keep.png
 # A good render: the stats line, a PNG of the asked size, no temporary files left.
 expect 0 'ok.png: 40x30, 2 spp, 36 triangles, .* Mrays/s' -- render "$scene" -o ok.png --res 40x30 --spp 2
 iinfo ok.png 2>/dev/null | grep -q '40 x   30, 3 channel, uint8 png' && pass || fail "ok.png: $(iinfo ok.png 2>&1)"
+# --timings adds one line with every stage, even with --quiet.
+expect 0 '^stages: load [0-9.]+ s, environment [0-9.]+ s, bvh [0-9.]+ s, render [0-9.]+ s, write [0-9.]+ s$' -- render "$scene" -o ok.png --res 40x30 --spp 2 -q --timings
+hasnt 'Mrays/s'
 [ "$(ls -A | grep -c tmp)" -eq 0 ] && pass || fail "temporary files left: $(ls -A)"
 
 # EXR output carries the AOV channels.

@@ -81,7 +81,7 @@ cmp -s goldens/default.png goldens/default.orig.png && pass || fail "--out clobb
 flags=$("$glint" render --help | grep -oE '^ +--[a-z-]+' | grep -oE -- '--[a-z-]+' | sort -u)
 [ -n "$flags" ] && pass || fail "no flags found in glint render --help"
 for flag in $flags; do
-  [ "$flag" = --save-partial ] && continue
+  case $flag in --save-partial | --timings) continue ;; esac
   echo "{\"cases\": [{$case, \"settings\": {\"${flag#--}\": {}}}]}" > flag.json
   msg=$("$glint" check flag.json 2>&1)
   grep -q "settings.${flag#--}: expected " <<<"$msg" && pass ||
