@@ -146,6 +146,16 @@ glm::vec4 world_tangent(const glm::mat3& linear, const glm::vec4& t, bool mirror
 }
 
 /// Appends one instance of a decoded mesh, transformed to world space.
+/// Room in `v` for `extra` more elements: one instance's worth exactly when that is more than
+/// doubling would give, so that one large mesh is allocated once at its size (push_back's
+/// doubling touches twice the memory and, at its last step, holds 1.5 times it) while many
+/// small instances still grow geometrically.
+template <class T>
+void reserve_for(std::vector<T>& v, std::size_t extra) {
+    const std::size_t needed = v.size() + extra;
+    if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
+}
+
 void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                   const glm::mat4& world) {
     const glm::mat3 linear(world);
@@ -156,6 +166,16 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
     const uint32_t default_material = uint32_t(scene.materials.size() - 1);
     for (const gltf::PrimitiveData& p : mesh) {
         const uint32_t base = uint32_t(scene.positions.size());
+        const std::size_t vertices = p.positions.size(), triangles = p.triangles.size();
+        reserve_for(scene.positions, vertices);
+        reserve_for(scene.texcoords0, vertices);
+        reserve_for(scene.texcoords1, vertices);
+        reserve_for(scene.colors, vertices);
+        reserve_for(scene.normals, vertices);
+        reserve_for(scene.tangents, vertices);
+        reserve_for(scene.triangles, triangles);
+        reserve_for(scene.triangle_materials, triangles);
+        reserve_for(scene.triangle_uv_density, triangles);
         for (std::size_t i = 0; i < p.positions.size(); ++i) {
             const glm::vec3 pos = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
             scene.positions.push_back(pos);

@@ -83,6 +83,18 @@ void unweld(PrimitiveData& p) {
     auto copy = [](const auto& from, auto& to, uint32_t i) {
         if (!from.empty()) to.push_back(from[i]);
     };
+    // Sized once: growing by doubling touches twice the memory and holds 1.5 times it at the
+    // last step, which on a 2M-triangle mesh is hundreds of megabytes of page faults.
+    const std::size_t corners = 3 * p.triangles.size();
+    auto reserve = [&](const auto& from, auto& to) {
+        if (!from.empty()) to.reserve(corners);
+    };
+    reserve(p.positions, soup.positions);
+    reserve(p.texcoords0, soup.texcoords0);
+    reserve(p.texcoords1, soup.texcoords1);
+    reserve(p.colors, soup.colors);
+    reserve(p.tangents, soup.tangents);
+    soup.triangles.reserve(p.triangles.size());
     for (const glm::uvec3& t : p.triangles) {
         const uint32_t base = uint32_t(soup.positions.size());
         for (int k = 0; k < 3; ++k) {
