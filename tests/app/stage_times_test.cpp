@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <chrono>
-#include <regex>
+#include <string>
 #include <thread>
 
 namespace glint {
@@ -33,14 +34,34 @@ TEST(StageTimes, RecordsEachStageInOrderWithItsDuration) {
     EXPECT_LE(s[0].second + s[1].second + s[2].second, wall);
 }
 
+/// Whether `s` is `pattern` with every '#' standing for one or more digits and every '9' for
+/// exactly one (std::regex is avoided: GCC 12 warns inside its headers).
+bool matches(const std::string& s, const std::string& pattern) {
+    std::size_t i = 0;
+    for (char p : pattern) {
+        const auto digit = [&] { return i < s.size() && std::isdigit((unsigned char)s[i]); };
+        if (p == '#') {
+            if (!digit()) return false;
+            while (digit()) ++i;
+        } else if (p == '9') {
+            if (!digit()) return false;
+            ++i;
+        } else if (i >= s.size() || s[i++] != p) {
+            return false;
+        }
+    }
+    return i == s.size();
+}
+
 TEST(StageTimes, SummaryNamesEveryStageToTheMillisecond) {
+    EXPECT_TRUE(matches("stages: load 12.345 s", "stages: load #.999 s"));  // The helper itself.
+    EXPECT_FALSE(matches("stages: load 1.23 s", "stages: load #.999 s"));
     StageTimes stages;
     EXPECT_EQ(stages.summary(), "stages:");
     stages.start("load");
     stages.start("write");
     stages.stop();
-    EXPECT_TRUE(std::regex_match(stages.summary(),
-                                 std::regex(R"(stages: load \d+\.\d{3} s, write \d+\.\d{3} s)")))
+    EXPECT_TRUE(matches(stages.summary(), "stages: load #.999 s, write #.999 s"))
         << stages.summary();
 }
 
