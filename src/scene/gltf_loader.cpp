@@ -145,7 +145,6 @@ glm::vec4 world_tangent(const glm::mat3& linear, const glm::vec4& t, bool mirror
     return glm::vec4(d / len, mirrored ? -t.w : t.w);
 }
 
-/// Appends one instance of a decoded mesh, transformed to world space.
 /// Room in `v` for `extra` more elements: one instance's worth exactly when that is more than
 /// doubling would give, so that one large mesh is allocated once at its size (push_back's
 /// doubling touches twice the memory and, at its last step, holds 1.5 times it) while many
@@ -156,6 +155,7 @@ void reserve_for(std::vector<T>& v, std::size_t extra) {
     if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
 }
 
+/// Appends one instance of a decoded mesh, transformed to world space.
 void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                   const glm::mat4& world) {
     const glm::mat3 linear(world);
@@ -176,7 +176,7 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
         reserve_for(scene.triangles, triangles);
         reserve_for(scene.triangle_materials, triangles);
         reserve_for(scene.triangle_uv_density, triangles);
-        for (std::size_t i = 0; i < p.positions.size(); ++i) {
+        for (std::size_t i = 0; i < vertices; ++i) {
             const glm::vec3 pos = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
             scene.positions.push_back(pos);
             scene.texcoords0.push_back(p.texcoords0.empty() ? glm::vec2(0) : p.texcoords0[i]);
