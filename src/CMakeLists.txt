@@ -1,8 +1,8 @@
-# One library per module, linked in the one allowed direction:
-#   geometry <- accel <- scene <- render <- app, with image used by scene and render.
-# A dependency the wrong way fails to link.
+# One library per module, linked in the allowed direction of docs/architecture.md's module graph.
+# A wrong-way call into a module's .cpp fails to link; a wrong-way #include (also of a header
+# without a .cpp) fails the `layering` test, which reads every include line in src/.
 
-add_library(glint_base base/huge_pages.cpp base/parallel_for.cpp)
+add_library(glint_base base/huge_pages.cpp base/memory.cpp base/parallel_for.cpp)
 target_include_directories(glint_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_base PUBLIC glm::glm Threads::Threads)
 
@@ -18,9 +18,13 @@ if(GLINT_AVX2)
 endif()
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
-  image/atomic_write.cpp image/frame_tiling.cpp image/exr_parts.cpp image/mipmap.cpp
-  image/channel_image.cpp image/pixel_accumulator.cpp)
+  image/atomic_write.cpp image/exr_parts.cpp image/mipmap.cpp image/channel_image.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
+
+# A frame in parts: --region/--tile, the tile grid, checking that parts fit, merging them.
+add_library(glint_frame frame/frame_region.cpp frame/frame_tiling.cpp frame/part_check.cpp
+  frame/frame_merge.cpp)
+target_link_libraries(glint_frame PUBLIC glint_image)
 
 add_library(glint_scene
   scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_file.cpp
@@ -32,7 +36,7 @@ add_library(glint_render
   render/punctual_light.cpp render/area_lights.cpp render/path_integrator.cpp
   render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp
   render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
-  render/sky.cpp render/pixel_filter.cpp)
+  render/sky.cpp render/pixel_filter.cpp render/pixel_accumulator.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)
@@ -45,16 +49,16 @@ endif()
 
 # glint check: golden-image regression testing (manifests, comparison, reports).
 add_library(glint_check
-  check/manifest.cpp check/render_flags.cpp check/case_compare.cpp check/render_jobs.cpp
+  check/manifest.cpp check/manifest_settings.cpp check/case_compare.cpp check/render_jobs.cpp
   check/case_report.cpp check/html_report.cpp check/junit_report.cpp check/bless.cpp)
 target_link_libraries(glint_check PUBLIC glint_image PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(glint_app
-  app/cli.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
-  app/interrupt_watcher.cpp app/resources.cpp app/bench_command.cpp app/environment_setup.cpp
-  app/frame_region.cpp app/render_settings.cpp app/part_check.cpp app/merge_command.cpp
-  app/check_command.cpp app/stage_times.cpp)
-target_link_libraries(glint_app PUBLIC glint_render glint_bench glint_check PRIVATE CLI11::CLI11
+  app/cli.cpp app/cli_checks.cpp app/render_flags.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
+  app/interrupt_watcher.cpp app/bench_command.cpp app/environment_setup.cpp
+  app/render_settings.cpp app/merge_command.cpp app/check_command.cpp app/stage_times.cpp)
+target_link_libraries(glint_app PUBLIC glint_render glint_frame glint_bench glint_check
+                      PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 add_executable(glint app/main.cpp)

@@ -1,11 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# glint_test(NAME SOURCES... ) builds one GoogleTest executable and registers its tests.
+# glint_test(NAME SOURCES... ) builds one GoogleTest executable and registers its tests; each is
+# then linked to the one module it tests (and through it what that module needs), so a test
+# cannot lean on a module above the one it tests.
 # Tests run with the repository's root as working directory, so paths like scenes/ resolve.
 function(glint_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE glint_app GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -14,10 +16,13 @@ function(glint_test name)
 endfunction()
 
 glint_test(geometry_test geometry/triangle_test.cpp geometry/aabb_test.cpp
-           geometry/watertight_test.cpp geometry/ray_offset_test.cpp geometry/finite_test.cpp)
+           geometry/ray_offset_test.cpp geometry/finite_test.cpp)
+target_link_libraries(geometry_test PRIVATE glint_geometry)
 glint_test(base_test base/huge_pages_test.cpp)
+target_link_libraries(base_test PRIVATE glint_base)
 glint_test(accel_test accel/bvh_test.cpp accel/presplit_test.cpp accel/wide_bvh_test.cpp
-           accel/wide_bvh_kernels_test.cpp)
+           accel/wide_bvh_kernels_test.cpp accel/watertight_test.cpp)
+target_link_libraries(accel_test PRIVATE glint_accel)
 # GCC silently drops a prefetch-only helper that it deems free of effects (it did, for a whole
 # session of measurements): check that the traversal's prefetches reach the machine code.
 find_program(OBJDUMP_EXECUTABLE objdump)
@@ -28,12 +33,23 @@ endif()
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/bsdf_test.cpp render/furnace_test.cpp
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
-           render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp render/film_render_test.cpp)
-glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/frame_tiling_test.cpp
-           image/exr_parts_test.cpp image/pixel_accumulator_test.cpp)
-glint_test(app_test app/frame_region_test.cpp app/part_check_test.cpp app/render_settings_test.cpp
-           app/stage_times_test.cpp)
-glint_test(scene_test scene/gltf_loader_test.cpp scene/texture_test.cpp scene/tangents_test.cpp)
+           render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp
+           render/film_render_test.cpp render/pixel_accumulator_test.cpp
+           render/loaded_scene_test.cpp)
+target_link_libraries(render_test PRIVATE glint_render)
+glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/exr_parts_test.cpp)
+target_link_libraries(image_test PRIVATE glint_image)
+glint_test(frame_test frame/frame_tiling_test.cpp frame/frame_region_test.cpp
+           frame/part_check_test.cpp)
+target_link_libraries(frame_test PRIVATE glint_frame)
+glint_test(app_test app/render_settings_test.cpp app/render_flags_test.cpp app/stage_times_test.cpp
+           app/environment_setup_test.cpp)
+target_link_libraries(app_test PRIVATE glint_app CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PkgConfig::OIIO)
+glint_test(scene_test scene/gltf_file_test.cpp scene/gltf_accessors_test.cpp
+           scene/gltf_meshes_test.cpp scene/gltf_materials_test.cpp scene/gltf_loader_test.cpp
+           scene/texture_test.cpp scene/tangents_test.cpp)
+target_link_libraries(scene_test PRIVATE glint_scene)
 # Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;
 # new renders, diffs and an HTML report per case land in <build>/test_output/golden/.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json golden_manifest)
@@ -57,11 +73,12 @@ add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/faults_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/faults)
 set_tests_properties(faults PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 glint_test(bench_test bench/bench_test.cpp)
+target_link_libraries(bench_test PRIVATE glint_bench)
 
 # Environment lighting: distributions, maps, the sky, and --env files written with OIIO.
 glint_test(environment_test render/distribution_test.cpp render/environment_test.cpp
-           render/sky_test.cpp app/environment_setup_test.cpp)
-target_link_libraries(environment_test PRIVATE PkgConfig::OIIO)
+           render/sky_test.cpp)
+target_link_libraries(environment_test PRIVATE glint_render PkgConfig::OIIO)
 add_test(NAME cli_env COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/env_cli_test.sh $<TARGET_FILE:glint>
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/cli_env)
 set_tests_properties(cli_env PROPERTIES TIMEOUT 300)
@@ -78,7 +95,7 @@ set_tests_properties(distributed_parallel PROPERTIES SKIP_RETURN_CODE 77)
 # glint check: the comparison on synthetic images, manifests, and the command end to end.
 glint_test(check_test check/case_compare_test.cpp check/manifest_test.cpp
            check/render_jobs_test.cpp)
-target_link_libraries(check_test PRIVATE PkgConfig::OIIO)
+target_link_libraries(check_test PRIVATE glint_check nlohmann_json::nlohmann_json PkgConfig::OIIO)
 add_test(NAME check_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_cli_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_cli)
 set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
@@ -89,3 +106,11 @@ set_tests_properties(check_report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_COD
 add_test(NAME check_noise COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_noise_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_noise)
 set_tests_properties(check_noise PROPERTIES TIMEOUT 300)
+
+# The house's rules: every #include in src/ and tests/ follows docs/architecture.md's module
+# graph, and every relative link in the Markdown docs resolves.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE}
+         ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-doc-links
+         ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,9 @@
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "base/error.h"
 #include "bench/bench_runner.h"
@@ -65,6 +67,25 @@ void print_table(const BenchReport& r) {
 }
 
 }  // namespace
+
+void add_bench_options(CLI::App& bench, BenchArgs& b) {
+    bench.add_option("scene", b.scene, "The .gltf or .glb file")->required();
+    bench
+        .add_option_function<std::string>(
+            "--res", [&b](const std::string& s) { parse_resolution(s, b.width, b.height); },
+            "Ray sets for a WxH view (default 512x512)")
+        ->check(resolution_validator());
+    bench.add_option("--threads", b.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 4096));
+    bench.add_option("--camera", b.camera, "Camera: index or node name");
+    bench.add_option("--repeat", b.repeat, "Timed repeats after a warm-up; medians are reported")
+        ->check(CLI::Range(1, 1000));
+    bench.add_flag("--json", b.json, "One JSON object on stdout instead of the table");
+    bench
+        .add_option("--split-budget", b.split_budget,
+                    "Extra pieces per triangle for glint's BVH pre-splitting (0-16, default 0)")
+        ->check(CLI::Range(0.0f, 16.0f));
+}
 
 int run_bench(const BenchArgs& args) {
     const Scene scene = load_gltf(args.scene);

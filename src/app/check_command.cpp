@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/render_flags.h"
 #include "check/bless.h"
 #include "check/case_report.h"
 #include "check/html_report.h"
@@ -25,9 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<CheckCase> load_cases(const CheckArgs& args) {
+    const std::vector<SettingSpec> settable = manifest_settings();
     std::vector<CheckCase> cases = fs::is_directory(args.input)
-                                       ? discover_cases(args.input)
-                                       : load_manifest(args.input, args.update);
+                                       ? discover_cases(args.input, settable)
+                                       : load_manifest(args.input, args.update, settable);
     if (args.only.empty()) return cases;
     std::vector<CheckCase> chosen;
     for (const std::string& name : args.only) {
@@ -162,6 +165,21 @@ bool bless_cases(const std::vector<CaseReport>& reports, bool all) {
 }
 
 }  // namespace
+
+void add_check_options(CLI::App& check, CheckArgs& k) {
+    check.add_option("manifest", k.input, "A JSON manifest, or a folder of X.gltf + X.golden.*")
+        ->required()
+        ->check(CLI::ExistingPath);
+    check.add_option("--out", k.out_dir, "Folder for new renders and diffs (default: temporary)");
+    check.add_option("--report", k.report, "Write an HTML report (images beside it)");
+    check.add_option("--junit", k.junit, "Write a JUnit XML file");
+    CLI::Option* update =
+        check.add_flag("--update", k.update, "Bless the new renders of failing cases as goldens");
+    check.add_flag("--all", k.all, "With --update: bless every case")->needs(update);
+    check.add_option("--jobs", k.jobs, "Cases rendered at once (default 1: each uses all cores)")
+        ->check(CLI::Range(1, 256));
+    check.add_option("--case", k.only, "Run only this case (repeatable)");
+}
 
 int run_check(const CheckArgs& args) {
     std::vector<CheckCase> cases;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "frame/frame_region.h"
 #include "image/pixel_window.h"
 
 namespace glint {
@@ -20,11 +21,6 @@ struct EnvironmentArgs {
     float intensity = 1.0f;       ///< --env-intensity: multiplies whichever environment is used.
     float rotate_degrees = 0.0f;  ///< --env-rotate: about +Y, right-handed.
     float sun_elevation_degrees = 35.0f;  ///< --sun-elevation, for Kind::sky.
-};
-
-/// `glint render --tile I/N`: the index-th (0-based) of count tiles of the frame.
-struct TileChoice {
-    int index = 0, count = 1;
 };
 
 /// `glint render` arguments.

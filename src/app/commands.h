@@ -2,7 +2,20 @@
 
 #include "app/cli.h"
 
+namespace CLI {
+class App;
+}
+
+// Each command pairs add_X_options (its subcommand's options, stored in its arguments, checked
+// as far as a parser can) with run_X (what it does once parsed), as yocto-gl's apps do.
+
 namespace glint {
+
+void add_render_options(CLI::App& render, RenderArgs& args);
+void add_info_options(CLI::App& info, InfoArgs& args);
+void add_bench_options(CLI::App& bench, BenchArgs& args);
+void add_merge_options(CLI::App& merge, MergeArgs& args);
+void add_check_options(CLI::App& check, CheckArgs& args);
 
 /// `glint render`: load, build, render, write, report. Returns the exit code; throws Error.
 int run_render(const RenderArgs& args);

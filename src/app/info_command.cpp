@@ -1,3 +1,4 @@
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -73,6 +74,11 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 }  // namespace
+
+void add_info_options(CLI::App& info, InfoArgs& i) {
+    info.add_option("scene", i.scene, "The .gltf or .glb file")->required();
+    info.add_option("--scene", i.scene_index, "glTF scene index")->check(CLI::NonNegativeNumber);
+}
 
 int run_info(const InfoArgs& args) {
     const Scene scene = load_gltf(args.scene, {args.scene_index});

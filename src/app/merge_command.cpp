@@ -1,70 +1,24 @@
-#include <algorithm>
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <vector>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
-#include "app/part_check.h"
-#include "app/resources.h"
-#include "base/error.h"
-#include "image/exr_parts.h"
-#include "image/image_io.h"
+#include "frame/frame_merge.h"
 
 namespace glint {
-namespace {
 
-bool is_exr(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    return ext == ".exr";
+void add_merge_options(CLI::App& merge, MergeArgs& m) {
+    merge.add_option("parts", m.parts, "The EXR parts")->required();
+    merge.add_option("-o,--output", m.output, "The frame: .exr (all channels) or .png")->required();
+    merge.add_flag("-q,--quiet", m.quiet, "No summary line");
+    merge.callback([&m] { check_output(m.output, m.parts, "part"); });
 }
-
-/// Refuses a frame that would not fit in memory: merge holds it once, and for a display format
-/// also a Film and the writer's RGB float and sRGB copies.
-void check_memory(const PartHeader& first, bool exr) {
-    const std::size_t per_pixel =
-        first.channels.size() * sizeof(float) + (exr ? 0 : sizeof(FilmPixel) + 6 * sizeof(float));
-    const std::size_t needed = first.display.pixels() * per_pixel;
-    const std::size_t available = available_memory();
-    if (available && needed > available)
-        throw Error(first.path.string() + ": merging the " + std::to_string(first.display.width()) +
-                    "x" + std::to_string(first.display.height()) + " frame needs about " +
-                    std::to_string(needed >> 20) + " MiB but only " +
-                    std::to_string(available >> 20) + " MiB of memory is available");
-}
-
-/// The frame's colour and coverage as a Film, for the display writer that glint render uses.
-Film film_from_frame(const ChannelImage& frame, const std::filesystem::path& output) {
-    const int r = frame.channel("R"), g = frame.channel("G"), b = frame.channel("B");
-    const int a = frame.channel("A");
-    if (r < 0 || g < 0 || b < 0)
-        throw Error(output.string() + ": the parts have no R, G, B channels to display");
-    Film film(frame.width, frame.height);
-    for (int y = 0; y < frame.height; ++y)
-        for (int x = 0; x < frame.width; ++x) {
-            FilmPixel& p = film.at(x, y);
-            p.rgb = {frame.at(x, y, r), frame.at(x, y, g), frame.at(x, y, b)};
-            p.alpha = a < 0 ? 1.0f : frame.at(x, y, a);
-        }
-    return film;
-}
-
-}  // namespace
 
 int run_merge(const MergeArgs& args) {
-    std::vector<PartHeader> parts;
-    for (const std::filesystem::path& path : args.parts) parts.push_back(read_part_header(path));
-    const bool exr = is_exr(args.output);
-    check_memory(parts.front(), exr);  // First: a huge display window says so, not "gap".
-    check_parts(parts);
-    const ChannelImage frame = assemble_parts(parts);
-    if (exr)
-        write_frame_exr(frame, parts.front(), args.output);
-    else  // Tone-mapped as glint render would have, with the settings the parts record.
-        write_image(film_from_frame(frame, args.output), args.output,
-                    recorded_display(parts.front()));
+    const MergedFrame frame = merge_parts(args.parts, args.output);
     if (!args.quiet)
         std::printf("%s: %dx%d from %zu parts\n", args.output.string().c_str(), frame.width,
-                    frame.height, parts.size());
+                    frame.height, args.parts.size());
     return 0;
 }
 

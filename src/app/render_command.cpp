@@ -1,19 +1,22 @@
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "accel/wide_bvh.h"
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/environment_setup.h"
-#include "app/frame_region.h"
 #include "app/interrupt_watcher.h"
 #include "app/progress_display.h"
+#include "app/render_flags.h"
 #include "app/render_settings.h"
-#include "app/resources.h"
 #include "app/stage_times.h"
 #include "base/error.h"
+#include "base/memory.h"
+#include "frame/frame_region.h"
 #include "image/image_io.h"
 #include "render/debug_integrator.h"
 #include "render/direct_integrator.h"
@@ -61,7 +64,8 @@ CameraSpec camera_or_framing(const Scene& scene, const CameraSpec* selected,
 std::unique_ptr<Integrator> make_integrator(const std::string& name, const Tracer& tracer,
                                             const Environment& environment, int max_depth,
                                             const RayCone& cone) {
-    if (name == "path") return std::make_unique<PathTracer>(tracer, environment, max_depth, cone);
+    if (name == "path")
+        return std::make_unique<PathIntegrator>(tracer, environment, max_depth, cone);
     if (name == "direct") return std::make_unique<DirectIntegrator>(tracer, environment, cone);
     const DebugView view = name == "ao"        ? DebugView::ao
                            : name == "normals" ? DebugView::normals
@@ -109,6 +113,18 @@ void print_stats(const RenderArgs& args, const RenderOptions& options, const Ren
 
 }  // namespace
 
+void add_render_options(CLI::App& render, RenderArgs& r) {
+    render.add_option("scene", r.scene, "The .gltf or .glb file")->required();
+    render.add_option("-o,--output", r.output, "Output image; .png (sRGB) or .exr (linear + AOVs)")
+        ->required();
+    add_render_flags(render, r);
+    render.callback([&render, &r] {
+        check_output(r.output, {r.scene}, "scene");
+        // --spp is the cap of an adaptive or budgeted render; unset, it is not the limit.
+        if (render.count("--spp") == 0 && (r.noise > 0.0f || r.time > 0.0)) r.spp = uncapped_spp;
+    });
+}
+
 int run_render(const RenderArgs& args) {
     const InterruptWatcher interrupt;  // First, so every later thread inherits its signal mask.
     StageTimes stages;
@@ -121,7 +137,7 @@ int run_render(const RenderArgs& args) {
     const glm::ivec2 size =
         args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
     RenderOptions options = render_options(args, size);
-    const PixelWindow window = render_window(args, size.x, size.y);
+    const PixelWindow window = render_window(args.region, args.tile, size.x, size.y);
     options.region = window;
     check_memory(scene, options, args.split_budget);
     const Camera camera(

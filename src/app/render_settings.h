@@ -11,7 +11,7 @@ namespace glint {
 /// Everything that must be equal for EXR parts to belong to one frame, as glint:* attributes:
 /// glint's version, the scene's identity and every setting that changes pixel values or their
 /// display (for merging to PNG), the resolution as resolved. Not the thread count, --quiet or
-/// the region. A new render flag that changes pixels adds one line here.
+/// the region. Each render flag's entry in render_flags.cpp says which attribute records it.
 ImageAttributes render_settings(const RenderArgs& args, int width, int height);
 
 /// "NAME, SIZE bytes, fnv1a64 HEX": a file by its name and contents, not its folder, so copies

@@ -1,4 +1,4 @@
-#include "app/resources.h"
+#include "base/memory.h"
 
 #include <sys/resource.h>
 #include <algorithm>

@@ -106,7 +106,7 @@ class KernelWorkloadsFor final : public KernelWorkloads {
     Accel accel_;
     Tracer tracer_;
     Environment environment_;
-    PathTracer integrator_;
+    PathIntegrator integrator_;
     Camera camera_;
     RenderOptions options_;
 };

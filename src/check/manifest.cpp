@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "check/render_flags.h"
+#include "check/manifest_settings.h"
 
 namespace glint {
 namespace {
@@ -87,9 +87,10 @@ void merge_settings(const json& j, json& settings, const std::string& where) {
     for (const auto& [key, v] : j.items()) settings[key] = v;
 }
 
-std::vector<std::string> flags_of(const json& settings, const std::string& where) {
+std::vector<std::string> flags_of(const json& settings, std::span<const SettingSpec> settable,
+                                  const std::string& where) {
     try {
-        return render_flags(settings);
+        return settings_to_args(settings, settable);
     } catch (const ManifestError&) {
         throw;
     } catch (const Error& e) {
@@ -139,7 +140,8 @@ void check_golden_type(const fs::path& golden, const std::string& where) {
 
 }  // namespace
 
-std::vector<CheckCase> load_manifest(const fs::path& manifest, bool allow_missing_golden) {
+std::vector<CheckCase> load_manifest(const fs::path& manifest, bool allow_missing_golden,
+                                     std::span<const SettingSpec> settable) {
     const json root = read_json(manifest);
     const std::string file = manifest.string() + ": ";
     require_object(root, manifest.string());
@@ -156,7 +158,7 @@ std::vector<CheckCase> load_manifest(const fs::path& manifest, bool allow_missin
             merge_settings(d["settings"], default_settings, file + "defaults.");
         if (d.contains("thresholds"))
             apply_thresholds(d["thresholds"], default_thresholds, file + "defaults.");
-        flags_of(default_settings, file + "defaults.");
+        flags_of(default_settings, settable, file + "defaults.");
     }
     if (!root.contains("cases") || !root["cases"].is_array() || root["cases"].empty())
         throw ManifestError(file + "cases: expected a non-empty array of cases");
@@ -186,7 +188,7 @@ std::vector<CheckCase> load_manifest(const fs::path& manifest, bool allow_missin
 
         json settings = default_settings;
         if (c.contains("settings")) merge_settings(c["settings"], settings, where);
-        out.flags = flags_of(settings, where);
+        out.flags = flags_of(settings, settable, where);
         out.thresholds = default_thresholds;
         if (c.contains("thresholds")) apply_thresholds(c["thresholds"], out.thresholds, where);
         finish_thresholds(out.thresholds);
@@ -196,7 +198,7 @@ std::vector<CheckCase> load_manifest(const fs::path& manifest, bool allow_missin
     return cases;
 }
 
-std::vector<CheckCase> discover_cases(const fs::path& dir) {
+std::vector<CheckCase> discover_cases(const fs::path& dir, std::span<const SettingSpec> settable) {
     std::vector<CheckCase> cases;
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
         const fs::path& scene = e.path();
@@ -226,7 +228,7 @@ std::vector<CheckCase> discover_cases(const fs::path& dir) {
             check_keys(j, {"settings", "thresholds"}, at);
             if (j.contains("settings")) merge_settings(j["settings"], settings, at);
             if (j.contains("thresholds")) apply_thresholds(j["thresholds"], c.thresholds, at);
-            c.flags = flags_of(settings, at);
+            c.flags = flags_of(settings, settable, at);
         }
         finish_thresholds(c.thresholds);
         check_mode(c, where);

@@ -1,9 +1,9 @@
-#include "app/frame_region.h"
+#include "frame/frame_region.h"
 
 #include <charconv>
 
 #include "base/error.h"
-#include "image/frame_tiling.h"
+#include "frame/frame_tiling.h"
 
 namespace glint {
 namespace {
@@ -43,23 +43,23 @@ std::optional<TileChoice> parse_tile(const std::string& text) {
     return TileChoice{v[0], v[1]};
 }
 
-PixelWindow render_window(const RenderArgs& args, int width, int height) {
+PixelWindow render_window(const std::optional<PixelWindow>& region,
+                          const std::optional<TileChoice>& tile, int width, int height) {
     const PixelWindow frame{0, 0, width, height};
-    if (args.region) {
-        if (!frame.contains(*args.region))
-            throw UsageError("--region " + to_string(*args.region) + " reaches outside the " +
+    if (region) {
+        if (!frame.contains(*region))
+            throw UsageError("--region " + to_string(*region) + " reaches outside the " +
                              size_text(width, height) + " frame (x1 <= " + std::to_string(width) +
                              " and y1 <= " + std::to_string(height) + " are needed)");
-        return *args.region;
+        return *region;
     }
-    if (args.tile) {
-        const std::optional<TileGrid> grid = tile_grid(width, height, args.tile->count);
+    if (tile) {
+        const std::optional<TileGrid> grid = tile_grid(width, height, tile->count);
         if (!grid)
-            throw UsageError("--tile " + std::to_string(args.tile->index) + "/" +
-                             std::to_string(args.tile->count) + ": a " + size_text(width, height) +
-                             " frame cannot be cut into " + std::to_string(args.tile->count) +
-                             " tiles");
-        return tile_window(width, height, *grid, args.tile->index);
+            throw UsageError("--tile " + std::to_string(tile->index) + "/" +
+                             std::to_string(tile->count) + ": a " + size_text(width, height) +
+                             " frame cannot be cut into " + std::to_string(tile->count) + " tiles");
+        return tile_window(width, height, *grid, tile->index);
     }
     return frame;
 }

@@ -1,4 +1,4 @@
-#include "image/frame_tiling.h"
+#include "frame/frame_tiling.h"
 
 #include <algorithm>
 #include <cmath>

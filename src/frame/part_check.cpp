@@ -1,4 +1,4 @@
-#include "app/part_check.h"
+#include "frame/part_check.h"
 
 #include <charconv>
 #include <map>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "base/error.h"
-#include "image/frame_tiling.h"
+#include "frame/frame_tiling.h"
 
 namespace glint {
 namespace {

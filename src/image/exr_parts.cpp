@@ -32,11 +32,6 @@ std::unique_ptr<ImageInput> open_exr(const fs::path& path) {
 
 }  // namespace
 
-int ChannelImage::channel(const std::string& name) const {
-    const auto it = std::find(channels.begin(), channels.end(), name);
-    return it == channels.end() ? -1 : int(it - channels.begin());
-}
-
 PartHeader read_part_header(const fs::path& path) {
     const ImageSpec spec = open_exr(path)->spec();
     PartHeader h;
@@ -62,14 +57,14 @@ ChannelImage assemble_parts(std::span<const PartHeader> parts) {
     const PixelWindow& display = parts.front().display;
     frame.width = display.width();
     frame.height = display.height();
-    frame.channels = parts.front().channels;
-    const std::size_t n = frame.channels.size();
-    frame.pixels.resize(std::size_t(frame.width) * std::size_t(frame.height) * n);
+    frame.names = parts.front().channels;
+    const std::size_t n = frame.names.size();
+    frame.values.resize(std::size_t(frame.width) * std::size_t(frame.height) * n);
     const auto xstride = OIIO::stride_t(n * sizeof(float));
     const auto ystride = xstride * frame.width;
     for (const PartHeader& part : parts) {
         auto input = open_exr(part.path);
-        float* origin = frame.pixels.data() +
+        float* origin = frame.values.data() +
                         (std::size_t(part.data.y0 - display.y0) * std::size_t(frame.width) +
                          std::size_t(part.data.x0 - display.x0)) *
                             n;
@@ -92,7 +87,7 @@ void write_frame_exr(const ChannelImage& frame, const PartHeader& like, const fs
     spec.set_format(TypeDesc::FLOAT);
     spec.channelformats.clear();
     // Wraps the frame's pixels rather than copying them: merge needs one frame of memory.
-    const OIIO::ImageBuf buf(spec, const_cast<float*>(frame.pixels.data()));
+    const OIIO::ImageBuf buf(spec, const_cast<float*>(frame.values.data()));
     write_atomically(buf, path, TypeDesc::FLOAT);
 }
 

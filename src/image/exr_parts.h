@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "image/channel_image.h"
 #include "image/frame_info.h"
 #include "image/pixel_window.h"
 
@@ -17,20 +18,6 @@ struct PartHeader {
     PixelWindow data;     ///< The pixels the file holds (the EXR data window).
     std::vector<std::string> channels;
     ImageAttributes settings;  ///< The attributes named glint:*, sorted by name, as text.
-};
-
-/// A frame of interleaved float channels, row 0 at the top.
-struct ChannelImage {
-    int width = 0, height = 0;
-    std::vector<std::string> channels;
-    std::vector<float> pixels;  ///< Channel c of (x, y) at (y * width + x) * channels + c.
-
-    /// The index of the named channel, or -1.
-    int channel(const std::string& name) const;
-    float at(int x, int y, int c) const {
-        return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * channels.size() +
-                      std::size_t(c)];
-    }
 };
 
 /// Reads an EXR file's header. Throws Error naming the file when it cannot be read, is not an

@@ -8,11 +8,11 @@ namespace glint {
 /// environment's light darkened by the material's occlusionTexture. Every light type is sampled
 /// exactly as in full path tracing, so the two integrators agree on direct light by
 /// construction; this one is the quick preview and the debugging view of light setups.
-class DirectIntegrator final : public PathTracer {
+class DirectIntegrator final : public PathIntegrator {
   public:
     DirectIntegrator(const Tracer& tracer, const Environment& environment,
                      const RayCone& camera_cone = {})
-        : PathTracer(tracer, environment, PathOptions{0, true, camera_cone}) {}
+        : PathIntegrator(tracer, environment, PathOptions{0, true, camera_cone}) {}
 };
 
 }  // namespace glint

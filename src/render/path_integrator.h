@@ -21,40 +21,24 @@ struct PathOptions {
 /// environment direction are sampled with shadow rays, and the BSDF-sampled continuation that
 /// reaches an emitter or the environment is weighted against them by the power heuristic
 /// (Veach 1997). Russian roulette ends paths without bias after a few bounces.
-class PathIntegrator final : public Integrator {
+class PathIntegrator : public Integrator {
   public:
-    PathIntegrator(const Tracer& tracer, const AreaLights& area_lights,
-                   const Environment& environment, const PathOptions& options)
+    PathIntegrator(const Tracer& tracer, const Environment& environment, const PathOptions& options)
         : tracer_(tracer),
-          area_lights_(area_lights),
+          area_lights_(tracer.scene()),
           environment_(environment),
           options_(options) {}
+    PathIntegrator(const Tracer& tracer, const Environment& environment, int max_depth,
+                   const RayCone& camera_cone = {})
+        : PathIntegrator(tracer, environment, PathOptions{max_depth, false, camera_cone}) {}
 
     SampleResult li(const Ray& ray, Rng& rng) const override;
 
   private:
     const Tracer& tracer_;
-    const AreaLights& area_lights_;
+    const AreaLights area_lights_;   ///< The scene's emissive triangles, sampled by power.
     const Environment environment_;  ///< A copy, so that a temporary passed in cannot dangle.
     PathOptions options_;
-};
-
-/// A PathIntegrator with its own table of the scene's emissive triangles.
-class PathTracer : public Integrator {
-  public:
-    PathTracer(const Tracer& tracer, const Environment& environment, const PathOptions& options)
-        : lights_(tracer.scene()), path_(tracer, lights_, environment, options) {}
-    PathTracer(const Tracer& tracer, const Environment& environment, int max_depth,
-               const RayCone& camera_cone = {})
-        : PathTracer(tracer, environment, PathOptions{max_depth, false, camera_cone}) {}
-    PathTracer(const PathTracer&) = delete;  // path_ refers to lights_.
-    PathTracer& operator=(const PathTracer&) = delete;
-
-    SampleResult li(const Ray& ray, Rng& rng) const override { return path_.li(ray, rng); }
-
-  private:
-    AreaLights lights_;
-    PathIntegrator path_;
 };
 
 }  // namespace glint

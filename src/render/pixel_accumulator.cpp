@@ -1,4 +1,4 @@
-#include "image/pixel_accumulator.h"
+#include "render/pixel_accumulator.h"
 
 #include <glm/common.hpp>
 #include <limits>

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "geometry/finite.h"
-#include "image/pixel_accumulator.h"
 #include "render/parallel.h"
+#include "render/pixel_accumulator.h"
 #include "render/sampling.h"
 
 namespace glint {

@@ -20,8 +20,8 @@ expect 2 'threads' -- render "$scene" -o a.png --threads -3
 expect 2 "cannot write images of type '.xyz'" -- render "$scene" -o a.xyz
 expect 2 'folder does not exist' -- render "$scene" -o missing/a.png
 expect 1 "^glint: error: .*nope.gltf: no such file$" -- render nope.gltf -o a.png
-expect 1 "bad_json.gltf: " -- render "$data/bad_json.gltf" -o a.png
-expect 1 "bad_index.gltf: accessor [0-9]+: index 3 exceeds vertex count 3" -- render "$data/bad_index.gltf" -o a.png
+expect 1 "bad/invalid_json.gltf: " -- render "$data/bad/invalid_json.gltf" -o a.png
+expect 1 "bad/index_out_of_range.gltf: accessor [0-9]+: index 3 exceeds vertex count 3" -- render "$data/bad/index_out_of_range.gltf" -o a.png
 expect 1 "no camera named 'nope'" -- render "$scene" -o a.png --camera nope
 expect 1 "camera 7 does not exist" -- render "$scene" -o a.png --camera 7
 [ -e a.png ] && fail "a failed render left a.png behind" || pass
@@ -129,7 +129,7 @@ fatal bad/index_count_huge.gltf 'accessor 2: needs bytes 0 to 1073741820 of buff
 fatal bad/missing_bin.gltf 'File not found : missing_bin.bin'
 fatal bad/two_parents.gltf 'node 3 has two parents, nodes 1 and 2'
 fatal bad/camera_xmag_zero.gltf 'camera 0: orthographic xmag 0 must be finite and non-zero'
-fatal bad_extension.gltf 'required extension EXT_meshopt_compression is not supported'
+fatal bad/required_extension.gltf 'required extension EXT_meshopt_compression is not supported'
 
 # A recoverable case warns (once), renders the good triangles and drops no NaN samples.
 recoverable() { # recoverable NAME TRIANGLES [WARNING]

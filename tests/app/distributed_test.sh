@@ -25,7 +25,7 @@ if [ "$mode" = parallel ]; then
     echo "SKIP: GNU parallel is not installed (Debian package 'parallel')"
     exit 77
   fi
-  # As the README shows: one job per tile, two at a time, then one merge.
+  # As docs/farm.md shows: one job per tile, two at a time, then one merge.
   parallel -j2 --halt now,fail=1 "$glint" render "$scene" -o part_{}.exr "${settings[@]}" \
     --threads 1 --tile {}/4 ::: 0 1 2 3 || fail "parallel renders failed"
   expect 0 'merged.exr: 64x36 from 4 parts' -- merge part_*.exr -o merged.exr

@@ -93,10 +93,10 @@ expect 2 'all requires --update' -- check m.json --all
 
 # A render that fails is a failed case with the render's message, and is never blessed.
 cat > broken.json <<JSON
-{"cases": [{"name": "broken", "scene": "$src/tests/data/gltf/bad_json.gltf",
+{"cases": [{"name": "broken", "scene": "$src/tests/data/gltf/bad/invalid_json.gltf",
             "golden": "goldens/default.png", "settings": {"res": "48x27"}}]}
 JSON
-expect 1 "^FAIL broken  \(render failed \(exit 1\): glint: error: .*bad_json.gltf: .*\[log: .*broken.log\]\)$" \
+expect 1 "^FAIL broken  \(render failed \(exit 1\): glint: error: .*bad/invalid_json.gltf: .*\[log: .*broken.log\]\)$" \
   -- check broken.json --junit broken.xml
 grep -q '<error message="render failed' broken.xml && pass || fail "broken.xml: $(cat broken.xml)"
 expect 1 "not blessing 'broken': its render failed" -- check broken.json --update

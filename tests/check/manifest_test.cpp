@@ -12,6 +12,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The render flags these manifests use (the real table belongs to glint render, above check;
+/// tests/app/render_flags_test.cpp checks it against manifests). "output" is a render flag that
+/// manifests may not set.
+constexpr SettingSpec settable[] = {
+    {"spp", SettingType::integer},
+    {"res", SettingType::string},
+    {"camera", SettingType::string_or_integer},
+    {"exposure", SettingType::number},
+    {"integrator", SettingType::string},
+    {"output", SettingType::none},
+};
+
 class Manifest : public testing::Test {
   protected:
     void SetUp() override {
@@ -31,7 +43,7 @@ class Manifest : public testing::Test {
     /// The ManifestError message for `json`, or "" when it loads.
     std::string error_of(const std::string& json) {
         try {
-            load_manifest(write(json), false);
+            load_manifest(write(json), false, settable);
         } catch (const ManifestError& e) {
             return e.what();
         }
@@ -49,7 +61,7 @@ TEST_F(Manifest, LoadsCasesWithDefaultsAndRelativePaths) {
            "thresholds": {"failpercent": 2}},
           {"name": "two", "scene": "a.gltf", "golden": "a.golden.exr",
            "thresholds": {"mode": "noise", "k": 5}}]})"),
-                                     false);
+                                     false, settable);
     ASSERT_EQ(cases.size(), 2u);
     EXPECT_EQ(cases[0].scene, dir_ / "a.gltf");
     EXPECT_EQ(cases[0].golden, dir_ / "a.golden.png");
@@ -118,13 +130,13 @@ TEST_F(Manifest, RejectsWhatItDoesNotKnowNamingManifestCaseAndKey) {
 TEST_F(Manifest, MissingGoldenIsAllowedWhenBlessing) {
     const fs::path m =
         write(R"({"cases": [{"name": "c", "scene": "a.gltf", "golden": "new.png"}]})");
-    EXPECT_THROW(load_manifest(m, false), ManifestError);
-    EXPECT_EQ(load_manifest(m, true).at(0).golden, dir_ / "new.png");
+    EXPECT_THROW(load_manifest(m, false, settable), ManifestError);
+    EXPECT_EQ(load_manifest(m, true, settable).at(0).golden, dir_ / "new.png");
 }
 
 TEST_F(Manifest, DirectoryConventionFindsScenesBesideGoldens) {
     try {
-        discover_cases(dir_);
+        discover_cases(dir_, settable);
         FAIL() << "expected an error";
     } catch (const ManifestError& e) {
         EXPECT_EQ(std::string(e.what()),
@@ -136,7 +148,7 @@ TEST_F(Manifest, DirectoryConventionFindsScenesBesideGoldens) {
     std::ofstream(dir_ / "b.check.json")
         << R"({"settings": {"integrator": "path"}, "thresholds": {"mode": "noise"}})";
     fs::copy_file(dir_ / "a.gltf", dir_ / "no_golden.gltf");  // Not a case.
-    const auto cases = discover_cases(dir_);
+    const auto cases = discover_cases(dir_, settable);
     ASSERT_EQ(cases.size(), 2u);
     EXPECT_EQ(cases[0].name, "a");
     EXPECT_EQ(cases[0].golden, dir_ / "a.golden.png");
@@ -148,7 +160,7 @@ TEST_F(Manifest, DirectoryConventionFindsScenesBesideGoldens) {
 
     std::ofstream(dir_ / "b.check.json") << R"({"setting": {}})";
     try {
-        discover_cases(dir_);
+        discover_cases(dir_, settable);
         FAIL() << "expected an error";
     } catch (const ManifestError& e) {
         EXPECT_EQ(std::string(e.what()),

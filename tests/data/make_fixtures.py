@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hand-made glTF fixtures of tests/scene/gltf_loader_test.cpp into tests/data/gltf/.
+"""Writes the hand-made glTF fixtures of tests/scene/gltf_*_test.cpp into tests/data/gltf/.
 
 Each fixture exercises one loader feature with a triangle or two whose values the test knows
 exactly. The output is checked in; run this script (Python 3, standard library only) only to
@@ -639,11 +639,11 @@ def mesh_glb():
     g.write_glb("mesh.glb")
 
 
-# --- Broken files: each must make load_gltf throw glint::Error --------------------------------
+# --- Broken files (bad/): each must make load_gltf throw glint::Error ---------------------------
 
 
 def errors():
-    write_text("bad_json.gltf", '{"asset": {"version": "2.0"}, "nodes": [\n')
+    write_text(bad("invalid_json.gltf"), '{"asset": {"version": "2.0"}, "nodes": [\n')
 
     # Index 3 into a 3-vertex triangle.
     g = Gltf()
@@ -651,7 +651,7 @@ def errors():
     prim["indices"] = g.indices(UNSIGNED_SHORT, [0, 1, 3])
     g.mesh([prim])
     g.scene([g.node(mesh=0)])
-    g.write_datauri("bad_index.gltf")
+    g.write_datauri(bad("index_out_of_range.gltf"))
 
     # POSITION claims 4 vertices in a bufferView holding 3.
     g = Gltf()
@@ -659,14 +659,14 @@ def errors():
     g.doc["accessors"][prim["attributes"]["POSITION"]]["count"] = 4
     g.mesh([prim])
     g.scene([g.node(mesh=0)])
-    g.write_datauri("bad_accessor_range.gltf")
+    g.write_datauri(bad("accessor_range.gltf"))
 
     # An 8-byte stride under 12-byte VEC3 float positions.
     g = Gltf()
     view = g.view(pack(FLOAT, flat(TRI) + [0] * 3), stride=8, target=ARRAY_BUFFER)
     g.mesh([{"attributes": {"POSITION": g.accessor(view, FLOAT, 3, "VEC3", bounds=TRI)}}])
     g.scene([g.node(mesh=0)])
-    g.write_datauri("bad_stride.gltf")
+    g.write_datauri(bad("position_stride_too_small.gltf"))
 
     # Node 0 -> node 1 -> node 0.
     g = Gltf()
@@ -674,7 +674,7 @@ def errors():
     g.node(name="a", mesh=0, children=[1])
     g.node(name="b", children=[0])
     g.scene([0])
-    g.write_datauri("bad_cycle.gltf")
+    g.write_datauri(bad("cycle.gltf"))
 
     # A required extension glint does not implement.
     g = Gltf()
@@ -682,7 +682,7 @@ def errors():
     g.scene([g.node(mesh=0)])
     g.doc["extensionsUsed"] = ["EXT_meshopt_compression"]
     g.doc["extensionsRequired"] = ["EXT_meshopt_compression"]
-    g.write_datauri("bad_extension.gltf")
+    g.write_datauri(bad("required_extension.gltf"))
 
     # A perspective camera with a zero field of view.
     g = Gltf()
@@ -691,12 +691,13 @@ def errors():
     g.node(mesh=0)
     g.node(name="broken_cam", camera=0)
     g.scene([0, 1])
-    g.write_datauri("bad_camera.gltf")
+    g.write_datauri(bad("camera_yfov_zero.gltf"))
 
 
 # --- Bad-input corpus (bad/): malformed files the loader must refuse or survive -----------------
 # Fatal cases must throw one precise glint::Error; recoverable ones (named "warn_*") must load with
-# a warning and keep the good geometry. Each is described beside its test in gltf_loader_test.cpp.
+# a warning and keep the good geometry. Each is described beside its test in gltf_*_test.cpp.
+# Its fuzz_* files are libFuzzer reproducers (tests/fuzz), kept as found: this does not write them.
 
 BAD = "bad"
 
@@ -891,7 +892,6 @@ def bad_cameras():
 
 
 def bad_inputs():
-    os.makedirs(os.path.join(OUT, BAD), exist_ok=True)
     bad_glb()
     bad_accessors()
     bad_files()
@@ -901,7 +901,7 @@ def bad_inputs():
 
 
 def main():
-    os.makedirs(OUT, exist_ok=True)
+    os.makedirs(os.path.join(OUT, BAD), exist_ok=True)
     triangle_datauri()
     external_buffer()
     no_indices()

@@ -1,4 +1,4 @@
-#include "app/frame_region.h"
+#include "frame/frame_region.h"
 
 #include <gtest/gtest.h>
 
@@ -25,21 +25,27 @@ TEST(TileArgument, ParsesIndexBelowCount) {
         EXPECT_FALSE(parse_tile(bad)) << "'" << bad << "'";
 }
 
+/// What render_window reads of `glint render`'s arguments.
+struct WindowRequest {
+    std::optional<PixelWindow> region;
+    std::optional<TileChoice> tile;
+};
+
 TEST(RenderWindow, WholeFrameRegionOrTile) {
-    RenderArgs args;
-    EXPECT_EQ(render_window(args, 64, 36), (PixelWindow{0, 0, 64, 36}));
+    WindowRequest args;
+    EXPECT_EQ(render_window(args.region, args.tile, 64, 36), (PixelWindow{0, 0, 64, 36}));
     args.region = PixelWindow{10, 20, 64, 36};  // Up to the last row and column is inside.
-    EXPECT_EQ(render_window(args, 64, 36), (PixelWindow{10, 20, 64, 36}));
+    EXPECT_EQ(render_window(args.region, args.tile, 64, 36), (PixelWindow{10, 20, 64, 36}));
     args.region.reset();
     args.tile = TileChoice{1, 3};
-    EXPECT_EQ(render_window(args, 64, 36), (PixelWindow{21, 0, 42, 36}));
+    EXPECT_EQ(render_window(args.region, args.tile, 64, 36), (PixelWindow{21, 0, 42, 36}));
 }
 
 TEST(RenderWindow, RegionOutsideTheFrameIsAUsageError) {
-    RenderArgs args;
+    WindowRequest args;
     args.region = PixelWindow{0, 0, 65, 36};
     try {
-        render_window(args, 64, 36);
+        render_window(args.region, args.tile, 64, 36);
         FAIL() << "no error";
     } catch (const UsageError& e) {
         EXPECT_STREQ(e.what(),
@@ -47,15 +53,15 @@ TEST(RenderWindow, RegionOutsideTheFrameIsAUsageError) {
                      "are needed)");
     }
     args.region = PixelWindow{0, 30, 10, 37};
-    EXPECT_THROW(render_window(args, 64, 36), UsageError);
+    EXPECT_THROW(render_window(args.region, args.tile, 64, 36), UsageError);
 }
 
 TEST(RenderWindow, TooManyTilesIsAUsageError) {
-    RenderArgs args;
+    WindowRequest args;
     args.tile = TileChoice{0, 17};
-    EXPECT_THROW(render_window(args, 4, 4), UsageError);
+    EXPECT_THROW(render_window(args.region, args.tile, 4, 4), UsageError);
     args.tile = TileChoice{15, 16};
-    EXPECT_EQ(render_window(args, 4, 4), (PixelWindow{3, 3, 4, 4}));
+    EXPECT_EQ(render_window(args.region, args.tile, 4, 4), (PixelWindow{3, 3, 4, 4}));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "app/part_check.h"
+#include "frame/part_check.h"
 
 #include <gtest/gtest.h>
 

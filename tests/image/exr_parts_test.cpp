@@ -54,14 +54,14 @@ TEST(ExrParts, AssembledFramePutsEveryPartInPlace) {
     const ChannelImage frame = assemble_parts(parts);
     ASSERT_EQ(frame.width, 6);
     ASSERT_EQ(frame.height, 5);
-    const int r = frame.channel("R"), g = frame.channel("G"), z = frame.channel("Z");
+    const int r = frame.find("R"), g = frame.find("G"), z = frame.find("Z");
     ASSERT_GE(r, 0);
-    EXPECT_EQ(frame.channel("nope"), -1);
+    EXPECT_EQ(frame.find("nope"), -1);
     for (int y = 0; y < 5; ++y)
         for (int x = 0; x < 6; ++x) {
-            EXPECT_EQ(frame.at(x, y, r), float(x)) << x << "," << y;
-            EXPECT_EQ(frame.at(x, y, g), float(y)) << x << "," << y;
-            EXPECT_EQ(frame.at(x, y, z), 7.0f);
+            EXPECT_EQ(frame.at(std::size_t(y) * 6 + std::size_t(x), r), float(x)) << x << "," << y;
+            EXPECT_EQ(frame.at(std::size_t(y) * 6 + std::size_t(x), g), float(y)) << x << "," << y;
+            EXPECT_EQ(frame.at(std::size_t(y) * 6 + std::size_t(x), z), 7.0f);
         }
 
     const fs::path out = temp_dir() / "frame.exr";

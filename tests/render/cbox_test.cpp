@@ -46,9 +46,8 @@ Film render_cbox(int spp, int max_depth) {
     const Scene scene = load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf", {1});
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const AreaLights lights(scene);
     const Environment black;
-    const PathIntegrator integrator(tracer, lights, black, PathOptions{max_depth, false, {}});
+    const PathIntegrator integrator(tracer, black, PathOptions{max_depth, false, {}});
     RenderOptions options;
     options.width = options.height = 256;
     options.spp = spp;

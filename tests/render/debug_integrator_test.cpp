@@ -94,9 +94,7 @@ TEST(Tracer, BlendedSurfacesLetThroughOneMinusAlphaOfTheRays) {
 
     // Through the path tracer, the floor at alpha 0.3 shows 30% of its own colour over the
     // black below it, under a white sky.
-    const AreaLights lights(scene);
-    const PathIntegrator path(tracer, lights, Environment(glm::vec3(1.0f)),
-                              PathOptions{0, false, {}});
+    const PathIntegrator path(tracer, Environment(glm::vec3(1.0f)), PathOptions{0, false, {}});
     double coverage = 0;
     for (int i = 0; i < n; ++i) coverage += trace(path, down, uint32_t(i)).hit ? 1.0 : 0.0;
     EXPECT_NEAR(coverage / n, 0.3, 0.01);

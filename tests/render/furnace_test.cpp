@@ -48,8 +48,7 @@ Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0
     const Scene scene = sphere(material);
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const AreaLights lights(scene);
-    const PathIntegrator integrator(tracer, lights, Environment{glm::vec3(1.0f)},
+    const PathIntegrator integrator(tracer, Environment{glm::vec3(1.0f)},
                                     PathOptions{64, false, {}});
     CameraSpec spec;
     spec.projection = Projection::orthographic;

@@ -1,4 +1,4 @@
-#include "image/pixel_accumulator.h"
+#include "render/pixel_accumulator.h"
 
 #include <gtest/gtest.h>
 

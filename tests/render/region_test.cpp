@@ -32,9 +32,7 @@ class Region : public ::testing::Test {
     Scene scene_ = load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf", {1});
     Bvh bvh_{scene_triangles(scene_)};
     Tracer tracer_{scene_, bvh_};
-    AreaLights lights_{scene_};
-    PathIntegrator integrator_{tracer_, lights_, Environment{glm::vec3(0.0f)},
-                               PathOptions{5, false, {}}};
+    PathIntegrator integrator_{tracer_, Environment{glm::vec3(0.0f)}, PathOptions{5, false, {}}};
 };
 
 TEST_F(Region, FilmHoldsTheRegionWithTheFullFramesBits) {

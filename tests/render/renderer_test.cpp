@@ -155,9 +155,8 @@ TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment env{glm::vec3(3.0f)};
-    const AreaLights lights(scene);
     const DirectIntegrator direct(tracer, env);
-    const PathIntegrator path(tracer, lights, env, PathOptions{8, false, {}});
+    const PathIntegrator path(tracer, env, PathOptions{8, false, {}});
     const Ray down{{1.5f, 5, 1.5f}, {0, -1, 0}};
     for (const Integrator* integrator :
          {static_cast<const Integrator*>(&direct), static_cast<const Integrator*>(&path)}) {

@@ -1,0 +1,238 @@
+// Materials and their textures (src/scene/gltf_materials.cpp): core factors and textures,
+// samplers, the KHR_materials_* extensions, and images that cannot be read. Fixtures in
+// tests/data/gltf/ (regenerate them with tests/data/make_fixtures.py).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene/gltf_test_helpers.h"
+
+namespace glint {
+namespace {
+
+// --- Materials and textures -------------------------------------------------------------------
+
+/// The sRGB transfer function's inverse (IEC 61966-2-1), in double for a reference value.
+float srgb_to_linear(int byte) {
+    const double c = byte / 255.0;
+    return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+TEST(GltfLoader, Materials) {
+    const Scene s = load("materials.gltf");
+    expect_consistent(s);
+    EXPECT_TRUE(s.warnings.empty());
+    ASSERT_EQ(s.materials.size(), 3u);
+    EXPECT_EQ(s.triangle_materials, (std::vector<uint32_t>{0, 1, 2}));
+
+    const Material& masked = s.materials[0];
+    EXPECT_EQ(masked.name, "masked");
+    EXPECT_TRUE(near(masked.base_color_factor, glm::vec4(1, 0.5f, 0.25f, 0.75f)));
+    EXPECT_FLOAT_EQ(masked.metallic_factor, 0.25f);
+    EXPECT_FLOAT_EQ(masked.roughness_factor, 0.625f);
+    EXPECT_EQ(masked.alpha_mode, AlphaMode::mask);
+    EXPECT_FLOAT_EQ(masked.alpha_cutoff, 0.3f);
+    EXPECT_TRUE(masked.double_sided);
+    EXPECT_EQ(masked.base_color_texture.texture, 0);
+    EXPECT_EQ(masked.base_color_texture.texcoord, 1);
+    EXPECT_EQ(masked.emissive_texture.texture, -1);
+    EXPECT_TRUE(near(masked.emissive_factor, glm::vec3(0)));
+    EXPECT_FLOAT_EQ(masked.emissive_strength, 1.0f);
+
+    const Material& glow = s.materials[1];
+    EXPECT_EQ(glow.name, "glow");
+    EXPECT_TRUE(near(glow.emissive_factor, glm::vec3(1, 0.5f, 0)));
+    EXPECT_FLOAT_EQ(glow.emissive_strength, 4.0f);
+    EXPECT_EQ(glow.alpha_mode, AlphaMode::blend);
+    EXPECT_FLOAT_EQ(glow.alpha_cutoff, 0.5f);
+    EXPECT_FALSE(glow.double_sided);
+    EXPECT_EQ(glow.base_color_texture.texture, -1);
+    EXPECT_EQ(glow.emissive_texture.texture, 0);  // Same glTF texture, same colour space: shared.
+    EXPECT_EQ(glow.emissive_texture.texcoord, 0);
+    EXPECT_TRUE(near(glow.base_color_factor, glm::vec4(1)));
+    EXPECT_FLOAT_EQ(glow.metallic_factor, 1.0f);
+    EXPECT_FLOAT_EQ(glow.roughness_factor, 1.0f);
+
+    const Material& fallback = s.materials[2];
+    EXPECT_EQ(fallback.name, "(default)");
+    EXPECT_TRUE(near(fallback.base_color_factor, glm::vec4(1)));
+    EXPECT_EQ(fallback.alpha_mode, AlphaMode::opaque);
+    EXPECT_EQ(fallback.base_color_texture.texture, -1);
+
+    ASSERT_EQ(s.textures.size(), 1u);
+    const Texture& tex = s.textures[0];
+    EXPECT_EQ(tex.image, 0u);
+    EXPECT_EQ(tex.sampler.wrap_s, Wrap::clamp_to_edge);
+    EXPECT_EQ(tex.sampler.wrap_t, Wrap::mirrored_repeat);
+    EXPECT_EQ(tex.sampler.mag_filter, Filter::nearest);
+    EXPECT_EQ(tex.sampler.min_filter, Filter::linear);
+
+    // The 2x2 PNG, decoded from sRGB to linear; alpha stays linear.
+    ASSERT_EQ(s.images.size(), 1u);
+    const RgbaImage& img = s.images[0];
+    ASSERT_EQ(img.width, 2);
+    ASSERT_EQ(img.height, 2);
+    ASSERT_EQ(img.pixels.size(), 4u);
+    const float s128 = srgb_to_linear(128);
+    EXPECT_NEAR(s128, 0.2158605f, 1e-6f);
+    constexpr float tol = 1e-5f;  // OpenImageIO converts with a fast pow, good to ~1e-6.
+    EXPECT_TRUE(near(img.at(0, 0), glm::vec4(s128, 0, 1, 1), tol));
+    EXPECT_TRUE(near(img.at(1, 0), glm::vec4(1, s128, 0, 1), tol));
+    EXPECT_TRUE(near(img.at(0, 1), glm::vec4(0, 0, 0, 128 / 255.0f), tol));
+    EXPECT_TRUE(near(img.at(1, 1),
+                     glm::vec4(srgb_to_linear(64), srgb_to_linear(191), srgb_to_linear(32), 1),
+                     tol));
+
+    // TEXCOORD_1 of the first primitive, which the base colour texture reads.
+    EXPECT_TRUE(near(s.texcoords1[0], glm::vec2(0.5f, 0.5f)));
+    EXPECT_TRUE(near(s.texcoords1[1], glm::vec2(0.75f, 0.5f)));
+    EXPECT_TRUE(near(s.texcoords1[2], glm::vec2(0.5f, 0.75f)));
+    EXPECT_TRUE(near(s.texcoords0[1], glm::vec2(1, 0)));
+    EXPECT_TRUE(near(s.texcoords0[2], glm::vec2(0, 1)));
+}
+
+TEST(GltfLoader, MaterialExtensionsAndCoreTextures) {
+    const Scene s = load("material_extensions.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.materials.size(), 5u);
+    // extensionsUsed: the supported ones once each, in file order; the unknown one warns.
+    EXPECT_EQ(s.stats.extensions,
+              (std::vector<std::string>{"KHR_materials_ior", "KHR_materials_specular",
+                                        "KHR_materials_transmission", "KHR_materials_volume"}));
+
+    const Material& e = s.materials[0];
+    EXPECT_EQ(e.name, "everything");
+    EXPECT_FLOAT_EQ(e.metallic_factor, 0.5f);
+    EXPECT_FLOAT_EQ(e.roughness_factor, 0.8f);
+    // Every data slot shares the linear decoding of glTF texture 0; the specular colour is sRGB.
+    for (const TextureRef* t : {&e.metallic_roughness_texture, &e.normal_texture,
+                                &e.occlusion_texture, &e.specular_texture, &e.transmission_texture})
+        EXPECT_EQ(t->texture, 0);
+    EXPECT_EQ(e.specular_color_texture.texture, 1);
+    EXPECT_EQ(e.normal_texture.texcoord, 1);
+    EXPECT_FLOAT_EQ(e.normal_scale, 0.5f);
+    EXPECT_FLOAT_EQ(e.occlusion_strength, 0.25f);
+    EXPECT_FLOAT_EQ(e.ior, 1.33f);
+    EXPECT_FLOAT_EQ(e.specular_factor, 0.5f);
+    EXPECT_TRUE(near(e.specular_color_factor, glm::vec3(1, 0.5f, 0.25f)));
+    EXPECT_FLOAT_EQ(e.transmission_factor, 0.75f);
+    EXPECT_FLOAT_EQ(e.thickness_factor, 0.2f);
+    EXPECT_FALSE(e.thin_walled());
+    EXPECT_FLOAT_EQ(e.attenuation_distance, 3.0f);
+    EXPECT_TRUE(near(e.attenuation_color, glm::vec3(0.9f, 0.8f, 0.7f)));
+    EXPECT_EQ(e.extensions,
+              (std::vector<std::string>{"KHR_materials_ior", "KHR_materials_specular",
+                                        "KHR_materials_transmission", "KHR_materials_volume"}));
+
+    const Material& thin = s.materials[1];
+    EXPECT_FLOAT_EQ(thin.transmission_factor, 1.0f);
+    EXPECT_EQ(thin.transmission_texture.texture, -1);
+    EXPECT_TRUE(thin.thin_walled());  // No KHR_materials_volume: a thin wall.
+    EXPECT_FLOAT_EQ(thin.ior, 1.5f);
+    EXPECT_FLOAT_EQ(thin.specular_factor, 1.0f);
+    EXPECT_EQ(thin.metallic_roughness_texture.texture, -1);
+    EXPECT_EQ(thin.normal_texture.texture, -1);
+    EXPECT_FLOAT_EQ(thin.normal_scale, 1.0f);
+    EXPECT_FLOAT_EQ(thin.occlusion_strength, 1.0f);
+
+    // Out-of-range values fall back to the defaults, each with one warning.
+    const Material& bad = s.materials[2];
+    EXPECT_FLOAT_EQ(bad.ior, 1.5f);
+    EXPECT_FLOAT_EQ(bad.specular_factor, 1.0f);
+    EXPECT_TRUE(bad.thin_walled());
+    const std::string file = fixture("material_extensions.gltf").string();
+    EXPECT_EQ(s.warnings,
+              (std::vector<std::string>{
+                  file + ": extension EXT_glint_unknown is not supported; ignored",
+                  file + ": material 2 'bad_values': KHR_materials_ior ior 0.5 is not >= 1; 1.5 "
+                         "used",
+                  file + ": material 2 'bad_values': specularFactor must be a number >= 0; 1 "
+                         "used"}));
+
+    // The samplers' minFilters: unset = trilinear, then NEAREST, LINEAR (no mipmaps) and the
+    // three mipmap modes.
+    const Material& m = s.materials[3];
+    struct Expected {
+        const TextureRef& ref;
+        Filter min;
+        MipFilter mip;
+    };
+    for (const Expected& x :
+         {Expected{e.normal_texture, Filter::linear, MipFilter::linear},
+          Expected{m.base_color_texture, Filter::nearest, MipFilter::none},
+          Expected{m.emissive_texture, Filter::linear, MipFilter::none},
+          Expected{m.normal_texture, Filter::nearest, MipFilter::nearest},
+          Expected{m.occlusion_texture, Filter::linear, MipFilter::nearest},
+          Expected{m.transmission_texture, Filter::linear, MipFilter::linear}}) {
+        const TextureSampler& sampler = s.textures.at(x.ref.texture).sampler;
+        EXPECT_EQ(sampler.min_filter, x.min) << "texture " << x.ref.texture;
+        EXPECT_EQ(sampler.mip_filter, x.mip) << "texture " << x.ref.texture;
+    }
+    EXPECT_EQ(s.textures.at(e.normal_texture.texture).sampler.mag_filter, Filter::nearest);
+
+    // Two decodings of the one 2x2 image (linear and sRGB), each with its 1x1 mipmap level.
+    ASSERT_EQ(s.images.size(), 2u);
+    ASSERT_EQ(s.mip_levels.size(), 2u);
+    EXPECT_TRUE(near(s.images[0].at(0, 0), glm::vec4(0.2f, 0.4f, 0.6f, 0.8f), 1e-6f));
+    EXPECT_TRUE(near(s.images[1].at(0, 0),
+                     glm::vec4(srgb_to_linear(51), srgb_to_linear(102), srgb_to_linear(153), 0.8f),
+                     1e-5f));
+    for (const auto& levels : s.mip_levels) {
+        ASSERT_EQ(levels.size(), 1u);
+        EXPECT_EQ(levels[0].width, 1);
+        EXPECT_EQ(levels[0].height, 1);
+    }
+    // Texels (0,0) .. (1,1) of the linear image are 0.2/0.4/0.6/0.8, 1, 0 and 128/255.
+    const float mean_r = (0.2f + 1.0f + 0.0f + 128 / 255.0f) / 4;
+    EXPECT_NEAR(s.mip_levels[0][0].pixels[0].r, mean_r, 1e-5f);
+}
+
+// --- Unreadable images: the texture is dropped, the geometry kept ---
+
+void expect_untextured_quad(const std::string& name, const std::string& phrase) {
+    SCOPED_TRACE(name);
+    const Scene s = load("bad/" + name);
+    expect_quad(s);
+    expect_one_warning(s, name, phrase);
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].base_color_texture.texture, -1);
+    EXPECT_TRUE(s.images.empty());
+    EXPECT_TRUE(s.textures.empty());
+}
+
+TEST(GltfBadInput, MissingImageFileWarns) {
+    expect_untextured_quad("warn_missing_image.gltf",
+                           "image 0 'missing.png': file not found; texture ignored");
+}
+
+TEST(GltfBadInput, GarbageImageWarns) {
+    expect_untextured_quad("warn_garbage_image.gltf",
+                           "image 0 'garbage.png': unrecognised image format; texture ignored");
+}
+
+TEST(GltfBadInput, CorruptPngWarns) {
+    expect_untextured_quad("warn_corrupt_image.gltf",
+                           "image 0 'corrupt.png': cannot decode image: PNG read error");
+}
+
+TEST(GltfBadInput, HugeImageIsNotAllocated) {
+    // The header declares 10^6 x 10^6 pixels (16 TB as float RGBA); only the header is read.
+    const long long before = peak_rss_bytes();
+    expect_untextured_quad("warn_huge_image.gltf",
+                           "image 0 'huge.png': image size 1000000x1000000 is too large");
+    EXPECT_LT(peak_rss_bytes() - before, 256ll << 20);
+}
+
+// --- Bad-input corpus: material extensions ---
+
+TEST(GltfBadInput, TextureIndexBeyondIntInAMaterialExtension) {
+    expect_load_error("bad/extension_texture_index_huge.gltf",
+                      "material 0: texture 2147483647 does not exist");
+}
+
+}  // namespace
+}  // namespace glint

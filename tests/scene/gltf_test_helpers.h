@@ -1,0 +1,155 @@
+#pragma once
+
+// Shared by the glTF loader tests (tests/scene/gltf_*_test.cpp, one per file of src/scene/gltf_*):
+// the fixtures of tests/data/gltf/ (regenerate them with tests/data/make_fixtures.py), tolerant
+// comparisons, and the checks of loaded scenes, failures and warnings they all make.
+
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <ostream>
+#include <string>
+
+#include "base/error.h"
+#include "scene/gltf_loader.h"
+
+namespace glm {
+// Lets GoogleTest print triangles in failure messages.
+inline void PrintTo(const uvec3& v, std::ostream* os) {
+    *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+}  // namespace glm
+
+namespace glint {
+
+inline constexpr float eps = 1e-6f;
+
+inline std::filesystem::path fixture(const std::string& name) {
+    return std::filesystem::path(GLINT_SOURCE_DIR) / "tests" / "data" / "gltf" / name;
+}
+
+inline Scene load(const std::string& name, const LoadOptions& options = {}) {
+    return load_gltf(fixture(name), options);
+}
+
+/// Component-wise |a - b| <= tol for glm vectors, with both printed on failure.
+template <int N>
+::testing::AssertionResult near(const glm::vec<N, float>& actual,
+                                const glm::vec<N, float>& expected, float tol = eps) {
+    bool ok = true;
+    for (int i = 0; i < N; ++i) ok = ok && std::abs(actual[i] - expected[i]) <= tol;
+    if (ok) return ::testing::AssertionSuccess();
+    auto str = [](const glm::vec<N, float>& v) {
+        std::string s = "(";
+        for (int i = 0; i < N; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+        return s + ")";
+    };
+    return ::testing::AssertionFailure() << "actual " << str(actual) << " vs expected "
+                                         << str(expected) << " (tol " << tol << ")";
+}
+
+/// The same triangle with the same winding: equal up to a cyclic rotation of its corners.
+inline bool same_cycle(const glm::uvec3& a, const glm::uvec3& b) {
+    return a == b || a == glm::uvec3(b.y, b.z, b.x) || a == glm::uvec3(b.z, b.x, b.y);
+}
+
+/// The unit geometric normal cross(p1 - p0, p2 - p0) of triangle i.
+inline glm::vec3 geometric_normal(const Scene& s, std::size_t i) {
+    const Triangle t = s.triangle(i);
+    return glm::normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
+}
+
+inline bool contains(const std::string& haystack, const std::string& needle) {
+    return haystack.find(needle) != std::string::npos;
+}
+
+/// Loading `name` must throw glint::Error naming the file and saying `phrase`.
+inline void expect_load_error(const std::string& name, const std::string& phrase,
+                              const LoadOptions& options = {}) {
+    SCOPED_TRACE(name);
+    try {
+        load(name, options);
+        ADD_FAILURE() << "no exception";
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        EXPECT_TRUE(contains(msg, name)) << msg;
+        EXPECT_TRUE(contains(msg, phrase)) << "expected '" << phrase << "' in: " << msg;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "threw something other than glint::Error: " << e.what();
+    }
+}
+
+/// Every array that is per vertex or per triangle has the right length.
+inline void expect_consistent(const Scene& s) {
+    const std::size_t n = s.positions.size();
+    EXPECT_EQ(s.normals.size(), n);
+    EXPECT_EQ(s.texcoords0.size(), n);
+    EXPECT_EQ(s.texcoords1.size(), n);
+    EXPECT_EQ(s.colors.size(), n);
+    EXPECT_EQ(s.triangle_materials.size(), s.triangles.size());
+    ASSERT_FALSE(s.materials.empty());
+    for (const glm::uvec3& t : s.triangles) {
+        EXPECT_LT(t.x, n);
+        EXPECT_LT(t.y, n);
+        EXPECT_LT(t.z, n);
+    }
+    for (uint32_t m : s.triangle_materials) EXPECT_LT(m, s.materials.size());
+}
+
+// === Bad-input corpus (tests/data/gltf/bad/, written by make_fixtures.py's bad_inputs()) =======
+// Fatal cases throw one glint::Error whose message is a single line "<file>: <where>: <what>";
+// recoverable cases ("warn_*" and the degenerate triangles) load with one warning and keep
+// every good triangle, and render without dropped samples.
+
+/// The message of the glint::Error that loading bad/`name` throws ("" and a failure if none).
+inline std::string bad_input_error(const std::string& name) {
+    try {
+        load("bad/" + name);
+        ADD_FAILURE() << name << ": loaded without an error";
+    } catch (const Error& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << name << ": threw something other than glint::Error: " << e.what();
+    }
+    return "";
+}
+
+/// Loading bad/`name` fails with the one-line "<path>: ..." message containing `phrase`.
+inline void expect_bad_input(const std::string& name, const std::string& phrase) {
+    SCOPED_TRACE(name);
+    const std::string msg = bad_input_error(name);
+    EXPECT_EQ(msg.rfind(fixture("bad/" + name).string() + ": ", 0), 0u) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_TRUE(contains(msg, phrase)) << "expected '" << phrase << "' in: " << msg;
+}
+
+/// The scene has exactly one warning, naming the file and containing `phrase`.
+inline void expect_one_warning(const Scene& s, const std::string& name, const std::string& phrase) {
+    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
+    EXPECT_EQ(s.warnings[0].rfind(fixture("bad/" + name).string() + ": ", 0), 0u) << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[0], phrase))
+        << "expected '" << phrase << "' in: " << s.warnings[0];
+}
+
+/// The quad the recoverable cases share: two triangles over (0,0,0)-(1,1,0).
+inline void expect_quad(const Scene& s, std::size_t triangles = 2) {
+    expect_consistent(s);
+    EXPECT_EQ(s.triangles.size(), triangles);
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(0, 0, 0)));
+}
+
+/// Peak resident memory of this process so far, in bytes.
+inline long long peak_rss_bytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return (long long)usage.ru_maxrss * 1024;
+}
+
+}  // namespace glint
