@@ -19,6 +19,12 @@ endif()
 # The watertight intersector relies on exact IEEE symmetry (a x b == -(b x a)); fused
 # multiply-adds would break it, so contraction is off everywhere.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# scripts/test builds with warnings as errors, so that the tree stays warning-free; a plain build
+# does not, so that a newer compiler's new warnings do not stop a user's build.
+option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
+if(GLINT_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 option(GLINT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies GLINT_SANITIZE)"
@@ -40,7 +46,7 @@ endif()
 
 # AVX2 and FMA for the BVH's node tests: on by default when the building machine has them (the
 # binary then needs them too); -DGLINT_AVX2=OFF gives a portable SSE2 build, whose slab tests
-# round differently (README, Build options).
+# round differently (docs/performance.md, "Build options").
 include(CheckCXXSourceRuns)
 check_cxx_source_runs(
   "int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
