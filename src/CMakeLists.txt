@@ -36,7 +36,8 @@ add_library(glint_render
   render/punctual_light.cpp render/area_lights.cpp render/path_integrator.cpp
   render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp
   render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
-  render/sky.cpp render/pixel_filter.cpp render/pixel_accumulator.cpp)
+  render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp
+  render/pixel_accumulator.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)
@@ -54,7 +55,8 @@ add_library(glint_check
 target_link_libraries(glint_check PUBLIC glint_image PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(glint_app
-  app/cli.cpp app/cli_checks.cpp app/render_flags.cpp app/render_command.cpp app/info_command.cpp app/progress_display.cpp
+  app/cli.cpp app/cli_checks.cpp app/render_flags.cpp app/render_outputs.cpp
+  app/render_command.cpp app/info_command.cpp app/progress_display.cpp
   app/interrupt_watcher.cpp app/bench_command.cpp app/environment_setup.cpp
   app/render_settings.cpp app/merge_command.cpp app/check_command.cpp app/stage_times.cpp)
 target_link_libraries(glint_app PUBLIC glint_render glint_frame glint_bench glint_check

@@ -35,15 +35,15 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
            render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp
            render/film_render_test.cpp render/pixel_accumulator_test.cpp
-           render/loaded_scene_test.cpp)
+           render/loaded_scene_test.cpp render/framing_test.cpp render/studio_test.cpp)
 target_link_libraries(render_test PRIVATE glint_render)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/exr_parts_test.cpp)
 target_link_libraries(image_test PRIVATE glint_image)
 glint_test(frame_test frame/frame_tiling_test.cpp frame/frame_region_test.cpp
            frame/part_check_test.cpp)
 target_link_libraries(frame_test PRIVATE glint_frame)
-glint_test(app_test app/render_settings_test.cpp app/render_flags_test.cpp app/stage_times_test.cpp
-           app/environment_setup_test.cpp)
+glint_test(app_test app/render_settings_test.cpp app/render_flags_test.cpp app/render_outputs_test.cpp
+           app/stage_times_test.cpp app/environment_setup_test.cpp)
 target_link_libraries(app_test PRIVATE glint_app CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::OIIO)
 glint_test(scene_test scene/gltf_file_test.cpp scene/gltf_accessors_test.cpp
@@ -82,6 +82,9 @@ target_link_libraries(environment_test PRIVATE glint_render PkgConfig::OIIO)
 add_test(NAME cli_env COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/env_cli_test.sh $<TARGET_FILE:glint>
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/cli_env)
 set_tests_properties(cli_env PROPERTIES TIMEOUT 300)
+add_test(NAME batch_turntable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/batch_turntable_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/batch_turntable)
+set_tests_properties(batch_turntable PROPERTIES TIMEOUT 300)
 # One frame rendered in parts (--tile, --region) and merged: bit-identical to a full render;
 # merge refuses gaps, overlaps and mismatched settings. The second runs the parts under GNU
 # parallel and is skipped (exit 77) when parallel is not installed.

@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "base/error.h"
 #include "bench/bench_runner.h"
+#include "render/framing.h"
 #include "scene/gltf_loader.h"
 
 namespace glint {
@@ -97,8 +98,8 @@ int run_bench(const BenchArgs& args) {
     settings.repeat = args.repeat;
     settings.split_budget = args.split_budget;
     const float aspect = float(args.width) / float(args.height);
-    const CameraSpec camera = scene.cameras.empty() ? framing_camera(scene.bounds, aspect)
-                                                    : select_camera(scene, args.camera);
+    const CameraSpec camera =
+        scene.cameras.empty() ? framing_camera(scene, {aspect}) : select_camera(scene, args.camera);
     const BenchReport report = run_bench(scene, camera, settings);
     if (!args.json) {
         print_table(report);

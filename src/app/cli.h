@@ -23,11 +23,23 @@ struct EnvironmentArgs {
     float sun_elevation_degrees = 35.0f;  ///< --sun-elevation, for Kind::sky.
 };
 
+/// What --background asked for (its "transparent" sets RenderArgs::transparent instead).
+struct BackgroundArgs {
+    enum class Kind { automatic, env, color };
+    /// automatic: a neutral grey behind the default studio lighting, else the environment.
+    Kind kind = Kind::automatic;
+    glm::vec3 color{0.0f};  ///< Kind::color: linear radiance.
+};
+
 /// `glint render` arguments.
 struct RenderArgs {
-    std::filesystem::path scene;
-    std::filesystem::path output;
-    int width = 0, height = 0;  ///< 0 = the camera's default resolution.
+    /// The inputs: one scene, or a batch rendered each to `output`/NAME.FORMAT.
+    std::vector<std::filesystem::path> scenes;
+    std::filesystem::path scene;   ///< The scene being rendered (one of `scenes`).
+    std::filesystem::path output;  ///< An image, a name with a run of # (--turntable), a folder.
+    bool batch = false;            ///< `output` is a folder (several scenes, or it ends in /).
+    std::string format = "png";    ///< --format of a batch's images: png or exr.
+    int width = 0, height = 0;     ///< 0 = the camera's default resolution.
     int spp = 16;
     int threads = 0;
     std::string camera = "0";
@@ -50,6 +62,9 @@ struct RenderArgs {
     float noise = 0.0f;                 ///< --noise: adaptive sampling threshold; 0 = off.
     double time = 0.0;                  ///< --time: render budget in seconds; 0 = off.
     float split_budget = 0.0f;          ///< --split-budget: BVH pre-splitting; 0 = off.
+    BackgroundArgs background;          ///< --background: what escaped camera rays show.
+    bool fit = false;                   ///< --fit: move the scene's camera to frame the model.
+    int turntable = 0;                  ///< --turntable N: N views orbiting the model; 0 = off.
 };
 
 /// The --spp cap when --noise or --time is given without --spp.

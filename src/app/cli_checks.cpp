@@ -60,6 +60,17 @@ bool parse_environment(const std::string& s, EnvironmentArgs& out) {
     return true;
 }
 
+bool parse_background(const std::string& s, BackgroundArgs& out) {
+    using Kind = BackgroundArgs::Kind;
+    if (s == "env") {
+        out.kind = Kind::env;
+    } else if (s != "transparent") {
+        if (!parse_rgb(s, out.color)) return false;
+        out.kind = Kind::color;
+    }
+    return true;
+}
+
 CLI::Validator finite_in(float lo, float hi) {
     return CLI::Validator(
         [lo, hi](std::string& s) {

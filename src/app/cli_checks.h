@@ -20,6 +20,9 @@ bool parse_resolution(const std::string& s, int& w, int& h);
 /// "-1,0,0" or "1,1" is refused here rather than reported as a missing file.
 bool parse_environment(const std::string& s, EnvironmentArgs& out);
 
+/// Parses --background: "env", "transparent" (which leaves `out` automatic) or "R,G,B".
+bool parse_background(const std::string& s, BackgroundArgs& out);
+
 /// Accepts a finite number in [lo, hi] (CLI::Range lets NaN through).
 CLI::Validator finite_in(float lo, float hi);
 

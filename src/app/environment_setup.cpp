@@ -1,8 +1,10 @@
 #include "app/environment_setup.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
-#include <iostream>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "base/error.h"
 #include "image/image_io.h"
 #include "render/sky.h"
+#include "render/studio.h"
 
 namespace glint {
 namespace {
@@ -42,7 +45,7 @@ RgbaImage read_environment_image(const fs::path& file) {
     }
 }
 
-Environment make_environment(const EnvironmentArgs& args, const Scene& scene, bool quiet) {
+Environment make_environment(const EnvironmentArgs& args, float camera_yaw_degrees) {
     using Kind = EnvironmentArgs::Kind;
     const EnvironmentPlacement placement{args.intensity, args.rotate_degrees};
     switch (args.kind) {
@@ -60,11 +63,22 @@ Environment make_environment(const EnvironmentArgs& args, const Scene& scene, bo
         case Kind::scene_default:
             break;
     }
-    if (default_environment(scene).is_black()) return Environment();
-    if (!quiet)
-        std::cerr << "glint: " << scene.source
-                  << " has no lights; lighting it with a uniform white environment\n";
-    return Environment(glm::vec3(args.intensity));
+    // The studio turns with the camera, so that its key light is always at the viewer's upper
+    // left; --env-rotate turns it further.
+    return Environment::equirect(tabulate_studio(StudioModel{}),
+                                 {args.intensity, camera_yaw_degrees + args.rotate_degrees});
+}
+
+float camera_yaw_degrees(const CameraSpec& camera) {
+    // The horizontal direction from the model to the viewer: the camera's backward axis, or for
+    // a camera looking straight up or down, its image's downward axis.
+    const glm::vec3 back = glm::vec3(camera.to_world[2]);
+    const glm::vec3 down = -glm::vec3(camera.to_world[1]);
+    const glm::vec2 h = std::abs(back.x) + std::abs(back.z) > 1e-3f * glm::length(back)
+                            ? glm::vec2(back.x, back.z)
+                            : glm::vec2(down.x, down.z);
+    if (h == glm::vec2(0.0f)) return 0.0f;
+    return glm::degrees(std::atan2(h.x, h.y));
 }
 
 }  // namespace glint

@@ -1,5 +1,6 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "app/interrupt_watcher.h"
 #include "app/progress_display.h"
 #include "app/render_flags.h"
+#include "app/render_outputs.h"
 #include "app/render_settings.h"
 #include "app/stage_times.h"
 #include "base/error.h"
@@ -20,8 +22,11 @@
 #include "image/image_io.h"
 #include "render/debug_integrator.h"
 #include "render/direct_integrator.h"
+#include "render/framing.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
+#include "render/sampling.h"
+#include "render/studio.h"
 #include "scene/gltf_loader.h"
 
 namespace glint {
@@ -49,15 +54,6 @@ void check_memory(const Scene& scene, const RenderOptions& options, float split_
         throw Error(scene.source + ": rendering " + std::to_string(options.region.width()) + "x" +
                     std::to_string(options.region.height()) + " needs about " + gib(needed) +
                     " but only " + gib(available) + " of memory is available");
-}
-
-/// The scene camera already selected, or one that frames the scene when it has none.
-CameraSpec camera_or_framing(const Scene& scene, const CameraSpec* selected,
-                             const std::string& selector, float aspect) {
-    if (selected) return *selected;
-    if (selector != "0")
-        throw Error(scene.source + ": no camera '" + selector + "' (the scene has no cameras)");
-    return framing_camera(scene.bounds, aspect);
 }
 
 /// The integrator --integrator names; area lights live as long as the integrator.
@@ -91,15 +87,15 @@ RenderOptions render_options(const RenderArgs& args, glm::ivec2 size) {
 }
 
 /// The closing stats line, and what adaptive sampling and the time budget did.
-void print_stats(const RenderArgs& args, const RenderOptions& options, const RenderStats& stats,
-                 std::size_t triangles) {
+void print_stats(const std::filesystem::path& output, const RenderOptions& options,
+                 const RenderStats& stats, std::size_t triangles) {
     const double pixels = double(options.region.pixels());
     std::printf(
         "%s: %dx%d, %d spp, %zu triangles, %.2f s, %.3f Msamples/s, %.2f Mrays/s, peak memory "
         "%zu MiB\n",
-        args.output.string().c_str(), options.width, options.height, stats.spp, triangles,
-        stats.seconds, double(stats.samples) / stats.seconds * 1e-6,
-        double(stats.rays) / stats.seconds * 1e-6, peak_memory() >> 20);
+        output.string().c_str(), options.width, options.height, stats.spp, triangles, stats.seconds,
+        double(stats.samples) / stats.seconds * 1e-6, double(stats.rays) / stats.seconds * 1e-6,
+        peak_memory() >> 20);
     if (options.time_budget > 0.0)
         std::printf("time budget %.3g s: %d passes, %d spp (same image as --spp %d)\n",
                     options.time_budget, stats.passes, stats.spp, stats.spp);
@@ -111,22 +107,33 @@ void print_stats(const RenderArgs& args, const RenderOptions& options, const Ren
                     (unsigned long long)stats.dropped_samples);
 }
 
-}  // namespace
-
-void add_render_options(CLI::App& render, RenderArgs& r) {
-    render.add_option("scene", r.scene, "The .gltf or .glb file")->required();
-    render.add_option("-o,--output", r.output, "Output image; .png (sRGB) or .exr (linear + AOVs)")
-        ->required();
-    add_render_flags(render, r);
-    render.callback([&render, &r] {
-        check_output(r.output, {r.scene}, "scene");
-        // --spp is the cap of an adaptive or budgeted render; unset, it is not the limit.
-        if (render.count("--spp") == 0 && (r.noise > 0.0f || r.time > 0.0)) r.spp = uncapped_spp;
-    });
+/// The view of the scene: its selected camera (moved to frame the model with --fit), else the
+/// automatic framing. With a turntable, fitted so that every turn of the orbit stays in frame.
+CameraSpec choose_view(const RenderArgs& args, const Scene& scene, const CameraSpec* selected,
+                       float aspect, std::span<const float> turns) {
+    const FitOptions fit{aspect, 0.9f, turns};
+    if (selected) return args.fit ? fit_camera(*selected, scene, fit) : *selected;
+    if (args.camera != "0")
+        throw Error(scene.source + ": no camera '" + args.camera + "' (the scene has no cameras)");
+    return framing_camera(scene, fit);
 }
 
-int run_render(const RenderArgs& args) {
-    const InterruptWatcher interrupt;  // First, so every later thread inherits its signal mask.
+/// What escaped camera rays show: --background's colour, the studio's grey backdrop behind
+/// the default lighting (for the path and direct integrators; debugging views keep black
+/// misses), else the environment itself.
+std::optional<glm::vec3> background_radiance(const RenderArgs& args) {
+    using Kind = BackgroundArgs::Kind;
+    if (args.background.kind == Kind::color) return args.background.color;
+    const bool shaded = args.integrator == "path" || args.integrator == "direct";
+    if (args.background.kind == Kind::automatic &&
+        args.environment.kind == EnvironmentArgs::Kind::scene_default && shaded)
+        return glm::vec3(studio_backdrop);
+    return std::nullopt;
+}
+
+/// Renders one scene to args.output (a frame pattern with --turntable). Returns the exit code;
+/// throws Error.
+int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     StageTimes stages;
     stages.start("load");
     const Scene scene = load_gltf(args.scene, {args.scene_index});
@@ -139,62 +146,152 @@ int run_render(const RenderArgs& args) {
     RenderOptions options = render_options(args, size);
     const PixelWindow window = render_window(args.region, args.tile, size.x, size.y);
     options.region = window;
+    options.background = background_radiance(args);
     check_memory(scene, options, args.split_budget);
-    const Camera camera(
-        camera_or_framing(scene, scene_camera, args.camera, float(size.x) / float(size.y)), size.x,
-        size.y);
+    const int frames = std::max(args.turntable, 1);
+    std::vector<float> turns;
+    for (int k = 0; k < args.turntable; ++k) turns.push_back(2.0f * pi * float(k) / float(frames));
+    const CameraSpec view =
+        choose_view(args, scene, scene_camera, float(size.x) / float(size.y), turns);
 
-    // Before the BVH build, so that an unreadable map fails fast.
+    // Before the BVH build, so that an unreadable map fails fast. Only the studio turns with the
+    // camera; a map or the sky stays where the user put it.
     stages.start("environment");
-    const Environment environment = make_environment(args.environment, scene, args.quiet);
-    // Recorded before rendering, so the scene's identity is that of the file just loaded.
-    const FrameInfo frame{window.x0, window.y0, size.x, size.y,
-                          render_settings(args, size.x, size.y)};
+    const bool follows_camera = args.environment.kind == EnvironmentArgs::Kind::scene_default;
+    const Environment first_environment =
+        make_environment(args.environment, camera_yaw_degrees(view));
     stages.start("bvh");
     BvhOptions bvh_options;
     bvh_options.threads = args.threads;  // --threads bounds the build too.
     bvh_options.split_budget = args.split_budget;
     const WideBvh bvh(scene_triangles(scene), bvh_options);
-    stages.start("render");
     const Tracer tracer(scene, bvh);
-    const std::unique_ptr<Integrator> integrator =
-        make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
-
-    ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
-    RenderStats stats;
-    const Film film = render(
-        camera, *integrator, options, &stats, [&](double f) { progress.update(f); },
-        interrupt.token());
-    progress.finish();
+    // Recorded before rendering, so the scene's identity is that of the file just loaded.
+    const ImageAttributes settings = render_settings(args, size.x, size.y);
 
     Tonemap curve = Tonemap::neutral;
     parse_tonemap(args.tonemap, curve);
     const DisplaySettings display{args.exposure, curve, args.transparent};
-    if (!stats.complete) {
-        const int sig = interrupt.signal();
-        if (args.save_partial) {
-            FrameInfo partial = frame;  // So that glint merge refuses it as a part.
-            partial.attributes.emplace_back("glint:partial", "interrupted");
-            write_image(film, args.output, display, partial);
+    for (int k = 0; k < frames; ++k) {
+        const CameraSpec spec = args.turntable ? orbit_camera(view, scene, turns[k]) : view;
+        const std::filesystem::path output =
+            args.turntable ? frame_file(args.output, k, frames) : args.output;
+        stages.start("environment");
+        const Environment environment =
+            follows_camera && k > 0 ? make_environment(args.environment, camera_yaw_degrees(spec))
+                                    : first_environment;
+        FrameInfo frame{window.x0, window.y0, size.x, size.y, settings};
+        if (args.turntable)
+            frame.attributes.emplace_back("glint:turntable_frame", std::to_string(k));
+        stages.start("render");
+        const Camera camera(spec, size.x, size.y);
+        const std::unique_ptr<Integrator> integrator = make_integrator(
+            args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
+        ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
+        RenderStats stats;
+        const Film film = render(
+            camera, *integrator, options, &stats, [&](double f) { progress.update(f); },
+            interrupt.token());
+        progress.finish();
+        if (!stats.complete) {
+            const int sig = interrupt.signal();
+            if (args.save_partial) {
+                frame.attributes.emplace_back("glint:partial", "interrupted");  // merge refuses it.
+                write_image(film, output, display, frame);
+            }
+            std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
+                      << (args.save_partial ? "partial image written to " + output.string()
+                                            : std::string("no image written"))
+                      << '\n';
+            return 128 + sig;
         }
-        std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
-                  << (args.save_partial ? "partial image written to " + args.output.string()
-                                        : std::string("no image written"))
-                  << '\n';
-        return 128 + sig;
-    }
-    stages.start("write");
-    write_image(film, args.output, display, frame);
-    stages.stop();
-
-    if (!args.quiet) {
-        if (window != PixelWindow{0, 0, size.x, size.y})
-            std::printf("%s: region %s of the frame\n", args.output.string().c_str(),
-                        to_string(window).c_str());
-        print_stats(args, options, stats, scene.triangles.size());
+        stages.start("write");
+        write_image(film, output, display, frame);
+        stages.stop();
+        if (!args.quiet) {
+            if (window != PixelWindow{0, 0, size.x, size.y})
+                std::printf("%s: region %s of the frame\n", output.string().c_str(),
+                            to_string(window).c_str());
+            print_stats(output, options, stats, scene.triangles.size());
+        }
     }
     if (args.timings) std::printf("%s\n", stages.summary().c_str());
     return 0;
+}
+
+/// Renders each scene of a batch to its file in the output folder: a scene that fails is
+/// reported in one line and the others still render. Exit 0 when all rendered, else 1 (2 when
+/// a failure was a usage error), 128 + the signal when interrupted.
+int render_batch(const RenderArgs& args, const InterruptWatcher& interrupt) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
+    int code = 0, failed = 0;
+    const int count = int(args.scenes.size());
+    for (int i = 0; i < count; ++i) {
+        RenderArgs one = args;
+        one.scene = args.scenes[std::size_t(i)];
+        one.output = batch_file(args.output, one.scene, args.format);
+        try {
+            const int result = render_scene(one, interrupt);
+            if (result > 2) return result;  // Interrupted: stop the batch.
+        } catch (const UsageError& e) {
+            std::cerr << "glint: error: " << e.what() << '\n';
+            code = 2;
+            ++failed;
+        } catch (const Error& e) {
+            std::cerr << "glint: error: " << e.what() << '\n';
+            code = std::max(code, 1);
+            ++failed;
+        }
+        if (!args.quiet) {
+            const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+            std::fprintf(stderr, "glint: %d of %d files done, %.1f s, ETA %.1f s\n", i + 1, count,
+                         elapsed, elapsed / (i + 1) * (count - i - 1));
+        }
+    }
+    if (!args.quiet || failed)
+        std::printf("batch: %d of %d scenes rendered to %s, %d failed\n", count - failed, count,
+                    args.output.string().c_str(), failed);
+    return code;
+}
+
+}  // namespace
+
+void add_render_options(CLI::App& render, RenderArgs& r) {
+    render
+        .add_option("scenes", r.scenes,
+                    "The .gltf or .glb files (several: a batch into -o FOLDER/)")
+        ->required();
+    render
+        .add_option("-o,--output", r.output,
+                    "Output image; .png (sRGB) or .exr (linear + AOVs); a folder for a batch")
+        ->required();
+    add_render_flags(render, r);
+    render.callback([&render, &r] {
+        namespace fs = std::filesystem;
+        const std::string out = r.output.string();
+        std::error_code ec;
+        r.batch = r.scenes.size() > 1 || (!out.empty() && out.back() == '/') ||
+                  fs::is_directory(r.output, ec);
+        if (r.batch) {
+            const std::string problem = batch_problem(r.output, r.scenes);
+            if (!problem.empty()) throw CLI::ValidationError("-o", problem);
+        } else {
+            if (render.count("--format"))
+                throw CLI::ValidationError(
+                    "--format",
+                    "only for a batch (-o FOLDER/); the extension of -o chooses the type");
+            r.scene = r.scenes.front();
+            check_output(r.output, {r.scene}, "scene");
+        }
+        // --spp is the cap of an adaptive or budgeted render; unset, it is not the limit.
+        if (render.count("--spp") == 0 && (r.noise > 0.0f || r.time > 0.0)) r.spp = uncapped_spp;
+    });
+}
+
+int run_render(const RenderArgs& args) {
+    const InterruptWatcher interrupt;  // First, so every later thread inherits its signal mask.
+    return args.batch ? render_batch(args, interrupt) : render_scene(args, interrupt);
 }
 
 }  // namespace glint

@@ -46,6 +46,20 @@ std::string environment_text(const EnvironmentArgs& env) {
            float_text(env.rotate_degrees);
 }
 
+std::string background_text(const RenderArgs& r) {
+    using Kind = BackgroundArgs::Kind;
+    switch (r.background.kind) {
+        case Kind::automatic:
+            return "auto";
+        case Kind::env:
+            return "env";
+        case Kind::color:
+            break;
+    }
+    const glm::vec3 c = r.background.color;
+    return float_text(c.x) + "," + float_text(c.y) + "," + float_text(c.z);
+}
+
 // The table. Each entry's `add` is the whole of the flag's command-line behaviour; its order is
 // --help's. Flags whose attribute is empty do not change pixel values: threads, the BVH's
 // pre-splitting, what is printed, and which part of the frame is rendered (merge checks that
@@ -229,6 +243,45 @@ constexpr RenderFlag table[] = {
              // Parts of one frame must take the same samples; a clock cannot promise that.
              ->excludes(cli.get_option("--region"))
              ->excludes(cli.get_option("--tile"));
+     }},
+    {"background", Type::string, "glint:background",
+     [](const RenderArgs& r, glm::ivec2) { return background_text(r); }, "0.5,0.5,0.5", "",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option_function<std::string>(
+                "--background",
+                [&r](const std::string& s) {
+                    if (s == "transparent") r.transparent = true;
+                    parse_background(s, r.background);
+                },
+                "What escaped camera rays show: env, R,G,B (linear radiance) or transparent "
+                "(default: grey behind the default studio lighting, else env)")
+             ->check(parser_validator(
+                 [](const std::string& s) {
+                     BackgroundArgs b;
+                     return parse_background(s, b);
+                 },
+                 "env, transparent or R,G,B (finite, >= 0)"));
+     }},
+    {"fit", Type::boolean, "glint:fit",
+     [](const RenderArgs& r, glm::ivec2) { return std::string(r.fit ? "true" : "false"); }, "", "",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_flag("--fit", r.fit,
+                      "Move the scene's camera, keeping its direction, so that the model fills 90% "
+                      "of the frame (as the automatic camera does)");
+     }},
+    {"turntable", Type::integer, "glint:turntable",
+     [](const RenderArgs& r, glm::ivec2) { return std::to_string(r.turntable); }, "4", "",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--turntable", r.turntable,
+                        "Render N views orbiting the model about +Y; -o's run of # (added when "
+                        "missing) takes the frame number")
+             ->check(CLI::Range(1, 100000));
+     }},
+    {"format", Type::none, "", nullptr, "exr", "-o batch/",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--format", r.format,
+                        "Image type of a batch's outputs (-o FOLDER/): png (default) or exr")
+             ->check(CLI::IsMember({"png", "exr"}));
      }},
 };
 

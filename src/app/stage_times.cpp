@@ -1,5 +1,6 @@
 #include "app/stage_times.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace glint {
@@ -12,8 +13,14 @@ void StageTimes::start(std::string name) {
 
 void StageTimes::stop() {
     if (running_.empty()) return;
-    done_.emplace_back(std::move(running_),
-                       std::chrono::duration<double>(Clock::now() - since_).count());
+    const double seconds = std::chrono::duration<double>(Clock::now() - since_).count();
+    // A stage that runs again (each frame of a turntable renders and writes) adds to its total.
+    auto same = std::find_if(done_.begin(), done_.end(),
+                             [&](const auto& stage) { return stage.first == running_; });
+    if (same != done_.end())
+        same->second += seconds;
+    else
+        done_.emplace_back(std::move(running_), seconds);
     running_.clear();
 }
 

@@ -16,7 +16,7 @@ class StageTimes {
     void start(std::string name);
     /// Ends the running stage.
     void stop();
-    /// The finished stages and their seconds.
+    /// The finished stages and their seconds; a stage started again adds to its first entry.
     const std::vector<std::pair<std::string, double>>& stages() const { return done_; }
     /// "stages: load 0.412 s, bvh 0.523 s, ...", to the millisecond.
     std::string summary() const;

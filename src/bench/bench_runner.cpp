@@ -68,7 +68,7 @@ class KernelWorkloadsFor final : public KernelWorkloads {
           build_(build_settings<Accel>(threads, settings.split_budget)),
           accel_(triangles, build_),
           tracer_(scene, accel_),
-          environment_(default_environment(scene)),
+          environment_(clay_environment(scene)),
           // The full path tracer at its default depth: the workload users run, shading included.
           integrator_(tracer_, environment_, PathOptions{}),
           camera_(camera_spec, settings.width, settings.height) {

@@ -61,28 +61,6 @@ const CameraSpec& select_camera(const Scene& scene, const std::string& selector)
     throw Error(scene.source + ": no camera named '" + selector + "'");
 }
 
-CameraSpec framing_camera(const Aabb& bounds, float aspect) {
-    CameraSpec cam;
-    cam.name = "(auto)";
-    cam.yfov = 0.6981317f;  // 40 degrees.
-    glm::vec3 centre(0.0f);
-    float radius = 1.0f;
-    if (!bounds.empty()) {
-        centre = bounds.centre();
-        radius = std::max(0.5f * glm::length(bounds.diagonal()), 1e-30f);
-    }
-    // Far enough that the bounding sphere fits in the narrower field of view.
-    const float half_fov = 0.5f * cam.yfov;
-    const float narrow = aspect >= 1.0f ? half_fov : std::atan(std::tan(half_fov) * aspect);
-    const float distance = radius / std::sin(narrow);
-    const glm::vec3 back = glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f));
-    const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
-    const glm::vec3 up = glm::cross(back, right);
-    cam.to_world = glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0),
-                             glm::vec4(centre + distance * back, 1));
-    return cam;
-}
-
 glm::ivec2 default_resolution(const CameraSpec* camera) {
     float aspect = 0.0f;
     if (camera && camera->projection == Projection::perspective) aspect = camera->aspect_ratio;

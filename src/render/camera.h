@@ -43,10 +43,6 @@ class Camera {
 /// Throws Error naming the scene when there is no such camera.
 const CameraSpec& select_camera(const Scene& scene, const std::string& selector);
 
-/// A perspective camera that frames the whole bounding box, for scenes without a camera: it looks
-/// at the box from the front (+Z), a little from above and to the side.
-CameraSpec framing_camera(const Aabb& bounds, float aspect);
-
 /// The output size when none is asked for: 1280 x 720, or 720 high with the camera's own aspect
 /// ratio (perspective aspectRatio, or xmag / ymag for orthographic cameras).
 glm::ivec2 default_resolution(const CameraSpec* camera);

@@ -62,12 +62,13 @@ class Environment {
     std::shared_ptr<const EnvironmentMap> map_;  ///< Null unless a map.
 };
 
-/// The environment a scene gets when none is asked for: black when something in it is meant to
-/// light it, else a uniform white sky so that a file without lights is still visible (lit like
-/// a clay render). Punctual lights count, and so do emissive materials brighter than 1 (that
-/// takes KHR_materials_emissive_strength): at strength 1 or below, emission is the glow of a
-/// screen or an LED texture, far too weak to be a model's only light.
-inline Environment default_environment(const Scene& scene) {
+/// A clay render's lighting: black when something in the scene is meant to light it, else a
+/// uniform white sky. glint render's default until the studio (render/studio.h); glint bench's
+/// path workload keeps it, so that its figures stay comparable with earlier measurements.
+/// Punctual lights count, and so do emissive materials brighter than 1 (that takes
+/// KHR_materials_emissive_strength): at strength 1 or below, emission is the glow of a screen
+/// or an LED texture, far too weak to be a model's only light.
+inline Environment clay_environment(const Scene& scene) {
     bool lit = !scene.lights.empty();
     for (const Material& m : scene.materials) {
         const glm::vec3 e = m.emissive_factor * m.emissive_strength;

@@ -60,7 +60,9 @@ void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAcc
             pixel.normal = r.normal;
             pixel.position = r.position;
         }
-        glm::vec3 radiance = r.hit || !c.options.transparent ? r.radiance : glm::vec3(0.0f);
+        glm::vec3 radiance = r.hit                   ? r.radiance
+                             : c.options.transparent ? glm::vec3(0.0f)
+                                                     : c.options.background.value_or(r.radiance);
         if (!is_finite(radiance)) {
             ++counters.dropped;
             acc.drop();

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stop_token>
 
 #include "image/film.h"
@@ -27,6 +28,9 @@ struct RenderOptions {
     float max_sample_value = std::numeric_limits<float>::infinity();
     /// Camera rays that escape contribute radiance 0 and alpha is the coverage; else alpha is 1.
     bool transparent = false;
+    /// The radiance of camera rays that escape, seen instead of what the integrator saw there
+    /// (the environment, which still lights the scene); unset: the integrator's.
+    std::optional<glm::vec3> background;
     FilterKind filter = FilterKind::box;
     float filter_radius = 0.0f;  ///< In pixels; 0 = the filter's default.
     /// Adaptive sampling: > 0 stops a pixel once the relative standard error of its luminance

@@ -27,14 +27,28 @@ out=$("$glint" render "$lit" -o a.png --env garbage.exr 2>&1)
   pass || fail "garbage.exr: $out"
 [ -e a.png ] && fail "a failed render left a.png behind" || pass
 
-# The default rule: a scene without lights gets white and is told so, also with the new flags.
-expect 0 "has no lights; lighting it with a uniform white environment" -- \
-  render "$unlit" -o d.png "${small[@]}" --env-intensity 2
-expect 0 "has no lights" -- render "$unlit" -o d.png "${small[@]}" --integrator path --env-rotate 30
-out=$("$glint" render "$unlit" -o d.png "${small[@]}" --env sky 2>&1)
-grep -q "has no lights" <<<"$out" && fail "--env sky still announced the default: $out" || pass
-out=$("$glint" render "$lit" -o d.png "${small[@]}" 2>&1)
-grep -q "has no lights" <<<"$out" && fail "a lit scene was announced as unlit: $out" || pass
+# The default: the studio lights every scene (lit or not, nothing announced) in front of a grey
+# backdrop of linear 0.16; --background and --env change what escaped camera rays show.
+corner_is() {  # corner_is IMAGE R G B A: the top-left pixel within 1e-4, or a failure
+  local stats
+  stats=$(oiiotool "$1" --cut 1x1+0+0 --printinfo:stats=1 2>/dev/null | grep "Stats Avg" | head -1)
+  awk -v r="$2" -v g="$3" -v b="$4" -v a="$5" '{
+      d = 0; split(r " " g " " b " " a, want, " ")
+      for (i = 1; i <= 4; ++i) { e = $(i + 2) - want[i]; if (e < 0) e = -e; if (e > d) d = e }
+      exit d > 1e-4 }' <<<"$stats" && pass || fail "$1: top-left pixel is not $2 $3 $4 $5: $stats"
+}
+out=$("$glint" render "$unlit" -o d.exr "${small[@]}" 2>&1)
+[ $? -eq 0 ] && ! grep -q "has no lights" <<<"$out" && pass || fail "default render: $out"
+corner_is d.exr 0.16 0.16 0.16 1
+expect 0 "d.exr: 24x16" -- render "$unlit" -o d.exr "${small[@]}" --background 0.5,0.25,0
+corner_is d.exr 0.5 0.25 0 1
+expect 0 "d.exr: 24x16" -- render "$unlit" -o d.exr "${small[@]}" --env none
+corner_is d.exr 0 0 0 1
+expect 0 "d.exr: 24x16" -- render "$unlit" -o d.exr "${small[@]}" --env 0.3,0.3,0.3
+corner_is d.exr 0.3 0.3 0.3 1  # An explicit environment is its own background.
+expect 0 "d.exr: 24x16" -- render "$unlit" -o d.exr "${small[@]}" --background transparent
+corner_is d.exr 0 0 0 0
+expect 2 "--background: expected env, transparent or R,G,B" -- render "$unlit" -o d.png --background red
 
 # Every kind renders; a map written by oiiotool (not 2:1, to show any size is accepted).
 oiiotool --pattern constant:color=0.2,0.4,0.8 8x8 3 -d float -o map.exr >/dev/null 2>&1 ||

@@ -5,11 +5,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
 
 #include "base/error.h"
 #include "render/equirect.h"
+#include "render/studio.h"
 #include "test_output_dir.h"
 
 namespace glint {
@@ -39,14 +42,6 @@ fs::path write_map(const std::string& name, int width, int height, OIIO::TypeDes
     return path;
 }
 
-/// A scene with nothing in it but, optionally, one point light.
-Scene scene(bool with_light) {
-    Scene s;
-    s.source = "empty.gltf";
-    if (with_light) s.lights.resize(1);
-    return s;
-}
-
 TEST(EnvironmentSetup, ReadsAnExrMapWithItsBrightTexelWhereDocumented) {
     // 64 x 32, one texel lit: column 16, row 16, just below the horizon towards -Z.
     const fs::path file =
@@ -56,7 +51,7 @@ TEST(EnvironmentSetup, ReadsAnExrMapWithItsBrightTexelWhereDocumented) {
     EnvironmentArgs args;
     args.kind = EnvironmentArgs::Kind::map;
     args.file = file;
-    const Environment env = make_environment(args, scene(true), true);
+    const Environment env = make_environment(args, 0.0f);
     EXPECT_EQ(env.eval({0.02f, -0.02f, -1}), glm::vec3(100, 0, 0));
     EXPECT_EQ(env.eval({0, 0, 1}), glm::vec3(0.0f));
     EXPECT_EQ(env.eval(equirect_to_direction({0.5f / 64, 0.5f})), glm::vec3(0, 0, 1));
@@ -65,7 +60,7 @@ TEST(EnvironmentSetup, ReadsAnExrMapWithItsBrightTexelWhereDocumented) {
 
     args.intensity = 0.5f;
     args.rotate_degrees = 90.0f;  // -Z moves to -X.
-    const Environment turned = make_environment(args, scene(true), true);
+    const Environment turned = make_environment(args, 0.0f);
     EXPECT_EQ(turned.eval({-1, -0.02f, -0.02f}), glm::vec3(50, 0, 0));
 }
 
@@ -113,38 +108,50 @@ TEST(EnvironmentSetup, UnreadableFilesNameTheFile) {
         EXPECT_EQ(m.find('\n'), std::string::npos) << m;
 }
 
-TEST(EnvironmentSetup, SceneDefaultIsWhiteOnlyWithoutLights) {
+TEST(EnvironmentSetup, SceneDefaultIsTheStudioTurnedWithTheCamera) {
     EnvironmentArgs args;
-    EXPECT_TRUE(make_environment(args, scene(true), true).is_black());
-    EXPECT_EQ(make_environment(args, scene(false), true).eval({0, 1, 0}), glm::vec3(1.0f));
-    args.intensity = 2.5f;  // Scales the default too.
-    EXPECT_EQ(make_environment(args, scene(false), true).eval({0, 1, 0}), glm::vec3(2.5f));
-    // An emissive material lights the scene only when brighter than 1: a glowing texture at
-    // strength 1 is too weak to be the only light.
-    Scene emissive = scene(false);
-    emissive.materials.resize(1);
-    emissive.materials[0].emissive_factor = glm::vec3(1.0f);
-    EXPECT_FALSE(make_environment(args, emissive, true).is_black());
-    emissive.materials[0].emissive_strength = 4.0f;
-    EXPECT_TRUE(make_environment(args, emissive, true).is_black());
+    const StudioModel studio;
+    const Environment front = make_environment(args, 0.0f);
+    ASSERT_FALSE(front.is_black());
+    // Towards the key light's centre the map holds the studio's radiance there (nearest texel).
+    const glm::vec3 key = glm::normalize(studio.key.direction);
+    EXPECT_NEAR(front.eval(key).r, studio_radiance(studio, key), 0.05f);
+    // A camera at +X (yaw 90) sees the same layout: what was at +Z is now at +X.
+    const Environment side = make_environment(args, 90.0f);
+    const glm::vec3 turned(key.z, key.y, -key.x);  // key turned 90 degrees about +Y.
+    EXPECT_NEAR(side.eval(turned).r, front.eval(key).r, 1e-4f);
+    args.intensity = 2.5f;  // Scales the default too; --env-rotate adds to the camera's turn.
+    args.rotate_degrees = 30.0f;
+    EXPECT_NEAR(make_environment(args, 60.0f).eval(turned).r, 2.5f * front.eval(key).r, 1e-3f);
 }
 
-TEST(EnvironmentSetup, ExplicitKindsIgnoreTheScenesLights) {
+TEST(EnvironmentSetup, CameraYawIsTheViewersHeading) {
+    CameraSpec cam;  // At the origin looking down -Z: the viewer is on +Z.
+    EXPECT_FLOAT_EQ(camera_yaw_degrees(cam), 0.0f);
+    cam.to_world = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0));
+    EXPECT_NEAR(camera_yaw_degrees(cam), 90.0f, 1e-4f);  // Looking down -X from +X.
+    // Straight down, image top towards -Z: the viewer stands on +Z.
+    cam.to_world = glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    EXPECT_NEAR(camera_yaw_degrees(cam), 0.0f, 1e-4f);
+}
+
+TEST(EnvironmentSetup, ExplicitKindsDoNotTurnWithTheCamera) {
     EnvironmentArgs args;
     args.kind = EnvironmentArgs::Kind::none;
-    EXPECT_TRUE(make_environment(args, scene(false), true).is_black());
+    EXPECT_TRUE(make_environment(args, 0.0f).is_black());
     args.kind = EnvironmentArgs::Kind::constant;
     args.radiance = {0.1f, 0.2f, 0.4f};
     args.intensity = 2.0f;
-    EXPECT_EQ(make_environment(args, scene(true), true).eval({1, 0, 0}),
-              glm::vec3(0.2f, 0.4f, 0.8f));
+    EXPECT_EQ(make_environment(args, 0.0f).eval({1, 0, 0}), glm::vec3(0.2f, 0.4f, 0.8f));
     args.kind = EnvironmentArgs::Kind::sky;
     args.intensity = 1.0f;
-    const Environment sky = make_environment(args, scene(true), true);
+    const Environment sky = make_environment(args, 0.0f);
     EXPECT_FALSE(sky.is_black());
     EXPECT_GT(sky.eval({0, 1, 0}).b, sky.eval({0, -1, 0}).b);  // Blue above, ground below.
+    const glm::vec3 d = glm::normalize(glm::vec3(1, 0.2f, 0.5f));
+    EXPECT_EQ(make_environment(args, 90.0f).eval(d), sky.eval(d));  // The camera does not turn it.
     args.sun_elevation_degrees = 90.0f;
-    EXPECT_GT(make_environment(args, scene(true), true).eval({0, 1, 0}).r, 1000.0f);
+    EXPECT_GT(make_environment(args, 0.0f).eval({0, 1, 0}).r, 1000.0f);
 }
 
 }  // namespace

@@ -33,8 +33,16 @@ std::vector<std::string> words(std::string_view text) {
 
 /// `glint render scene -o out.exr ARGS...` as the command line parses it; fails the test on a
 /// usage error.
-RenderArgs parse_render(const std::vector<std::string>& args) {
-    const fs::path out = test_scratch_dir("render_flags") / "out.exr";
+/// An example's context may start with "-o NAME" for another output (in the scratch folder; a
+/// NAME ending in / is a batch's folder).
+RenderArgs parse_render(std::vector<std::string> args) {
+    const fs::path dir = test_scratch_dir("render_flags");
+    fs::path out = dir / "out.exr";
+    if (args.size() >= 2 && args[0] == "-o") {
+        out = dir / args[1];
+        if (args[1].back() == '/') fs::create_directories(out);
+        args.erase(args.begin(), args.begin() + 2);
+    }
     std::vector<std::string> argv{"glint", "render", scene.string(), "-o", out.string()};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<const char*> c_argv;
@@ -46,7 +54,8 @@ RenderArgs parse_render(const std::vector<std::string>& args) {
 
 /// The glint:* attributes of a render with these arguments, as a map.
 std::map<std::string, std::string> attributes(const std::vector<std::string>& args) {
-    const RenderArgs r = parse_render(args);
+    RenderArgs r = parse_render(args);
+    r.scene = r.scenes.empty() ? fs::path() : r.scenes.front();  // A batch's first file.
     const glm::ivec2 size = r.width > 0 ? glm::ivec2(r.width, r.height) : glm::ivec2(1280, 720);
     std::map<std::string, std::string> out;
     for (const auto& [k, v] : render_settings(r, size.x, size.y)) {

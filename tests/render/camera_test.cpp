@@ -76,26 +76,6 @@ TEST(Camera, FollowsItsTransform) {
     expect_vec_near(r.dir, {-1, 0, 0});
 }
 
-TEST(Camera, FramingCameraSeesTheWholeBox) {
-    const Aabb box{{-10, 0, -3}, {30, 5, 2}};
-    const CameraSpec spec = framing_camera(box, 16.0f / 9.0f);
-    const Camera cam(spec, 160, 90);
-    // Every corner of the box projects inside the image: the ray towards it is within the fov.
-    const glm::vec3 eye(spec.to_world[3]);
-    const glm::vec3 fwd = -glm::vec3(spec.to_world[2]);
-    const glm::vec3 up = glm::vec3(spec.to_world[1]);
-    const glm::vec3 right = glm::vec3(spec.to_world[0]);
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec3 c{i & 1 ? box.hi.x : box.lo.x, i & 2 ? box.hi.y : box.lo.y,
-                          i & 4 ? box.hi.z : box.lo.z};
-        const glm::vec3 d = c - eye;
-        const float z = glm::dot(d, fwd);
-        ASSERT_GT(z, 0.0f);
-        EXPECT_LE(std::abs(glm::dot(d, up) / z), std::tan(0.5f * spec.yfov) + 1e-4f);
-        EXPECT_LE(std::abs(glm::dot(d, right) / z), std::tan(0.5f * spec.yfov) * 16 / 9 + 1e-4f);
-    }
-}
-
 TEST(Camera, DefaultResolution) {
     EXPECT_EQ(default_resolution(nullptr), glm::ivec2(1280, 720));
     CameraSpec p;

@@ -12,6 +12,7 @@
 #include "accel/bvh.h"
 #include "render/camera.h"
 #include "render/direct_integrator.h"
+#include "render/framing.h"
 #include "render/renderer.h"
 #include "scene/gltf_test_helpers.h"
 
@@ -22,13 +23,12 @@ namespace {
 void expect_clean_render(const Scene& s) {
     const Bvh bvh(scene_triangles(s));
     const Tracer tracer(s, bvh);
-    const DirectIntegrator integrator(tracer, default_environment(s));
+    const DirectIntegrator integrator(tracer, clay_environment(s));
     RenderOptions opt;
     opt.width = opt.height = 24;
     opt.spp = 2;
     RenderStats stats;
-    const Film film =
-        render(Camera(framing_camera(s.bounds, 1.0f), 24, 24), integrator, opt, &stats);
+    const Film film = render(Camera(framing_camera(s, {1.0f}), 24, 24), integrator, opt, &stats);
     EXPECT_EQ(stats.dropped_samples, 0u);
     float coverage = 0.0f;
     for (int y = 0; y < film.height(); ++y)

@@ -41,7 +41,7 @@ constexpr int size = 64;
 Film render_small(const Scene& scene) {
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const Environment environment = default_environment(scene);
+    const Environment environment = clay_environment(scene);
     const DirectIntegrator integrator(tracer, environment);
     RenderOptions opt;
     opt.width = opt.height = size;
