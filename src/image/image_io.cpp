@@ -124,6 +124,9 @@ ImageBuf linear_image(const Film& film) {
     spec.alpha_channel = 3;
     spec.z_channel = 4;
     spec.attribute("compression", "zip");
+    // OpenImageIO stamps an EXR with the time of writing when it is given no DateTime (capDate),
+    // and the same render would then never be the same bytes: a fixed stamp keeps it so.
+    spec.attribute("DateTime", "1970:01:01 00:00:00");
     ImageBuf buf(spec);
     std::vector<float> data(std::size_t(film.width()) * film.height() * n);
     for (int y = 0; y < film.height(); ++y)

@@ -1,6 +1,9 @@
 #include "image/image_io.h"
 
 #include <gtest/gtest.h>
+#include <chrono>
+#include <iterator>
+#include <thread>
 
 #include <OpenImageIO/imageio.h>
 #include <cmath>
@@ -69,6 +72,22 @@ TEST(ImageIo, ExrHoldsLinearRgbaAndTheAovChannels) {
     EXPECT_FLOAT_EQ(channel("variance.R", 3, 0), 0.03f);
     EXPECT_FLOAT_EQ(channel("variance.B", 3, 0), 0.03f);
     EXPECT_FLOAT_EQ(channel("samples", 7, 3), 17.0f);
+}
+
+TEST(ImageIo, TheSameFilmIsTheSameBytes) {
+    // No time of writing in the file: an EXR (OpenImageIO would stamp one) or a PNG.
+    for (const char* ext : {".exr", ".png"}) {
+        const fs::path a = temp_dir() / (std::string("same_a") + ext);
+        const fs::path b = temp_dir() / (std::string("same_b") + ext);
+        write_image(gradient_film(), a, {});
+        std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // Another second.
+        write_image(gradient_film(), b, {});
+        auto bytes = [](const fs::path& p) {
+            std::ifstream in(p, std::ios::binary);
+            return std::string(std::istreambuf_iterator<char>(in), {});
+        };
+        EXPECT_EQ(bytes(a), bytes(b)) << ext;
+    }
 }
 
 TEST(ImageIo, PngIsSrgbEncoded8Bit) {
