@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "scene/gltf_draco.h"
 
 namespace glint::gltf {
 namespace {
@@ -157,6 +158,44 @@ void check_json_start(const fs::path& file, const std::vector<unsigned char>& b)
                 ": not a glTF file: it starts neither with '{' (JSON) nor with 'glTF' (GLB)");
 }
 
+/// The file with its JSON replaced by `json`: the text itself, or for a GLB the header and the
+/// JSON chunk rewritten (padded with spaces to 4 bytes, as GLB asks) before the chunks after it.
+std::vector<unsigned char> replace_json(const std::vector<unsigned char>& bytes, uint32_t length,
+                                        bool glb, std::string json) {
+    if (!glb) return {json.begin(), json.end()};
+    while (json.size() % 4) json.push_back(' ');
+    const std::size_t old_end = 20 + std::size_t(read_u32(bytes, 12));
+    std::vector<unsigned char> out(bytes.begin(), bytes.begin() + 20);
+    out.insert(out.end(), json.begin(), json.end());
+    out.insert(out.end(), bytes.begin() + std::ptrdiff_t(old_end), bytes.begin() + length);
+    auto put_u32 = [&](std::size_t at, uint32_t v) {
+        for (int i = 0; i < 4; ++i) out[at + std::size_t(i)] = uint8_t(v >> (8 * i));
+    };
+    put_u32(8, uint32_t(out.size()));
+    put_u32(12, uint32_t(json.size()));
+    return out;
+}
+
+/// A meshopt-compressed view whose uncompressed "fallback" buffer is declared empty
+/// (fallback: true) has no data glint can read; tinygltf may even have filled that buffer with
+/// other bytes of a GLB. Views with a real fallback buffer are read from it, uncompressed.
+void check_no_meshopt_fallback(const std::string& name, const tinygltf::Model& model) {
+    for (std::size_t v = 0; v < model.bufferViews.size(); ++v)
+        for (const char* ext : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
+            const tinygltf::BufferView& view = model.bufferViews[v];
+            if (!view.extensions.count(ext) || view.buffer < 0 ||
+                std::size_t(view.buffer) >= model.buffers.size())
+                continue;
+            const auto& buffer_ext = model.buffers[std::size_t(view.buffer)].extensions;
+            const auto it = buffer_ext.find(ext);
+            if (it != buffer_ext.end() && it->second.Get("fallback").IsBool() &&
+                it->second.Get("fallback").Get<bool>())
+                throw Error(name + ": bufferView " + std::to_string(v) + " uses " + ext +
+                            " (meshopt-compressed) with no uncompressed fallback, which glint "
+                            "cannot decode yet");
+        }
+}
+
 }  // namespace
 
 tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warnings) {
@@ -173,21 +212,43 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
         length = uint32_t(bytes.size());
     }
 
+    // Draco primitives' indices accessors have no bufferView, which tinygltf refuses: it reads
+    // the JSON without them, and decode_draco puts them back once the data is decoded.
+    const std::size_t json_at = glb ? 20 : 0;
+    const std::size_t json_size = glb ? read_u32(bytes, 12) : length;
+    const std::string json(reinterpret_cast<const char*>(bytes.data()) + json_at, json_size);
+    std::vector<DracoIndices> hidden;
+    const std::string patched = hide_draco_indices(json, hidden);
+    const std::vector<unsigned char> file_bytes =
+        patched.empty() ? std::vector<unsigned char>() : replace_json(bytes, length, glb, patched);
+    const std::vector<unsigned char>& input = patched.empty() ? bytes : file_bytes;
+    const uint32_t input_length = patched.empty() ? length : uint32_t(file_bytes.size());
+
     tinygltf::TinyGLTF reader;
     reader.SetImageLoader(keep_encoded_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     const std::string base_dir = file.parent_path().string();
     const bool ok =
-        glb ? reader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), length, base_dir)
+        glb ? reader.LoadBinaryFromMemory(&model, &err, &warn, input.data(), input_length, base_dir)
             : reader.LoadASCIIFromString(&model, &err, &warn,
-                                         reinterpret_cast<const char*>(bytes.data()), length,
+                                         reinterpret_cast<const char*>(input.data()), input_length,
                                          base_dir);
     if (!ok || !err.empty()) {
         std::string msg = first_line(err);
         if (msg.empty()) msg = "not a valid glTF file";
+        // tinygltf's own words for a file it cannot read because of a compression extension
+        // (a fallback buffer without data, say) do not name the reason: glint does.
+        for (const char* ext : {"EXT_meshopt_compression", "KHR_meshopt_compression"})
+            if (json.find(ext) != std::string::npos)
+                throw Error(name + ": uses " + ext +
+                            " (meshopt-compressed buffers), which glint cannot decode yet; "
+                            "tinygltf says: " +
+                            msg);
         throw Error(name + ": " + msg);
     }
+    check_no_meshopt_fallback(name, model);
+    decode_draco(name, model, hidden);
     std::istringstream lines(warn);
     for (std::string line; std::getline(lines, line);)
         if (!line.empty() && !is_image_file_warning(line)) warnings.push_back(name + ": " + line);

@@ -25,9 +25,10 @@ using gltf::number;
 /// Extensions glint reads; any other in extensionsRequired is an error, and in extensionsUsed
 /// only a warning (the file then renders without it, as glTF allows).
 const std::set<std::string> supported_extensions = {
-    "KHR_lights_punctual",    "KHR_materials_emissive_strength", "KHR_materials_ior",
-    "KHR_materials_specular", "KHR_materials_transmission",      "KHR_materials_unlit",
-    "KHR_materials_volume",   "KHR_mesh_quantization",           "KHR_texture_transform"};
+    "KHR_draco_mesh_compression", "KHR_lights_punctual",    "KHR_materials_emissive_strength",
+    "KHR_materials_ior",          "KHR_materials_specular", "KHR_materials_transmission",
+    "KHR_materials_unlit",        "KHR_materials_volume",   "KHR_mesh_quantization",
+    "KHR_texture_transform"};
 
 /// Fails on the first unsupported required extension, warns once about each unsupported used
 /// one, and records the supported ones used in stats.

@@ -1,0 +1,129 @@
+// Compressed glTF (src/scene/gltf_draco.cpp, gltf_file.cpp): KHR_draco_mesh_compression decoded
+// into the same scene as the uncompressed file, in .gltf and .glb; broken Draco data and counts
+// that disagree refused with the mesh and primitive named; meshopt named when it stops a file.
+// draco_scene.* is scenes/multi_camera.gltf through `gltf-transform draco` (4.5.1), which left
+// its two non-triangle primitives uncompressed; tests/data/make_compressed_fixtures.sh.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "scene/gltf_test_helpers.h"
+#include "test_output_dir.h"
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scene original() {
+    return load_gltf(fs::path(GLINT_SOURCE_DIR) / "scenes" / "multi_camera.gltf");
+}
+
+glm::vec3 centroid(const Scene& s, std::size_t i) {
+    const Triangle t = s.triangle(i);
+    return (t.p0 + t.p1 + t.p2) / 3.0f;
+}
+
+/// Every triangle of `a` has one in `b` with its centroid within `tolerance` (Draco reorders
+/// points and faces, and quantizes positions), and both have as many.
+void expect_same_triangles(const Scene& a, const Scene& b, float tolerance) {
+    ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    for (std::size_t i = 0; i < a.triangles.size(); ++i) {
+        float best = 1e30f;
+        for (std::size_t j = 0; j < b.triangles.size(); ++j)
+            best = std::min(best, glm::length(centroid(a, i) - centroid(b, j)));
+        EXPECT_LE(best, tolerance) << "triangle " << i;
+    }
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(GltfDraco, DecodesToTheSceneOfTheUncompressedFile) {
+    const Scene draco = load("draco_scene.gltf");
+    const Scene plain = original();
+    expect_consistent(draco);
+    EXPECT_TRUE(draco.warnings.empty()) << draco.warnings.front();
+    expect_same_triangles(draco, plain, 1e-3f);
+    expect_same_triangles(plain, draco, 1e-3f);
+    EXPECT_LT(glm::length(draco.bounds.lo - plain.bounds.lo), 1e-3f);
+    EXPECT_LT(glm::length(draco.bounds.hi - plain.bounds.hi), 1e-3f);
+    EXPECT_EQ(draco.cameras.size(), plain.cameras.size());
+    EXPECT_EQ(draco.materials.size(), plain.materials.size());
+}
+
+TEST(GltfDraco, GlbDecodesLikeGltf) {
+    const Scene glb = load("draco_scene.glb");
+    const Scene gltf = load("draco_scene.gltf");
+    expect_same_triangles(glb, gltf, 1e-6f);
+    EXPECT_EQ(glb.positions.size(), gltf.positions.size());
+}
+
+/// A copy of draco_scene.gltf and .bin in a scratch folder, with `edit` applied to the JSON text
+/// and `corrupt` to the binary buffer.
+template <class EditJson, class EditBin>
+fs::path broken_copy(EditJson edit, EditBin corrupt) {
+    const fs::path dir = test_scratch_dir("gltf_draco");
+    std::string json = read_text(fixture("draco_scene.gltf"));
+    std::string bin = read_text(fixture("draco_scene.bin"));
+    edit(json);
+    corrupt(bin);
+    std::ofstream(dir / "draco_scene.gltf", std::ios::binary) << json;
+    std::ofstream(dir / "draco_scene.bin", std::ios::binary) << bin;
+    return dir / "draco_scene.gltf";
+}
+
+std::string load_error(const fs::path& file) {
+    try {
+        load_gltf(file);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(loaded)";
+}
+
+TEST(GltfDraco, BrokenDataIsRefusedNamingMeshAndPrimitive) {
+    // Mesh 0 primitive 0's Draco data is bufferView 3, from byte 2600: garbage cannot decode.
+    const fs::path file = broken_copy([](std::string&) {},
+                                      [](std::string& bin) { bin.replace(2600, 16, 16, '\xff'); });
+    const std::string msg = load_error(file);
+    EXPECT_EQ(msg.rfind(file.string() + ": mesh 0 primitive 0: KHR_draco_mesh_compression: ", 0),
+              0u)
+        << msg;
+}
+
+TEST(GltfDraco, CountsThatDisagreeWithTheAccessorsAreRefused) {
+    // Accessor 0, 36 indices, is mesh 0 primitive 0's (12 triangles).
+    const fs::path file = broken_copy(
+        [](std::string& json) {
+            const std::size_t at = json.find("\"count\": 36", json.find("\"accessors\""));
+            json.replace(at, 12, "\"count\": 7");
+        },
+        [](std::string&) {});
+    const std::string msg = load_error(file);
+    EXPECT_TRUE(contains(msg, "mesh 0 primitive 0: KHR_draco_mesh_compression: decoded")) << msg;
+    EXPECT_TRUE(contains(msg, "declares 7")) << msg;
+}
+
+TEST(GltfCompression, MeshoptIsNamedWhenItStopsAFile) {
+    // gltf-transform's meshopt output: the fallback buffer has no data at all.
+    expect_bad_input("meshopt_no_fallback.glb",
+                     "uses EXT_meshopt_compression (meshopt-compressed buffers), which glint "
+                     "cannot decode yet");
+    // The same with a fallback byteLength that fits in the BIN chunk: tinygltf loads it, with
+    // the chunk's bytes in the fallback buffer, and glint must not render them.
+    expect_bad_input("meshopt_short_fallback.glb",
+                     "bufferView 0 uses EXT_meshopt_compression (meshopt-compressed) with no "
+                     "uncompressed fallback");
+}
+
+}  // namespace
+}  // namespace glint
