@@ -19,7 +19,7 @@ struct SoftBox {
 /// looking towards -Z: a key light high at the viewer's left, a broad dim fill low at the right,
 /// and a rim light high behind the model. Every colour is grey (R = G = B), so the lighting casts
 /// no hue, and the values are set so that a white Lambertian surface facing the key comes out
-/// near 1 and one facing away near 0.2: a white model shows its form and a black one its
+/// at 0.85 and one facing away at 0.18: a white model shows its form and a black one its
 /// highlights. Environment lighting turns it so that the layout follows the camera.
 struct StudioModel {
     float ceiling = 0.28f;  ///< Straight up.
