@@ -5,6 +5,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "image/rgba_image.h"
 #include "render/sampling.h"
 
 namespace glint {
@@ -31,6 +32,24 @@ inline glm::vec3 equirect_to_direction(glm::vec2 uv) {
     const float theta = pi * uv.y, phi = 2.0f * pi * (uv.x - 0.5f);
     const float s = std::sin(theta);
     return {s * std::cos(phi), std::cos(theta), s * std::sin(phi)};
+}
+
+/// A width x height equirectangular map whose texel (col, row) holds radiance(col, row, dir),
+/// dir the unit direction through the texel's centre; alpha 1.
+template <class Radiance>
+RgbaImage tabulate_equirect(int width, int height, Radiance radiance) {
+    RgbaImage image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(std::size_t(width) * std::size_t(height));
+    for (int row = 0; row < height; ++row)
+        for (int col = 0; col < width; ++col) {
+            const glm::vec3 dir = equirect_to_direction(
+                {(float(col) + 0.5f) / float(width), (float(row) + 0.5f) / float(height)});
+            image.pixels[std::size_t(row) * std::size_t(width) + std::size_t(col)] =
+                glm::vec4(radiance(col, row, dir), 1.0f);
+        }
+    return image;
 }
 
 }  // namespace glint

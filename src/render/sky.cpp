@@ -61,30 +61,21 @@ RgbaImage tabulate_sky(const SkyModel& sky, int width, int height) {
         glm::radians(sky.sun_radius_degrees) + 2.0f * pi / float(std::min(width, 2 * height));
     const float cos_reach = std::cos(std::min(reach, pi));
     constexpr int n = 32;  // Stratified points per texel side for the disc's coverage.
-    RgbaImage image;
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(std::size_t(width) * std::size_t(height));
-    for (int row = 0; row < height; ++row)
-        for (int col = 0; col < width; ++col) {
-            const glm::vec2 centre((float(col) + 0.5f) / float(width),
-                                   (float(row) + 0.5f) / float(height));
-            const glm::vec3 dir = equirect_to_direction(centre);
-            glm::vec3 l = smooth_sky(sky, dir, sun);
-            if (glm::dot(dir, sun) >= cos_reach) {
-                int inside = 0;
-                for (int j = 0; j < n; ++j)
-                    for (int i = 0; i < n; ++i) {
-                        const glm::vec3 d = equirect_to_direction(
-                            {(float(col) + (float(i) + 0.5f) / n) / float(width),
-                             (float(row) + (float(j) + 0.5f) / n) / float(height)});
-                        inside += glm::dot(d, sun) >= cos_radius && d.y >= 0.0f;
-                    }
-                l += disc * (float(inside) / float(n * n));
-            }
-            image.pixels[std::size_t(row) * width + col] = glm::vec4(l, 1.0f);
+    return tabulate_equirect(width, height, [&](int col, int row, const glm::vec3& dir) {
+        glm::vec3 l = smooth_sky(sky, dir, sun);
+        if (glm::dot(dir, sun) >= cos_reach) {
+            int inside = 0;
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    const glm::vec3 d = equirect_to_direction(
+                        {(float(col) + (float(i) + 0.5f) / n) / float(width),
+                         (float(row) + (float(j) + 0.5f) / n) / float(height)});
+                    inside += glm::dot(d, sun) >= cos_radius && d.y >= 0.0f;
+                }
+            l += disc * (float(inside) / float(n * n));
         }
-    return image;
+        return l;
+    });
 }
 
 }  // namespace glint

@@ -32,19 +32,9 @@ float studio_radiance(const StudioModel& studio, const glm::vec3& dir) {
 }
 
 RgbaImage tabulate_studio(const StudioModel& studio, int width, int height) {
-    RgbaImage image;
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(std::size_t(width) * std::size_t(height));
-    for (int row = 0; row < height; ++row)
-        for (int col = 0; col < width; ++col) {
-            const glm::vec3 dir = equirect_to_direction(
-                {(float(col) + 0.5f) / float(width), (float(row) + 0.5f) / float(height)});
-            const float l = studio_radiance(studio, dir);
-            image.pixels[std::size_t(row) * std::size_t(width) + std::size_t(col)] =
-                glm::vec4(l, l, l, 1.0f);
-        }
-    return image;
+    return tabulate_equirect(width, height, [&](int, int, const glm::vec3& dir) {
+        return glm::vec3(studio_radiance(studio, dir));
+    });
 }
 
 }  // namespace glint

@@ -83,9 +83,9 @@ void check_bounds(const tinygltf::Accessor& acc, const std::vector<unsigned char
 
 }  // namespace
 
-std::string hide_draco_indices(const std::string& json, std::vector<DracoIndices>& hidden) {
-    if (json.find(extension) == std::string::npos) return "";
-    nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
+std::string hide_draco_indices(std::string_view json, std::vector<DracoIndices>& hidden) {
+    if (json.find(extension) == std::string_view::npos) return "";
+    nlohmann::json j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
     if (j.is_discarded()) return "";  // tinygltf reports the broken JSON itself.
     if (!j.contains("meshes") || !j["meshes"].is_array()) return "";
     bool changed = false;

@@ -4,6 +4,7 @@
 
 #include <tiny_gltf.h>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace glint::gltf {
@@ -18,7 +19,7 @@ struct DracoIndices {
 /// are returned, to be put back by decode_draco). `json` is the file's JSON text; returns the
 /// text to parse instead, or an empty string when no primitive uses the extension (then nothing
 /// changes, and JSON that cannot be read is left to tinygltf to report).
-std::string hide_draco_indices(const std::string& json, std::vector<DracoIndices>& hidden);
+std::string hide_draco_indices(std::string_view json, std::vector<DracoIndices>& hidden);
 
 /// Decodes every KHR_draco_mesh_compression primitive of `model` into new buffers and points
 /// its accessors at them (in the component types the accessors declare), then restores its

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include "base/error.h"
 #include "scene/gltf_draco.h"
@@ -216,7 +217,7 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
     // the JSON without them, and decode_draco puts them back once the data is decoded.
     const std::size_t json_at = glb ? 20 : 0;
     const std::size_t json_size = glb ? read_u32(bytes, 12) : length;
-    const std::string json(reinterpret_cast<const char*>(bytes.data()) + json_at, json_size);
+    const std::string_view json(reinterpret_cast<const char*>(bytes.data()) + json_at, json_size);
     std::vector<DracoIndices> hidden;
     const std::string patched = hide_draco_indices(json, hidden);
     const std::vector<unsigned char> file_bytes =
@@ -240,7 +241,7 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
         // tinygltf's own words for a file it cannot read because of a compression extension
         // (a fallback buffer without data, say) do not name the reason: glint does.
         for (const char* ext : {"EXT_meshopt_compression", "KHR_meshopt_compression"})
-            if (json.find(ext) != std::string::npos)
+            if (json.find(ext) != std::string_view::npos)
                 throw Error(name + ": uses " + ext +
                             " (meshopt-compressed buffers), which glint cannot decode yet; "
                             "tinygltf says: " +
