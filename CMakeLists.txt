@@ -73,6 +73,8 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # Google's Draco decodes KHR_draco_mesh_compression (Debian's libdraco-dev, 1.5).
 find_package(draco REQUIRED)
+# meshoptimizer decodes EXT_meshopt_compression (Debian's libmeshoptimizer-dev, 0.18).
+find_package(meshoptimizer REQUIRED)
 # Embree is optional: with it, `glint bench` measures glint's BVH side by side with Embree's.
 find_package(embree 3 QUIET)
 set(GLINT_HAS_EMBREE ${embree_FOUND})

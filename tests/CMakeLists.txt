@@ -48,9 +48,10 @@ target_link_libraries(app_test PRIVATE glint_app CLI11::CLI11 nlohmann_json::nlo
                       PkgConfig::OIIO)
 glint_test(scene_test scene/gltf_file_test.cpp scene/gltf_accessors_test.cpp
            scene/gltf_meshes_test.cpp scene/gltf_materials_test.cpp scene/gltf_loader_test.cpp
-           scene/gltf_draco_test.cpp
+           scene/gltf_draco_test.cpp scene/gltf_meshopt_test.cpp
            scene/texture_test.cpp scene/tangents_test.cpp)
-target_link_libraries(scene_test PRIVATE glint_scene)
+target_link_libraries(scene_test PRIVATE glint_scene meshoptimizer::meshoptimizer
+                      nlohmann_json::nlohmann_json)
 # Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;
 # new renders, diffs and an HTML report per case land in <build>/test_output/golden/.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json golden_manifest)

@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -67,10 +68,29 @@ std::string material_features(const Material& m) {
     return out;
 }
 
-std::string joined(const std::vector<std::string>& v) {
-    std::string out;
-    for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
-    return out.empty() ? "(none)" : out;
+/// The extensions the file declares, one line each, e.g.
+/// "    KHR_texture_basisu  required  not supported".
+void print_extensions(const std::vector<ExtensionUse>& declared) {
+    std::size_t required = 0, unsupported = 0, width = 0;
+    for (const ExtensionUse& e : declared) {
+        required += e.required;
+        unsupported += !e.supported;
+        width = std::max(width, e.name.size());
+    }
+    if (declared.empty()) {
+        std::printf("  extensions  (none)\n");
+        return;
+    }
+    std::printf("  extensions  %zu (%zu required, %zu not supported)\n", declared.size(), required,
+                unsupported);
+    for (const ExtensionUse& e : declared)
+        std::printf("    %-*s  %-8s  %s\n", int(width), e.name.c_str(),
+                    e.required ? "required" : "used", e.supported ? "supported" : "not supported");
+}
+
+bool requires_unsupported(const std::vector<ExtensionUse>& declared) {
+    return std::any_of(declared.begin(), declared.end(),
+                       [](const ExtensionUse& e) { return e.required && !e.supported; });
 }
 
 }  // namespace
@@ -81,6 +101,18 @@ void add_info_options(CLI::App& info, InfoArgs& i) {
 }
 
 int run_info(const InfoArgs& args) {
+    const std::vector<ExtensionUse> declared = gltf_extensions(args.scene);
+    // A file that needs an extension glint does not read is still described: its extensions are
+    // the answer its user is looking for.
+    if (requires_unsupported(declared)) {
+        std::printf("%s\n", args.scene.string().c_str());
+        print_extensions(declared);
+        for (const ExtensionUse& e : declared)
+            if (e.required && !e.supported)
+                std::printf("  cannot render: required extension %s is not supported\n",
+                            e.name.c_str());
+        return 0;
+    }
     const Scene scene = load_gltf(args.scene, {args.scene_index});
     const SceneStats& s = scene.stats;
     std::printf("%s\n", scene.source.c_str());
@@ -89,7 +121,7 @@ int run_info(const InfoArgs& args) {
                 s.instances);
     std::printf("  triangles   %zu\n", scene.triangles.size());
     std::printf("  vertices    %zu\n", scene.positions.size());
-    std::printf("  extensions  %s\n", joined(s.extensions).c_str());
+    print_extensions(declared);
     std::printf("  materials   %zu\n", scene.materials.size() - 1);
     for (std::size_t i = 0; i + 1 < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];

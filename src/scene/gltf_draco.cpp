@@ -83,12 +83,9 @@ void check_bounds(const tinygltf::Accessor& acc, const std::vector<unsigned char
 
 }  // namespace
 
-std::string hide_draco_indices(std::string_view json, std::vector<DracoIndices>& hidden) {
-    if (json.find(extension) == std::string_view::npos) return "";
-    nlohmann::json j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
-    if (j.is_discarded()) return "";  // tinygltf reports the broken JSON itself.
-    if (!j.contains("meshes") || !j["meshes"].is_array()) return "";
-    bool changed = false;
+std::vector<DracoIndices> hide_draco_indices(nlohmann::json& j) {
+    std::vector<DracoIndices> hidden;
+    if (!j.is_object() || !j.contains("meshes") || !j["meshes"].is_array()) return hidden;
     for (std::size_t m = 0; m < j["meshes"].size(); ++m) {
         nlohmann::json& mesh = j["meshes"][m];
         if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array())
@@ -101,10 +98,9 @@ std::string hide_draco_indices(std::string_view json, std::vector<DracoIndices>&
                 continue;
             hidden.push_back({int(m), int(p), prim["indices"].get<int>()});
             prim.erase("indices");
-            changed = true;
         }
     }
-    return changed ? j.dump() : "";
+    return hidden;
 }
 
 void decode_draco(const std::string& name, tinygltf::Model& model,

@@ -3,8 +3,8 @@
 // Internal to the glTF loader: KHR_draco_mesh_compression, decoded with Google's Draco library.
 
 #include <tiny_gltf.h>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace glint::gltf {
@@ -15,11 +15,9 @@ struct DracoIndices {
 };
 
 /// tinygltf refuses an indices accessor without a bufferView, which is how every indexed Draco
-/// primitive is written, so the JSON is given to it without those primitives' "indices" (they
-/// are returned, to be put back by decode_draco). `json` is the file's JSON text; returns the
-/// text to parse instead, or an empty string when no primitive uses the extension (then nothing
-/// changes, and JSON that cannot be read is left to tinygltf to report).
-std::string hide_draco_indices(std::string_view json, std::vector<DracoIndices>& hidden);
+/// primitive is written, so it is given the document without those primitives' "indices":
+/// they are erased from `doc` and returned, to be put back by decode_draco.
+std::vector<DracoIndices> hide_draco_indices(nlohmann::json& doc);
 
 /// Decodes every KHR_draco_mesh_compression primitive of `model` into new buffers and points
 /// its accessors at them (in the component types the accessors declare), then restores its

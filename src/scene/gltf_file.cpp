@@ -7,11 +7,14 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
 
 #include "base/error.h"
 #include "scene/gltf_draco.h"
+#include "scene/gltf_extensions.h"
+#include "scene/gltf_meshopt.h"
 
 namespace glint::gltf {
 namespace {
@@ -177,78 +180,80 @@ std::vector<unsigned char> replace_json(const std::vector<unsigned char>& bytes,
     return out;
 }
 
-/// A meshopt-compressed view whose uncompressed "fallback" buffer is declared empty
-/// (fallback: true) has no data glint can read; tinygltf may even have filled that buffer with
-/// other bytes of a GLB. Views with a real fallback buffer are read from it, uncompressed.
-void check_no_meshopt_fallback(const std::string& name, const tinygltf::Model& model) {
-    for (std::size_t v = 0; v < model.bufferViews.size(); ++v)
-        for (const char* ext : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
-            const tinygltf::BufferView& view = model.bufferViews[v];
-            if (!view.extensions.count(ext) || view.buffer < 0 ||
-                std::size_t(view.buffer) >= model.buffers.size())
-                continue;
-            const auto& buffer_ext = model.buffers[std::size_t(view.buffer)].extensions;
-            const auto it = buffer_ext.find(ext);
-            if (it != buffer_ext.end() && it->second.Get("fallback").IsBool() &&
-                it->second.Get("fallback").Get<bool>())
-                throw Error(name + ": bufferView " + std::to_string(v) + " uses " + ext +
-                            " (meshopt-compressed) with no uncompressed fallback, which glint "
-                            "cannot decode yet");
-        }
+/// The file's bytes, checked as a GLB container or as the start of JSON text.
+struct GltfBytes {
+    std::vector<unsigned char> bytes;
+    bool glb = false;
+    uint32_t length = 0;  ///< Of the glTF data: the GLB header's, or the whole JSON file.
+
+    std::string_view json() const {
+        const std::size_t at = glb ? 20 : 0;
+        const std::size_t size = glb ? read_u32(bytes, 12) : length;
+        return {reinterpret_cast<const char*>(bytes.data()) + at, size};
+    }
+};
+
+GltfBytes read_container(const fs::path& file, std::vector<std::string>& warnings) {
+    GltfBytes in;
+    in.bytes = read_bytes(file);
+    in.glb = in.bytes.size() >= 4 && std::equal(in.bytes.begin(), in.bytes.begin() + 4, "glTF");
+    if (in.glb) {
+        in.length = check_glb(file.string(), in.bytes, warnings);
+    } else {
+        check_json_start(file, in.bytes);
+        if (in.bytes.size() > std::numeric_limits<uint32_t>::max())
+            throw Error(file.string() + ": the file is larger than 4 GiB");
+        in.length = uint32_t(in.bytes.size());
+    }
+    return in;
+}
+
+/// The JSON document, or a discarded value when it does not parse (tinygltf then reports why).
+nlohmann::json parse_json(std::string_view text) {
+    return nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
 }
 
 }  // namespace
 
 tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warnings) {
     const std::string name = file.string();
-    const std::vector<unsigned char> bytes = read_bytes(file);
-    const bool glb = bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF");
-    uint32_t length = 0;
-    if (glb) {
-        length = check_glb(name, bytes, warnings);
-    } else {
-        check_json_start(file, bytes);
-        if (bytes.size() > std::numeric_limits<uint32_t>::max())
-            throw Error(name + ": the file is larger than 4 GiB");
-        length = uint32_t(bytes.size());
-    }
+    const GltfBytes in = read_container(file, warnings);
 
-    // Draco primitives' indices accessors have no bufferView, which tinygltf refuses: it reads
-    // the JSON without them, and decode_draco puts them back once the data is decoded.
-    const std::size_t json_at = glb ? 20 : 0;
-    const std::size_t json_size = glb ? read_u32(bytes, 12) : length;
-    const std::string_view json(reinterpret_cast<const char*>(bytes.data()) + json_at, json_size);
+    // What only the JSON says is handled before tinygltf reads any buffer: unsupported required
+    // extensions are refused, and the compression extensions' JSON is made readable to it (Draco
+    // primitives' indices accessors have no bufferView, meshopt fallback buffers no data).
+    // Files that mention no extension skip the extra parse.
     std::vector<DracoIndices> hidden;
-    const std::string patched = hide_draco_indices(json, hidden);
-    const std::vector<unsigned char> file_bytes =
-        patched.empty() ? std::vector<unsigned char>() : replace_json(bytes, length, glb, patched);
-    const std::vector<unsigned char>& input = patched.empty() ? bytes : file_bytes;
-    const uint32_t input_length = patched.empty() ? length : uint32_t(file_bytes.size());
+    std::vector<MeshoptFallback> fallbacks;
+    std::vector<unsigned char> patched;
+    if (in.json().find("\"extensions") != std::string_view::npos) {
+        nlohmann::json doc = parse_json(in.json());
+        if (!doc.is_discarded()) {
+            check_required_extensions(name, declared_extensions(doc));
+            hidden = hide_draco_indices(doc);
+            fallbacks = stub_meshopt_fallbacks(doc);
+            if (!hidden.empty() || !fallbacks.empty())
+                patched = replace_json(in.bytes, in.length, in.glb, doc.dump());
+        }
+    }
+    const std::vector<unsigned char>& input = patched.empty() ? in.bytes : patched;
+    const uint32_t input_length = patched.empty() ? in.length : uint32_t(patched.size());
 
     tinygltf::TinyGLTF reader;
     reader.SetImageLoader(keep_encoded_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     const std::string base_dir = file.parent_path().string();
-    const bool ok =
-        glb ? reader.LoadBinaryFromMemory(&model, &err, &warn, input.data(), input_length, base_dir)
-            : reader.LoadASCIIFromString(&model, &err, &warn,
-                                         reinterpret_cast<const char*>(input.data()), input_length,
-                                         base_dir);
+    const bool ok = in.glb ? reader.LoadBinaryFromMemory(&model, &err, &warn, input.data(),
+                                                         input_length, base_dir)
+                           : reader.LoadASCIIFromString(&model, &err, &warn,
+                                                        reinterpret_cast<const char*>(input.data()),
+                                                        input_length, base_dir);
     if (!ok || !err.empty()) {
         std::string msg = first_line(err);
-        if (msg.empty()) msg = "not a valid glTF file";
-        // tinygltf's own words for a file it cannot read because of a compression extension
-        // (a fallback buffer without data, say) do not name the reason: glint does.
-        for (const char* ext : {"EXT_meshopt_compression", "KHR_meshopt_compression"})
-            if (json.find(ext) != std::string_view::npos)
-                throw Error(name + ": uses " + ext +
-                            " (meshopt-compressed buffers), which glint cannot decode yet; "
-                            "tinygltf says: " +
-                            msg);
-        throw Error(name + ": " + msg);
+        throw Error(name + ": " + (msg.empty() ? "not a valid glTF file" : msg));
     }
-    check_no_meshopt_fallback(name, model);
+    decode_meshopt(name, model, fallbacks);
     decode_draco(name, model, hidden);
     std::istringstream lines(warn);
     for (std::string line; std::getline(lines, line);)
@@ -257,3 +262,15 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
 }
 
 }  // namespace glint::gltf
+
+namespace glint {
+
+std::vector<ExtensionUse> gltf_extensions(const std::filesystem::path& file) {
+    std::vector<std::string> ignored;
+    const gltf::GltfBytes in = gltf::read_container(file, ignored);
+    const nlohmann::json doc = gltf::parse_json(in.json());
+    if (doc.is_discarded()) throw Error(file.string() + ": the JSON does not parse");
+    return gltf::declared_extensions(doc);
+}
+
+}  // namespace glint

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "scene/gltf_context.h"
+#include "scene/gltf_extensions.h"
 #include "scene/gltf_file.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
@@ -22,28 +23,13 @@ namespace fs = std::filesystem;
 using gltf::Context;
 using gltf::number;
 
-/// Extensions glint reads; any other in extensionsRequired is an error, and in extensionsUsed
-/// only a warning (the file then renders without it, as glTF allows).
-const std::set<std::string> supported_extensions = {
-    "KHR_draco_mesh_compression", "KHR_lights_punctual",    "KHR_materials_emissive_strength",
-    "KHR_materials_ior",          "KHR_materials_specular", "KHR_materials_transmission",
-    "KHR_materials_unlit",        "KHR_materials_volume",   "KHR_mesh_quantization",
-    "KHR_texture_transform"};
-
-/// Fails on the first unsupported required extension, warns once about each unsupported used
-/// one, and records the supported ones used in stats.
-void check_extensions(const Context& ctx, SceneStats& stats) {
-    for (const std::string& ext : ctx.model.extensionsRequired)
-        if (!supported_extensions.count(ext))
-            ctx.fail("required extension " + ext + " is not supported");
+/// Warns once about each unsupported extension the file uses (read_model has refused the
+/// required ones).
+void warn_unsupported_extensions(const Context& ctx) {
     std::set<std::string> seen;
-    for (const std::string& ext : ctx.model.extensionsUsed) {
-        if (!seen.insert(ext).second) continue;
-        if (supported_extensions.count(ext))
-            stats.extensions.push_back(ext);
-        else
+    for (const std::string& ext : ctx.model.extensionsUsed)
+        if (seen.insert(ext).second && !gltf::is_supported_extension(ext))
             ctx.warn("extension " + ext + " is not supported; ignored");
-    }
 }
 
 /// The node's local transform: its matrix, or T * R * S.
@@ -335,7 +321,7 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     scene.source = file.string();
     const tinygltf::Model model = gltf::read_model(file, scene.warnings);
     const Context ctx{model, file.string(), scene.warnings};
-    check_extensions(ctx, scene.stats);
+    warn_unsupported_extensions(ctx);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), scene);
     if (scene.triangles.empty()) ctx.warn("the scene has no triangles to render");

@@ -120,8 +120,6 @@ struct SceneStats {
     std::size_t meshes = 0;
     std::size_t primitives = 0;
     std::size_t instances = 0;  ///< Mesh references by nodes.
-    /// Extensions in extensionsUsed that glint reads (the others are in Scene::warnings).
-    std::vector<std::string> extensions;
 };
 
 /// A scene flattened to world space: one vertex array and one triangle array for all mesh

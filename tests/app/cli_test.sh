@@ -94,7 +94,11 @@ expect 0 'cameras +3' -- info "$src/scenes/multi_camera.gltf"
 expect 0 'mode (POINTS|LINES) skipped' -- info "$data/points_lines.gltf"
 expect 1 'no such file' -- info nope.gltf
 # The supported extensions a file uses and each material's features.
-expect 0 '^  extensions  KHR_materials_ior, KHR_materials_specular, KHR_materials_transmission, KHR_materials_volume$' -- info "$data/material_extensions.gltf"
+expect 0 '^  extensions  5 \(1 required, 1 not supported\)$' -- info "$data/material_extensions.gltf"
+expect 0 '^    KHR_materials_transmission  required  supported$' -- info "$data/material_extensions.gltf"
+expect 0 '^    EXT_glint_unknown           used      not supported$' -- info "$data/material_extensions.gltf"
+# A file that requires an extension glint does not read is described, not refused.
+expect 0 '^  cannot render: required extension KHR_materials_pbrSpecularGlossiness is not supported$' -- info "$data/bad/required_extension.gltf"
 expect 0 "^    0: 'everything' metallic 0.5, roughness 0.8, metallic-roughness tex, normal map \(scale 0.5\), occlusion \(strength 0.25\), ior 1.33, specular 0.5 tex, colour \(1, 0.5, 0.25\) tex, transmission 0.75 tex \(volume\), thickness 0.2$" -- info "$data/material_extensions.gltf"
 expect 0 "^    1: 'thin_glass' .*transmission 1 \(thin-walled\)$" -- info "$data/material_extensions.gltf"
 expect 0 '^  extensions  \(none\)$' -- info "$data/triangle_datauri.gltf"
@@ -129,7 +133,7 @@ fatal bad/index_count_huge.gltf 'accessor 2: needs bytes 0 to 1073741820 of buff
 fatal bad/missing_bin.gltf 'File not found : missing_bin.bin'
 fatal bad/two_parents.gltf 'node 3 has two parents, nodes 1 and 2'
 fatal bad/camera_xmag_zero.gltf 'camera 0: orthographic xmag 0 must be finite and non-zero'
-fatal bad/required_extension.gltf 'required extension EXT_meshopt_compression is not supported'
+fatal bad/required_extension.gltf 'required extension KHR_materials_pbrSpecularGlossiness is not supported'
 
 # A recoverable case warns (once), renders the good triangles and drops no NaN samples.
 recoverable() { # recoverable NAME TRIANGLES [WARNING]

@@ -7,12 +7,13 @@ cd "$(dirname "$0")/gltf"
 src=../../../scenes/multi_camera.gltf
 gltf-transform draco "$src" draco_scene.gltf   # Leaves the strip and fan uncompressed.
 gltf-transform draco "$src" draco_scene.glb
-gltf-transform meshopt "$src" bad/meshopt_no_fallback.glb
-# The same file with its fallback buffer's byteLength cut to the BIN chunk's size, so that
-# tinygltf loads it (with the chunk's bytes in that buffer).
+gltf-transform meshopt "$src" meshopt_scene.glb  # Quantized too, with octahedral normals.
+gltf-transform meshopt "$src" meshopt_scene.gltf
+# The same file with its fallback buffer's byteLength cut to the BIN chunk's size: the views
+# then run past the end of the buffer they decode into.
 python3 - <<'PY'
 import json, struct
-b = open('bad/meshopt_no_fallback.glb', 'rb').read()
+b = open('meshopt_scene.glb', 'rb').read()
 n = struct.unpack_from('<I', b, 12)[0]
 j, rest = json.loads(b[20:20 + n]), b[20 + n:]
 size = struct.unpack_from('<I', rest, 0)[0]

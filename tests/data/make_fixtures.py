@@ -676,12 +676,12 @@ def errors():
     g.scene([0])
     g.write_datauri(bad("cycle.gltf"))
 
-    # A required extension glint does not implement.
+    # A required extension glint does not implement (an archived one it never will).
     g = Gltf()
     g.mesh([unit_triangle(g)])
     g.scene([g.node(mesh=0)])
-    g.doc["extensionsUsed"] = ["EXT_meshopt_compression"]
-    g.doc["extensionsRequired"] = ["EXT_meshopt_compression"]
+    g.doc["extensionsUsed"] = ["KHR_materials_pbrSpecularGlossiness"]
+    g.doc["extensionsRequired"] = ["KHR_materials_pbrSpecularGlossiness"]
     g.write_datauri(bad("required_extension.gltf"))
 
     # A perspective camera with a zero field of view.

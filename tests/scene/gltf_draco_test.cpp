@@ -1,6 +1,6 @@
 // Compressed glTF (src/scene/gltf_draco.cpp, gltf_file.cpp): KHR_draco_mesh_compression decoded
 // into the same scene as the uncompressed file, in .gltf and .glb; broken Draco data and counts
-// that disagree refused with the mesh and primitive named; meshopt named when it stops a file.
+// that disagree refused with the mesh and primitive named.
 // draco_scene.* is scenes/multi_camera.gltf through `gltf-transform draco` (4.5.1), which left
 // its two non-triangle primitives uncompressed; tests/data/make_compressed_fixtures.sh.
 
@@ -21,27 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Scene original() {
-    return load_gltf(fs::path(GLINT_SOURCE_DIR) / "scenes" / "multi_camera.gltf");
-}
-
-glm::vec3 centroid(const Scene& s, std::size_t i) {
-    const Triangle t = s.triangle(i);
-    return (t.p0 + t.p1 + t.p2) / 3.0f;
-}
-
-/// Every triangle of `a` has one in `b` with its centroid within `tolerance` (Draco reorders
-/// points and faces, and quantizes positions), and both have as many.
-void expect_same_triangles(const Scene& a, const Scene& b, float tolerance) {
-    ASSERT_EQ(a.triangles.size(), b.triangles.size());
-    for (std::size_t i = 0; i < a.triangles.size(); ++i) {
-        float best = 1e30f;
-        for (std::size_t j = 0; j < b.triangles.size(); ++j)
-            best = std::min(best, glm::length(centroid(a, i) - centroid(b, j)));
-        EXPECT_LE(best, tolerance) << "triangle " << i;
-    }
-}
-
 std::string read_text(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -49,7 +28,7 @@ std::string read_text(const fs::path& p) {
 
 TEST(GltfDraco, DecodesToTheSceneOfTheUncompressedFile) {
     const Scene draco = load("draco_scene.gltf");
-    const Scene plain = original();
+    const Scene plain = multi_camera_scene();
     expect_consistent(draco);
     EXPECT_TRUE(draco.warnings.empty()) << draco.warnings.front();
     expect_same_triangles(draco, plain, 1e-3f);
@@ -81,15 +60,6 @@ fs::path broken_copy(EditJson edit, EditBin corrupt) {
     return dir / "draco_scene.gltf";
 }
 
-std::string load_error(const fs::path& file) {
-    try {
-        load_gltf(file);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded)";
-}
-
 TEST(GltfDraco, BrokenDataIsRefusedNamingMeshAndPrimitive) {
     // Mesh 0 primitive 0's Draco data is bufferView 3, from byte 2600: garbage cannot decode.
     const fs::path file = broken_copy([](std::string&) {},
@@ -111,18 +81,6 @@ TEST(GltfDraco, CountsThatDisagreeWithTheAccessorsAreRefused) {
     const std::string msg = load_error(file);
     EXPECT_TRUE(contains(msg, "mesh 0 primitive 0: KHR_draco_mesh_compression: decoded")) << msg;
     EXPECT_TRUE(contains(msg, "declares 7")) << msg;
-}
-
-TEST(GltfCompression, MeshoptIsNamedWhenItStopsAFile) {
-    // gltf-transform's meshopt output: the fallback buffer has no data at all.
-    expect_bad_input("meshopt_no_fallback.glb",
-                     "uses EXT_meshopt_compression (meshopt-compressed buffers), which glint "
-                     "cannot decode yet");
-    // The same with a fallback byteLength that fits in the BIN chunk: tinygltf loads it, with
-    // the chunk's bytes in the fallback buffer, and glint must not render them.
-    expect_bad_input("meshopt_short_fallback.glb",
-                     "bufferView 0 uses EXT_meshopt_compression (meshopt-compressed) with no "
-                     "uncompressed fallback");
 }
 
 }  // namespace

@@ -206,11 +206,6 @@ TEST(GltfLoaderErrors, NodeCycle) {
     expect_load_error("bad/cycle.gltf", "cycle");
 }
 
-TEST(GltfLoaderErrors, UnsupportedRequiredExtension) {
-    expect_load_error("bad/required_extension.gltf",
-                      "required extension EXT_meshopt_compression is not supported");
-}
-
 TEST(GltfLoaderErrors, PerspectiveCameraWithZeroFov) {
     expect_load_error("bad/camera_yfov_zero.gltf", "yfov");
 }
@@ -261,7 +256,7 @@ TEST(GltfBadInput, OrthographicCameraWithZeroXmagOrYmag) {
 
 TEST(GltfBadInput, UnknownRequiredExtension) {
     expect_load_error("bad/required_extension.gltf",
-                      "required extension EXT_meshopt_compression is not supported");
+                      "required extension KHR_materials_pbrSpecularGlossiness is not supported");
 }
 
 // --- Fuzzing regressions (tests/fuzz; run the sanitizer build to see the original failures) ---

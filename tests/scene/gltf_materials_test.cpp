@@ -99,10 +99,16 @@ TEST(GltfLoader, MaterialExtensionsAndCoreTextures) {
     const Scene s = load("material_extensions.gltf");
     expect_consistent(s);
     ASSERT_EQ(s.materials.size(), 5u);
-    // extensionsUsed: the supported ones once each, in file order; the unknown one warns.
-    EXPECT_EQ(s.stats.extensions,
-              (std::vector<std::string>{"KHR_materials_ior", "KHR_materials_specular",
-                                        "KHR_materials_transmission", "KHR_materials_volume"}));
+    // Each declared extension once, in file order, marked required and supported as it is.
+    std::vector<std::string> listed;
+    for (const ExtensionUse& e : gltf_extensions(fixture("material_extensions.gltf")))
+        listed.push_back(e.name + (e.required ? " required" : " used") +
+                         (e.supported ? " supported" : " unsupported"));
+    EXPECT_EQ(listed,
+              (std::vector<std::string>{
+                  "KHR_materials_ior used supported", "KHR_materials_specular used supported",
+                  "KHR_materials_transmission required supported",
+                  "KHR_materials_volume used supported", "EXT_glint_unknown used unsupported"}));
 
     const Material& e = s.materials[0];
     EXPECT_EQ(e.name, "everything");

@@ -8,6 +8,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -101,6 +102,39 @@ inline void expect_consistent(const Scene& s) {
         EXPECT_LT(t.z, n);
     }
     for (uint32_t m : s.triangle_materials) EXPECT_LT(m, s.materials.size());
+}
+
+// === Compressed files: the same scene as scenes/multi_camera.gltf, up to quantization =========
+
+inline Scene multi_camera_scene() {
+    return load_gltf(std::filesystem::path(GLINT_SOURCE_DIR) / "scenes" / "multi_camera.gltf");
+}
+
+inline glm::vec3 centroid(const Scene& s, std::size_t i) {
+    const Triangle t = s.triangle(i);
+    return (t.p0 + t.p1 + t.p2) / 3.0f;
+}
+
+/// Every triangle of `a` has one in `b` with its centroid within `tolerance` (compressors
+/// reorder points and faces, and quantize positions), and both have as many.
+inline void expect_same_triangles(const Scene& a, const Scene& b, float tolerance) {
+    ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    for (std::size_t i = 0; i < a.triangles.size(); ++i) {
+        float best = 1e30f;
+        for (std::size_t j = 0; j < b.triangles.size(); ++j)
+            best = std::min(best, glm::length(centroid(a, i) - centroid(b, j)));
+        EXPECT_LE(best, tolerance) << "triangle " << i;
+    }
+}
+
+/// The message of the glint::Error that loading `file` throws, or "(loaded)".
+inline std::string load_error(const std::filesystem::path& file) {
+    try {
+        load_gltf(file);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(loaded)";
 }
 
 // === Bad-input corpus (tests/data/gltf/bad/, written by make_fixtures.py's bad_inputs()) =======
