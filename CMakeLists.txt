@@ -57,6 +57,8 @@ message(STATUS "AVX2 node tests: ${GLINT_AVX2}")
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config references a missing opencv4 folder; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# libwebp decodes EXT_texture_webp images itself: OpenImageIO 2.4 premultiplies their alpha.
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 if(GLINT_SANITIZE)
   # Debian's libtinygltf.so is not instrumented, so ASan could not see its memory accesses nor
   # libFuzzer its coverage: compile the same header into the build instead.

@@ -18,8 +18,9 @@ if(GLINT_AVX2)
 endif()
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
-  image/atomic_write.cpp image/exr_parts.cpp image/mipmap.cpp image/channel_image.cpp)
-target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
+  image/atomic_write.cpp image/exr_parts.cpp image/mipmap.cpp image/channel_image.cpp
+  image/temp_file.cpp)
+target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO PkgConfig::WEBP)
 
 # A frame in parts: --region/--tile, the tile grid, checking that parts fit, merging them.
 add_library(glint_frame frame/frame_region.cpp frame/frame_tiling.cpp frame/part_check.cpp

@@ -5,6 +5,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
+#include <webp/decode.h>
 #include <algorithm>
 #include <cstring>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "base/error.h"
 #include "image/atomic_write.h"
+#include "image/temp_file.h"
 
 namespace glint {
 namespace {
@@ -30,6 +32,10 @@ std::string sniff_format(std::span<const unsigned char> b) {
     if (starts({0xFF, 0xD8, 0xFF})) return "jpeg";
     if (starts({'R', 'I', 'F', 'F'}) && b.size() >= 12 && std::memcmp(&b[8], "WEBP", 4) == 0)
         return "webp";
+    // ISO base media files (AVIF, HEIC): an "ftyp" box first, whose major brand names the kind.
+    if (b.size() >= 12 && std::memcmp(&b[4], "ftyp", 4) == 0)
+        for (const char* brand : {"avif", "avis", "heic", "heix", "mif1", "msf1"})
+            if (std::memcmp(&b[8], brand, 4) == 0) return "heif";
     if (starts({0x76, 0x2F, 0x31, 0x01})) return "openexr";
     if (starts({'#', '?'})) return "hdr";
     if (starts({'B', 'M'})) return "bmp";
@@ -154,10 +160,24 @@ void place_in_frame(ImageBuf& buf, const FrameInfo& frame) {
     for (const auto& [name, value] : frame.attributes) buf.specmod().attribute(name, value);
 }
 
-}  // namespace
+/// The first line of a decoder's message, as "cannot decode image: ...".
+Error decode_error(std::string msg, const std::string& format) {
+    if (msg.empty()) msg = "unreadable " + format + " data";
+    return Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+}
 
-RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
-    const std::string format = sniff_format(bytes);
+/// The image an opened ImageInput holds, as float pixels in the file's channels.
+ImageBuf read_opened(OIIO::ImageInput& input) {
+    const ImageSpec spec = input.spec();
+    check_size(spec);
+    ImageBuf buf(ImageSpec(spec.width, spec.height, spec.nchannels, TypeDesc::FLOAT));
+    if (!input.read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, buf.localpixels()))
+        throw decode_error(input.geterror(), input.format_name());
+    return buf;
+}
+
+/// Formats OpenImageIO reads from memory: PNG, JPEG, EXR, HDR, BMP.
+ImageBuf decode_from_memory(std::span<const unsigned char> bytes, const std::string& format) {
     OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(bytes.data()), bytes.size());
     // OIIO 2.4's ImageInput::open(name, config, proxy) ignores the proxy for some formats; the
     // "oiio:ioproxy" configuration attribute is honoured by every reader that supports memory.
@@ -167,21 +187,59 @@ RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
     config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
     // glTF alpha is straight (unassociated); OIIO would otherwise premultiply PNG colour by it.
     config.attribute("oiio:UnassociatedAlpha", 1);
-    if (!input || !input->open("memory." + format, opened, config)) {
+    if (!input || !input->open("memory." + format, opened, config))
+        throw decode_error(input ? input->geterror() : OIIO::geterror(), format);
+    return read_opened(*input);
+}
+
+/// AVIF and HEIC: OIIO 2.4's HEIF reader (libheif, with libdav1d / libaom for AV1) opens only
+/// files, not an IOProxy, so the bytes (from a GLB, a data URI or a file tinygltf already read)
+/// go through a private temporary file that is removed as soon as the pixels are read. libheif
+/// returns straight alpha, as glTF wants.
+ImageBuf decode_from_temp_file(std::span<const unsigned char> bytes) {
+    const TempFile file(bytes, ".heif");
+    auto input = OIIO::ImageInput::create("heif");
+    ImageSpec config, opened;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    if (!input || !input->open(file.path().string(), opened, config)) {
+        // libheif's messages are about the data; the temporary name would only confuse.
         std::string msg = input ? input->geterror() : OIIO::geterror();
-        if (msg.empty()) msg = "unreadable " + format + " data";
-        throw Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+        if (const auto at = msg.find(file.path().string()); at != std::string::npos)
+            msg.replace(at, file.path().string().size(), "the image");
+        throw decode_error(msg, "AVIF/HEIF");
     }
-    const ImageSpec spec = input->spec();
+    return read_opened(*input);
+}
+
+/// WebP through libwebp itself: OIIO 2.4.7 premultiplies WebP colour by alpha in 8 bits even
+/// with oiio:UnassociatedAlpha, which loses the colour of transparent texels (dark fringes on
+/// filtered cut-outs) and rounds the rest; libwebp gives glTF's straight alpha exactly.
+ImageBuf decode_webp(std::span<const unsigned char> bytes) {
+    WebPBitstreamFeatures features;
+    if (WebPGetFeatures(bytes.data(), bytes.size(), &features) != VP8_STATUS_OK)
+        throw Error("cannot decode image: not a valid WebP header");
+    if (features.has_animation) throw Error("cannot decode image: animated WebP");
+    const ImageSpec spec(features.width, features.height, 4, TypeDesc::UINT8);
     check_size(spec);
-    ImageBuf buf(ImageSpec(spec.width, spec.height, spec.nchannels, TypeDesc::FLOAT));
-    if (!input->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, buf.localpixels())) {
-        std::string msg = input->geterror();
-        throw Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
-    }
+    std::vector<unsigned char> rgba(spec.image_bytes());
+    if (!WebPDecodeRGBAInto(bytes.data(), bytes.size(), rgba.data(), rgba.size(),
+                            int(spec.scanline_bytes())))
+        throw Error("cannot decode image: corrupt WebP data");
+    ImageBuf buf(ImageSpec(spec.width, spec.height, 4, TypeDesc::FLOAT));
+    buf.set_pixels(buf.roi(), TypeDesc::UINT8, rgba.data());
+    return buf;
+}
+
+}  // namespace
+
+RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
+    const std::string format = sniff_format(bytes);
+    ImageBuf buf = format == "webp"   ? decode_webp(bytes)
+                   : format == "heif" ? decode_from_temp_file(bytes)
+                                      : decode_from_memory(bytes, format);
     if (srgb) {
         // Only the colour channels are encoded; alpha is linear and not premultiplied in glTF.
-        const int colour = std::min(spec.nchannels, 3);
+        const int colour = std::min(buf.spec().nchannels, 3);
         OIIO::ROI roi = buf.roi();
         roi.chbegin = 0;
         roi.chend = colour == 2 ? 1 : colour;

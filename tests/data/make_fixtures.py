@@ -190,11 +190,15 @@ def png_header(width, height):
     return png_chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
 
 
-def write_png(name, width, height, rgba_rows):
+def png_bytes(width, height, rgba_rows):
     """An 8-bit RGBA PNG with no gAMA/sRGB chunks; rgba_rows[y][x] = (r, g, b, a), row 0 on top."""
     raw = b"".join(b"\0" + bytes(flat(row)) for row in rgba_rows)
-    write_bytes(name, PNG_SIGNATURE + png_header(width, height) +
-                png_chunk(b"IDAT", zlib.compress(raw, 9)) + png_chunk(b"IEND", b""))
+    return (PNG_SIGNATURE + png_header(width, height) +
+            png_chunk(b"IDAT", zlib.compress(raw, 9)) + png_chunk(b"IEND", b""))
+
+
+def write_png(name, width, height, rgba_rows):
+    write_bytes(name, png_bytes(width, height, rgba_rows))
 
 
 def quat(axis, degrees):

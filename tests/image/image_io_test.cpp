@@ -7,6 +7,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -175,6 +176,66 @@ TEST(ImageIo, TransparentPngHasStraightAlpha) {
     auto in = OIIO::ImageInput::open(out.string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().nchannels, 3);
+}
+
+std::vector<unsigned char> texture_fixture(const std::string& name) {
+    std::ifstream f(fs::path(GLINT_SOURCE_DIR) / "tests" / "data" / "gltf" / name,
+                    std::ios::binary);
+    return {std::istreambuf_iterator<char>(f), {}};
+}
+
+TEST(ImageIo, LosslessWebpDecodesLikeItsPngWithStraightAlpha) {
+    // Texels (200,100,50,128) (10,250,90,64) (30,60,90,0) (255,255,255,255), as WebP
+    // (cwebp -lossless -exact) and as PNG: premultiplied 8-bit colour would come back as
+    // (199,..), (12,..) and black.
+    const std::vector<unsigned char> webp = texture_fixture("tex_semi_2x2.webp");
+    const std::vector<unsigned char> png = texture_fixture("tex_semi_2x2.png");
+    for (bool srgb : {false, true}) {
+        const RgbaImage a = decode_image(webp, srgb), b = decode_image(png, srgb);
+        ASSERT_EQ(a.width, 2);
+        ASSERT_EQ(a.pixels.size(), b.pixels.size());
+        for (std::size_t i = 0; i < a.pixels.size(); ++i) EXPECT_EQ(a.pixels[i], b.pixels[i]) << i;
+    }
+    const RgbaImage raw = decode_image(webp, false);
+    const glm::vec4 bytes[3] = {{200, 100, 50, 128}, {10, 250, 90, 64}, {30, 60, 90, 0}};
+    for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < 4; ++c)
+            EXPECT_NEAR(raw.pixels[i][c] * 255.0f, bytes[i][c], 1e-4f) << i << " " << c;
+}
+
+TEST(ImageIo, CorruptWebpThrows) {
+    std::vector<unsigned char> webp = texture_fixture("tex_semi_2x2.webp");
+    webp.resize(webp.size() - 20);
+    EXPECT_THROW(decode_image(webp, true), Error);
+    EXPECT_THROW(decode_image(std::vector<unsigned char>{'R', 'I', 'F', 'F', 0, 0, 0, 0, 'W', 'E',
+                                                         'B', 'P', 'V', 'P', '8', 'L'},
+                              true),
+                 Error);
+}
+
+TEST(ImageIo, AvifDecodesThroughATemporaryFileThatIsRemoved) {
+    // OIIO's HEIF reader needs a file; TMPDIR says where it goes (one process per test).
+    const fs::path tmp = temp_dir();
+    const char* old = std::getenv("TMPDIR");
+    const std::string saved = old ? old : "";
+    setenv("TMPDIR", tmp.c_str(), 1);
+    // Grey texels 200, 50, 100, 255 with alpha 128, 64, 0, 255, AVIF at quality 100.
+    const std::vector<unsigned char> avif = texture_fixture("tex_grey_2x2.avif");
+    const RgbaImage raw = decode_image(avif, false);
+    ASSERT_EQ(raw.width, 2);
+    ASSERT_EQ(raw.height, 2);
+    const glm::vec4 expected[4] = {
+        {200, 200, 200, 128}, {50, 50, 50, 64}, {100, 100, 100, 0}, {255, 255, 255, 255}};
+    for (int i = 0; i < 4; ++i)
+        for (int c = 0; c < 4; ++c)
+            EXPECT_NEAR(raw.pixels[i][c] * 255.0f, expected[i][c], 2.0f) << i << " " << c;
+    std::vector<unsigned char> cut(avif.begin(), avif.begin() + avif.size() / 2);
+    EXPECT_THROW(decode_image(cut, false), Error);
+    if (old)
+        setenv("TMPDIR", saved.c_str(), 1);
+    else
+        unsetenv("TMPDIR");
+    EXPECT_TRUE(fs::is_empty(tmp)) << fs::directory_iterator(tmp)->path();
 }
 
 TEST(ImageIo, KnowsWhichFormatsItCanWrite) {
