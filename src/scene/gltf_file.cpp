@@ -197,6 +197,44 @@ void check_no_meshopt_fallback(const std::string& name, const tinygltf::Model& m
         }
 }
 
+/// The bytes of base64 text, or nothing when a character is not base64 (RFC 4648; padding and
+/// anything after it ignored).
+std::vector<unsigned char> base64_bytes(std::string_view text) {
+    std::vector<unsigned char> out;
+    out.reserve(text.size() / 4 * 3);
+    uint32_t bits = 0;
+    int count = 0;
+    for (const char c : text) {
+        int v;
+        if (c >= 'A' && c <= 'Z')
+            v = c - 'A';
+        else if (c >= 'a' && c <= 'z')
+            v = c - 'a' + 26;
+        else if (c >= '0' && c <= '9')
+            v = c - '0' + 52;
+        else if (c == '+' || c == '/')
+            v = c == '+' ? 62 : 63;
+        else if (c == '=')
+            break;
+        else
+            return {};
+        bits = bits << 6 | uint32_t(v);
+        if ((count += 6) >= 8) out.push_back((unsigned char)(bits >> (count -= 8)));
+    }
+    return out;
+}
+
+/// tinygltf 2.8 decodes the data URIs of PNG, JPEG, BMP and GIF images only, and takes any other
+/// (data:image/webp;base64,..., data:image/avif;...) for a file name: glint decodes those.
+void decode_other_data_uris(tinygltf::Model& model) {
+    constexpr std::string_view base64 = ";base64,";
+    for (tinygltf::Image& img : model.images) {
+        if (!img.image.empty() || img.uri.rfind("data:", 0) != 0) continue;
+        if (const std::size_t at = img.uri.find(base64); at != std::string::npos)
+            img.image = base64_bytes(std::string_view(img.uri).substr(at + base64.size()));
+    }
+}
+
 }  // namespace
 
 tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warnings) {
@@ -250,6 +288,7 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
     }
     check_no_meshopt_fallback(name, model);
     decode_draco(name, model, hidden);
+    decode_other_data_uris(model);
     std::istringstream lines(warn);
     for (std::string line; std::getline(lines, line);)
         if (!line.empty() && !is_image_file_warning(line)) warnings.push_back(name + ": " + line);

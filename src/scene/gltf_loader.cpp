@@ -23,12 +23,14 @@ using gltf::Context;
 using gltf::number;
 
 /// Extensions glint reads; any other in extensionsRequired is an error, and in extensionsUsed
-/// only a warning (the file then renders without it, as glTF allows).
+/// only a warning (the file then renders without it, as glTF allows). Of KHR_texture_basisu only
+/// the textures' fallback sources are used (gltf_textures.cpp).
 const std::set<std::string> supported_extensions = {
     "KHR_draco_mesh_compression", "KHR_lights_punctual",    "KHR_materials_emissive_strength",
     "KHR_materials_ior",          "KHR_materials_specular", "KHR_materials_transmission",
     "KHR_materials_unlit",        "KHR_materials_volume",   "KHR_mesh_quantization",
-    "KHR_texture_transform"};
+    "KHR_texture_transform",      "EXT_texture_webp",       "EXT_texture_avif",
+    "KHR_texture_basisu"};
 
 /// Fails on the first unsupported required extension, warns once about each unsupported used
 /// one, and records the supported ones used in stats.

@@ -1,14 +1,20 @@
 #include "scene/gltf_textures.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "image/image_io.h"
 #include "image/mipmap.h"
+#include "scene/gltf_json.h"
 
 namespace glint::gltf {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Its images are KTX2 (Basis Universal), which no Debian library decodes: only the texture's
+/// fallback source is used.
+constexpr const char* basisu = "KHR_texture_basisu";
 
 Wrap to_wrap(int mode) {
     switch (mode) {
@@ -58,7 +64,7 @@ int TextureTable::get(int index, bool srgb, const std::string& who) {
         ctx_.fail(who + ": texture " + std::to_string(index) + " does not exist");
     }
     const tinygltf::Texture& tex = model.textures[index];
-    const int image = image_index(tex.source, srgb, who);
+    const int image = choose_image(tex, "texture " + std::to_string(index), srgb);
     if (image >= 0) {
         Texture t;
         t.image = uint32_t(image);
@@ -76,13 +82,62 @@ int TextureTable::get(int index, bool srgb, const std::string& who) {
     return result;
 }
 
-int TextureTable::image_index(int source, bool srgb, const std::string& who) {
-    const auto& model = ctx_.model;
-    if (source < 0) {
-        ctx_.warn(who +
-                  ": texture has no image source (extension images are not supported); ignored");
+int TextureTable::choose_image(const tinygltf::Texture& tex, const std::string& name, bool srgb) {
+    // What was not used and why, for the one warning about this texture.
+    std::string skipped;
+    auto skip = [&](const std::string& why) { skipped += (skipped.empty() ? "" : "; ") + why; };
+    for (const char* ext : {"EXT_texture_webp", "EXT_texture_avif"}) {
+        const int source = extension_source(tex, ext, name);
+        if (source < 0) continue;
+        const Decoded& d = decode(source, srgb, name + ": " + ext);
+        if (d.image >= 0) return d.image;
+        skip(std::string(ext) + " " + d.problem);
+    }
+    const int ktx2 = extension_source(tex, basisu, name);
+    if (ktx2 >= 0) {
+        if (tex.source < 0 && skipped.empty() && required(basisu))
+            ctx_.fail(name + ": " + basisu + " image " + std::to_string(ktx2) +
+                      " is KTX2, which glint cannot decode (it has no KTX2 decoder), and the "
+                      "texture has no fallback source");
+        skip(std::string(basisu) + " image " + std::to_string(ktx2) +
+             " is KTX2, which glint cannot decode (no KTX2 decoder)");
+    }
+    if (tex.source < 0) {
+        warn_once(name + ": " + (skipped.empty() ? "no image source" : skipped) +
+                  (skipped.empty() ? "" : "; no fallback source") + "; texture ignored");
         return -1;
     }
+    const Decoded& fallback = decode(tex.source, srgb, name);
+    if (skipped.empty()) {
+        if (fallback.image < 0) warn_once(fallback.problem + "; texture ignored");
+    } else {
+        warn_once(name + ": " + skipped + "; " +
+                  (fallback.image >= 0 ? "fallback image " + std::to_string(tex.source) + " used"
+                                       : "fallback " + fallback.problem + "; texture ignored"));
+    }
+    return fallback.image;
+}
+
+int TextureTable::extension_source(const tinygltf::Texture& tex, const char* ext,
+                                   const std::string& name) const {
+    const auto it = tex.extensions.find(ext);
+    if (it == tex.extensions.end()) return -1;
+    const int source = int_or(member(it->second, "source"), -1);
+    if (source < 0) ctx_.fail(name + ": " + ext + " has no valid source");
+    return source;
+}
+
+bool TextureTable::required(const char* ext) const {
+    const auto& r = ctx_.model.extensionsRequired;
+    return std::find(r.begin(), r.end(), ext) != r.end();
+}
+
+void TextureTable::warn_once(const std::string& what) {
+    if (warned_.insert(what).second) ctx_.warn(what);
+}
+
+const TextureTable::Decoded& TextureTable::decode(int source, bool srgb, const std::string& who) {
+    const auto& model = ctx_.model;
     if (std::size_t(source) >= model.images.size())
         ctx_.fail(who + ": image " + std::to_string(source) + " does not exist");
     const auto key = std::make_pair(source, srgb);
@@ -91,27 +146,25 @@ int TextureTable::image_index(int source, bool srgb, const std::string& who) {
     const std::string name =
         "image " + std::to_string(source) +
         (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? std::string() : " '" + img.uri + "'");
-    int result = -1;
+    Decoded result;
     if (img.image.empty()) {
         // tinygltf leaves the bytes empty when it cannot read an external file.
         std::error_code ec;
         const bool missing =
             !img.uri.empty() && !fs::exists(fs::path(ctx_.file).parent_path() / img.uri, ec);
-        ctx_.warn(name + (missing ? ": file not found" : ": could not be read") +
-                  "; texture ignored");
+        result.problem = name + (missing ? ": file not found" : ": could not be read");
     } else {
         try {
             RgbaImage decoded = decode_image(img.image, srgb);
             // Built once here, so that filtered lookups never allocate.
             scene_.mip_levels.push_back(mip_levels(decoded));
             scene_.images.push_back(std::move(decoded));
-            result = int(scene_.images.size()) - 1;
+            result.image = int(scene_.images.size()) - 1;
         } catch (const Error& e) {
-            ctx_.warn(name + ": " + e.what() + "; texture ignored");
+            result.problem = name + ": " + e.what();
         }
     }
-    images_[key] = result;
-    return result;
+    return images_[key] = result;
 }
 
 }  // namespace glint::gltf

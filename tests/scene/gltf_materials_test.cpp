@@ -16,12 +16,6 @@ namespace {
 
 // --- Materials and textures -------------------------------------------------------------------
 
-/// The sRGB transfer function's inverse (IEC 61966-2-1), in double for a reference value.
-float srgb_to_linear(int byte) {
-    const double c = byte / 255.0;
-    return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
-
 TEST(GltfLoader, Materials) {
     const Scene s = load("materials.gltf");
     expect_consistent(s);
@@ -192,17 +186,6 @@ TEST(GltfLoader, MaterialExtensionsAndCoreTextures) {
 }
 
 // --- Unreadable images: the texture is dropped, the geometry kept ---
-
-void expect_untextured_quad(const std::string& name, const std::string& phrase) {
-    SCOPED_TRACE(name);
-    const Scene s = load("bad/" + name);
-    expect_quad(s);
-    expect_one_warning(s, name, phrase);
-    ASSERT_EQ(s.materials.size(), 2u);
-    EXPECT_EQ(s.materials[0].base_color_texture.texture, -1);
-    EXPECT_TRUE(s.images.empty());
-    EXPECT_TRUE(s.textures.empty());
-}
 
 TEST(GltfBadInput, MissingImageFileWarns) {
     expect_untextured_quad("warn_missing_image.gltf",

@@ -145,6 +145,24 @@ inline void expect_quad(const Scene& s, std::size_t triangles = 2) {
     EXPECT_TRUE(near(s.bounds.lo, glm::vec3(0, 0, 0)));
 }
 
+/// bad/`name` loads its quad with one warning containing `phrase` and no texture.
+inline void expect_untextured_quad(const std::string& name, const std::string& phrase) {
+    SCOPED_TRACE(name);
+    const Scene s = load("bad/" + name);
+    expect_quad(s);
+    expect_one_warning(s, name, phrase);
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].base_color_texture.texture, -1);
+    EXPECT_TRUE(s.images.empty());
+    EXPECT_TRUE(s.textures.empty());
+}
+
+/// The sRGB transfer function's inverse (IEC 61966-2-1), in double for a reference value.
+inline float srgb_to_linear(int byte) {
+    const double c = byte / 255.0;
+    return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
 /// Peak resident memory of this process so far, in bytes.
 inline long long peak_rss_bytes() {
     rusage usage{};
