@@ -18,7 +18,8 @@ if(GLINT_AVX2)
 endif()
 
 add_library(glint_image image/film.cpp image/image_io.cpp image/image_compare.cpp image/tonemap.cpp
-  image/atomic_write.cpp image/exr_parts.cpp image/mipmap.cpp image/channel_image.cpp)
+  image/atomic_write.cpp image/exr_parts.cpp image/mipmap.cpp image/channel_image.cpp
+  image/temp_file.cpp)
 target_link_libraries(glint_image PUBLIC glint_base PRIVATE PkgConfig::OIIO)
 
 # A frame in parts: --region/--tile, the tile grid, checking that parts fit, merging them.
@@ -28,8 +29,8 @@ target_link_libraries(glint_frame PUBLIC glint_image)
 
 add_library(glint_scene
   scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_file.cpp
-  scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp scene/gltf_draco.cpp
-  scene/gltf_meshopt.cpp scene/gltf_extensions.cpp scene/tangents.cpp)
+  scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp scene/gltf_textures.cpp
+  scene/gltf_draco.cpp scene/gltf_meshopt.cpp scene/gltf_extensions.cpp scene/tangents.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image
                       PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer
                               nlohmann_json::nlohmann_json)

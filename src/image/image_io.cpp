@@ -6,12 +6,14 @@
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <system_error>
 
 #include "base/error.h"
 #include "image/atomic_write.h"
+#include "image/temp_file.h"
 
 namespace glint {
 namespace {
@@ -30,6 +32,10 @@ std::string sniff_format(std::span<const unsigned char> b) {
     if (starts({0xFF, 0xD8, 0xFF})) return "jpeg";
     if (starts({'R', 'I', 'F', 'F'}) && b.size() >= 12 && std::memcmp(&b[8], "WEBP", 4) == 0)
         return "webp";
+    // ISO base media files (AVIF, HEIC): an "ftyp" box first, whose major brand names the kind.
+    if (b.size() >= 12 && std::memcmp(&b[4], "ftyp", 4) == 0)
+        for (const char* brand : {"avif", "avis", "heic", "heix", "mif1", "msf1"})
+            if (std::memcmp(&b[8], brand, 4) == 0) return "heif";
     if (starts({0x76, 0x2F, 0x31, 0x01})) return "openexr";
     if (starts({'#', '?'})) return "hdr";
     if (starts({'B', 'M'})) return "bmp";
@@ -154,10 +160,24 @@ void place_in_frame(ImageBuf& buf, const FrameInfo& frame) {
     for (const auto& [name, value] : frame.attributes) buf.specmod().attribute(name, value);
 }
 
-}  // namespace
+/// The first line of a decoder's message, as "cannot decode image: ...".
+Error decode_error(std::string msg, const std::string& format) {
+    if (msg.empty()) msg = "unreadable " + format + " data";
+    return Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+}
 
-RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
-    const std::string format = sniff_format(bytes);
+/// The image an opened ImageInput holds, as float pixels in the file's channels.
+ImageBuf read_opened(OIIO::ImageInput& input) {
+    const ImageSpec spec = input.spec();
+    check_size(spec);
+    ImageBuf buf(ImageSpec(spec.width, spec.height, spec.nchannels, TypeDesc::FLOAT));
+    if (!input.read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, buf.localpixels()))
+        throw decode_error(input.geterror(), input.format_name());
+    return buf;
+}
+
+/// Formats OpenImageIO reads from memory: PNG, JPEG, EXR, HDR, BMP.
+ImageBuf decode_from_memory(std::span<const unsigned char> bytes, const std::string& format) {
     OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(bytes.data()), bytes.size());
     // OIIO 2.4's ImageInput::open(name, config, proxy) ignores the proxy for some formats; the
     // "oiio:ioproxy" configuration attribute is honoured by every reader that supports memory.
@@ -167,21 +187,58 @@ RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
     config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
     // glTF alpha is straight (unassociated); OIIO would otherwise premultiply PNG colour by it.
     config.attribute("oiio:UnassociatedAlpha", 1);
-    if (!input || !input->open("memory." + format, opened, config)) {
+    if (!input || !input->open("memory." + format, opened, config))
+        throw decode_error(input ? input->geterror() : OIIO::geterror(), format);
+    return read_opened(*input);
+}
+
+/// AVIF and HEIC: OIIO 2.4's HEIF reader (libheif, with libdav1d / libaom for AV1) opens only
+/// files, not an IOProxy, so the bytes (from a GLB, a data URI or a file tinygltf already read)
+/// go through a private temporary file that is removed as soon as the pixels are read. libheif
+/// returns straight alpha, as glTF wants.
+ImageBuf decode_from_temp_file(std::span<const unsigned char> bytes) {
+    const TempFile file(bytes, ".heif");
+    auto input = OIIO::ImageInput::create("heif");
+    ImageSpec config, opened;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    if (!input || !input->open(file.path().string(), opened, config)) {
+        // libheif's messages are about the data; the temporary name would only confuse.
         std::string msg = input ? input->geterror() : OIIO::geterror();
-        if (msg.empty()) msg = "unreadable " + format + " data";
-        throw Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+        if (const auto at = msg.find(file.path().string()); at != std::string::npos)
+            msg.replace(at, file.path().string().size(), "the image");
+        throw decode_error(msg, "AVIF/HEIF");
     }
-    const ImageSpec spec = input->spec();
-    check_size(spec);
-    ImageBuf buf(ImageSpec(spec.width, spec.height, spec.nchannels, TypeDesc::FLOAT));
-    if (!input->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, buf.localpixels())) {
-        std::string msg = input->geterror();
-        throw Error("cannot decode image: " + msg.substr(0, msg.find('\n')));
+    return read_opened(*input);
+}
+
+/// WebP through OpenImageIO, whose 2.4 reader premultiplies colour by alpha in 8 bits whatever
+/// it is asked; glTF's alpha is straight, so it is divided out again and rounded to the 8-bit
+/// level it came from. Colour is then exact to about 255 / (2 alpha) levels, and lost (black)
+/// under zero alpha: the price of one image library for every format.
+ImageBuf decode_webp(std::span<const unsigned char> bytes) {
+    ImageBuf buf = decode_from_memory(bytes, "webp");
+    if (buf.spec().nchannels != 4) return buf;
+    float* p = static_cast<float*>(buf.localpixels());
+    const std::size_t texels = std::size_t(buf.spec().width) * std::size_t(buf.spec().height);
+    for (std::size_t i = 0; i < texels; ++i, p += 4) {
+        const float alpha = p[3];
+        for (int c = 0; c < 3; ++c)
+            p[c] =
+                alpha > 0.0f ? std::min(std::round(255.0f * p[c] / alpha), 255.0f) / 255.0f : 0.0f;
     }
+    return buf;
+}
+
+}  // namespace
+
+RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
+    const std::string format = sniff_format(bytes);
+    ImageBuf buf = format == "webp"   ? decode_webp(bytes)
+                   : format == "heif" ? decode_from_temp_file(bytes)
+                                      : decode_from_memory(bytes, format);
     if (srgb) {
         // Only the colour channels are encoded; alpha is linear and not premultiplied in glTF.
-        const int colour = std::min(spec.nchannels, 3);
+        const int colour = std::min(buf.spec().nchannels, 3);
         OIIO::ROI roi = buf.roi();
         roi.chbegin = 0;
         roi.chend = colour == 2 ? 1 : colour;
