@@ -81,6 +81,25 @@ void check_bounds(const tinygltf::Accessor& acc, const std::vector<unsigned char
     }
 }
 
+/// The Draco geometry in `bytes`: a point cloud, or a mesh (returned as its base class).
+std::unique_ptr<draco::PointCloud> decode_geometry(const unsigned char* bytes, std::size_t size,
+                                                   bool point_cloud, const std::string& where) {
+    draco::DecoderBuffer input;
+    input.Init(reinterpret_cast<const char*>(bytes), size);
+    draco::Decoder decoder;
+    auto fail = [&](const draco::Status& status) {
+        return Error(where + ": cannot decode: " + std::string(status.error_msg()));
+    };
+    if (point_cloud) {
+        auto decoded = decoder.DecodePointCloudFromBuffer(&input);
+        if (!decoded.ok()) throw fail(decoded.status());
+        return std::move(decoded).value();
+    }
+    auto decoded = decoder.DecodeMeshFromBuffer(&input);
+    if (!decoded.ok()) throw fail(decoded.status());
+    return std::move(decoded).value();
+}
+
 }  // namespace
 
 std::vector<DracoIndices> hide_draco_indices(nlohmann::json& j) {
@@ -126,15 +145,11 @@ void decode_draco(const std::string& name, tinygltf::Model& model,
             const unsigned char* data =
                 model.buffers[std::size_t(bv.buffer)].data.data() + bv.byteOffset;
 
-            draco::DecoderBuffer input;
-            input.Init(reinterpret_cast<const char*>(data), bv.byteLength);
-            draco::Decoder decoder;
-            auto decoded = decoder.DecodeMeshFromBuffer(&input);
-            if (!decoded.ok())
-                throw Error(where +
-                            ": cannot decode: " + std::string(decoded.status().error_msg()));
-            const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
-            const uint32_t points = mesh->num_points();
+            // A POINTS primitive is a Draco point cloud, with no faces; any other, a mesh.
+            const bool point_cloud = prim.mode == TINYGLTF_MODE_POINTS;
+            std::unique_ptr<draco::PointCloud> geometry =
+                decode_geometry(data, bv.byteLength, point_cloud, where);
+            const uint32_t points = geometry->num_points();
 
             const tinygltf::Value& attributes = e.Get("attributes");
             if (!attributes.IsObject()) throw Error(where + ": no attributes");
@@ -147,8 +162,8 @@ void decode_draco(const std::string& name, tinygltf::Model& model,
                     throw Error(where + ": attribute " + key + ": accessor " +
                                 std::to_string(acc_index) + " does not exist");
                 tinygltf::Accessor& acc = model.accessors[std::size_t(acc_index)];
-                const draco::PointAttribute* a =
-                    mesh->GetAttributeByUniqueId(uint32_t(attributes.Get(key).GetNumberAsInt()));
+                const draco::PointAttribute* a = geometry->GetAttributeByUniqueId(
+                    uint32_t(attributes.Get(key).GetNumberAsInt()));
                 if (!a)
                     throw Error(where + ": attribute " + key + ": no such id in the Draco data");
                 const int components = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
@@ -177,10 +192,17 @@ void decode_draco(const std::string& name, tinygltf::Model& model,
             const auto h = std::find_if(hidden.begin(), hidden.end(), [&](const DracoIndices& d) {
                 return d.mesh == int(m) && d.primitive == int(p);
             });
+            if (point_cloud) {
+                if (h != hidden.end())
+                    throw Error(where + ": a Draco point cloud has no indices for accessor " +
+                                std::to_string(h->accessor));
+                continue;
+            }
+            const draco::Mesh& faces = static_cast<const draco::Mesh&>(*geometry);
             if (h == hidden.end()) {
-                if (mesh->num_faces() * 3 != points)
+                if (faces.num_faces() * 3 != points)
                     throw Error(where + ": the primitive has no indices, but the Draco data has " +
-                                std::to_string(mesh->num_faces()) + " faces over " +
+                                std::to_string(faces.num_faces()) + " faces over " +
                                 std::to_string(points) + " points");
                 continue;  // Non-indexed: the points are the triangles' corners in order.
             }
@@ -188,14 +210,14 @@ void decode_draco(const std::string& name, tinygltf::Model& model,
                 throw Error(where + ": indices accessor " + std::to_string(h->accessor) +
                             " does not exist");
             tinygltf::Accessor& indices = model.accessors[std::size_t(h->accessor)];
-            const std::size_t count = std::size_t(mesh->num_faces()) * 3;
+            const std::size_t count = std::size_t(faces.num_faces()) * 3;
             if (indices.count != count)
-                throw Error(where + ": decoded " + std::to_string(mesh->num_faces()) +
+                throw Error(where + ": decoded " + std::to_string(faces.num_faces()) +
                             " triangles, but indices accessor " + std::to_string(h->accessor) +
                             " declares " + std::to_string(indices.count) + " indices");
             std::vector<unsigned char> bytes(count * sizeof(uint32_t));
-            for (uint32_t f = 0; f < mesh->num_faces(); ++f) {
-                const draco::Mesh::Face& face = mesh->face(draco::FaceIndex(f));
+            for (uint32_t f = 0; f < faces.num_faces(); ++f) {
+                const draco::Mesh::Face& face = faces.face(draco::FaceIndex(f));
                 for (int k = 0; k < 3; ++k) {
                     const uint32_t v = face[k].value();
                     std::memcpy(bytes.data() + (std::size_t(f) * 3 + std::size_t(k)) * 4, &v, 4);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/gltf_file.h"
 #include "scene/gltf_test_helpers.h"
 #include "test_output_dir.h"
 
@@ -81,6 +82,32 @@ TEST(GltfDraco, CountsThatDisagreeWithTheAccessorsAreRefused) {
     const std::string msg = load_error(file);
     EXPECT_TRUE(contains(msg, "mesh 0 primitive 0: KHR_draco_mesh_compression: decoded")) << msg;
     EXPECT_TRUE(contains(msg, "declares 7")) << msg;
+}
+
+TEST(GltfDraco, APointsPrimitiveDecodesAsAPointCloud) {
+    // draco_points.gltf: an uncompressed triangle and a Draco point cloud of a box's 8 corners.
+    std::vector<std::string> warnings;
+    const tinygltf::Model model = gltf::read_model(fixture("draco_points.gltf"), warnings);
+    const tinygltf::Accessor& acc = model.accessors[1];
+    ASSERT_GE(acc.bufferView, 0);
+    const tinygltf::BufferView& view = model.bufferViews[std::size_t(acc.bufferView)];
+    const auto* p = reinterpret_cast<const float*>(
+        model.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset + acc.byteOffset);
+    ASSERT_EQ(acc.count, 8u);
+    std::vector<glm::vec3> corners(8);
+    for (std::size_t i = 0; i < corners.size(); ++i)
+        corners[i] = glm::vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+    for (float x : {0.0f, 1.0f})
+        for (float y : {0.0f, 2.0f})
+            for (float z : {0.0f, 3.0f})
+                EXPECT_NE(std::find(corners.begin(), corners.end(), glm::vec3(x, y, z)),
+                          corners.end())
+                    << x << " " << y << " " << z;
+    // The scene skips the points, as it does uncompressed ones, and keeps the triangle.
+    const Scene s = load("draco_points.gltf");
+    EXPECT_EQ(s.triangles.size(), 1u);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_TRUE(contains(s.warnings[0], "mode POINTS skipped")) << s.warnings[0];
 }
 
 }  // namespace
