@@ -29,7 +29,7 @@ target_link_libraries(glint_frame PUBLIC glint_image)
 add_library(glint_scene
   scene/scene.cpp scene/texture.cpp scene/gltf_loader.cpp scene/gltf_file.cpp
   scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp scene/gltf_draco.cpp
-  scene/tangents.cpp)
+  scene/gltf_attribute_types.cpp scene/tangents.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image
                       PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 

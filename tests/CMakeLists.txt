@@ -48,7 +48,7 @@ target_link_libraries(app_test PRIVATE glint_app CLI11::CLI11 nlohmann_json::nlo
                       PkgConfig::OIIO)
 glint_test(scene_test scene/gltf_file_test.cpp scene/gltf_accessors_test.cpp
            scene/gltf_meshes_test.cpp scene/gltf_materials_test.cpp scene/gltf_loader_test.cpp
-           scene/gltf_draco_test.cpp
+           scene/gltf_draco_test.cpp scene/gltf_quantization_test.cpp
            scene/texture_test.cpp scene/tangents_test.cpp)
 target_link_libraries(scene_test PRIVATE glint_scene)
 # Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;

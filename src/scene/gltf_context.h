@@ -18,6 +18,12 @@ inline std::string number(double v) {
     return s;
 }
 
+/// "mesh M 'name'" (the name only when the file gives one), as messages name a mesh.
+inline std::string mesh_name(const tinygltf::Model& model, int mesh) {
+    const std::string& name = model.meshes[mesh].name;
+    return "mesh " + std::to_string(mesh) + (name.empty() ? "" : " '" + name + "'");
+}
+
 /// The parsed document plus the file name and warning list every diagnostic needs.
 struct Context {
     const tinygltf::Model& model;

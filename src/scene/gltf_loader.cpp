@@ -10,6 +10,7 @@
 #include <glm/matrix.hpp>
 #include <set>
 
+#include "scene/gltf_attribute_types.h"
 #include "scene/gltf_context.h"
 #include "scene/gltf_file.h"
 #include "scene/gltf_materials.h"
@@ -336,6 +337,7 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     const tinygltf::Model model = gltf::read_model(file, scene.warnings);
     const Context ctx{model, file.string(), scene.warnings};
     check_extensions(ctx, scene.stats);
+    gltf::check_attribute_types(ctx);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), scene);
     if (scene.triangles.empty()) ctx.warn("the scene has no triangles to render");

@@ -114,8 +114,7 @@ void unweld(PrimitiveData& p) {
 std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
                                        const std::vector<Material>& materials) {
     const tinygltf::Mesh& mesh = ctx.model.meshes[index];
-    const std::string mesh_who =
-        "mesh " + std::to_string(index) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
+    const std::string mesh_who = mesh_name(ctx.model, index);
     std::vector<PrimitiveData> out;
     for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         const tinygltf::Primitive& prim = mesh.primitives[pi];
