@@ -15,4 +15,7 @@ namespace glint::gltf {
 /// whole file. Morph targets, which the extension widens further, are not read and not checked.
 void check_attribute_types(const Context& ctx);
 
+/// Whether a primitive of mesh `mesh` has POSITION in integers (quantized) rather than floats.
+bool has_integer_positions(const tinygltf::Model& model, int mesh);
+
 }  // namespace glint::gltf

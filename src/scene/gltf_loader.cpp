@@ -284,6 +284,14 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
                 decoded[node.mesh] = true;
                 scene.stats.primitives += meshes[node.mesh].size();
             }
+            // gltf-transform quantize puts a skinned mesh's dequantization in the skin's
+            // inverseBindMatrices (glTF ignores a skinned mesh node's own transform).
+            if (node.skin >= 0 && gltf::has_integer_positions(model, node.mesh))
+                ctx.warn("node " + std::to_string(item.node) + ": " +
+                         gltf::mesh_name(model, node.mesh) + " has quantized positions and skin " +
+                         std::to_string(node.skin) +
+                         ", which glint does not apply (no skinning yet), so it is drawn "
+                         "without the dequantization the skin's inverseBindMatrices hold");
             meshes_used.insert(node.mesh);
             ++scene.stats.instances;
             add_instance(scene, meshes[node.mesh], world);

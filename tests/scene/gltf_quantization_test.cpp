@@ -55,6 +55,7 @@ struct Model {
     std::vector<std::string> extensions = {"KHR_mesh_quantization"};
     nlohmann::json node = nlohmann::json::object();  ///< Transform of the mesh's node.
     nlohmann::json parent;  ///< When not null, a parent node with this transform.
+    bool skinned = false;   ///< The mesh's node has a skin (whose one joint is itself).
 };
 
 void put(std::vector<unsigned char>& bin, std::size_t at, Component type, double v) {
@@ -119,6 +120,19 @@ fs::path write_model(const Model& m, const std::string& name) {
     }
     json node = m.node;
     node["mesh"] = 0;
+    if (m.skinned) {
+        // tinygltf requires inverseBindMatrices, which glTF makes optional: one identity.
+        const std::size_t start = bin.size();
+        bin.resize(start + 64, 0);
+        for (int d = 0; d < 4; ++d) put(bin, start + 20 * d, f32, 1.0);
+        views.push_back({{"buffer", 0}, {"byteOffset", start}, {"byteLength", 64}});
+        accessors.push_back({{"bufferView", views.size() - 1},
+                             {"componentType", int(f32)},
+                             {"count", 1},
+                             {"type", "MAT4"}});
+        node["skin"] = 0;
+        j["skins"] = {{{"joints", {0}}, {"inverseBindMatrices", accessors.size() - 1}}};
+    }
     j["nodes"] = json::array({node});
     if (m.parent.is_null()) {
         j["scenes"] = {{{"nodes", {0}}}};
@@ -443,6 +457,22 @@ TEST(GltfQuantization, UndeclaredExtensionIsReadWithOneWarning) {
     ASSERT_EQ(s.positions.size(), 3u);
     EXPECT_TRUE(near(s.positions[0], glm::vec3(-32768, 0, 32767), 0));
     EXPECT_TRUE(near(s.normals[0], glm::normalize(glm::vec3(-1, 1, 0))));
+}
+
+TEST(GltfQuantization, SkinnedQuantizedMeshIsWarnedAbout) {
+    // glint does not skin, and gltf-transform quantize dequantizes a skinned mesh in its
+    // inverseBindMatrices: without a word, such a model would come out tiny.
+    Model m = model_with({"POSITION", i16, true, i16_xyz});
+    m.skinned = true;
+    const fs::path path = write_model(m, "skinned");
+    const Scene s = load_gltf(path);
+    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
+    EXPECT_EQ(s.warnings[0], path.string() +
+                                 ": node 0: mesh 0 'quantized' has quantized positions and skin 0, "
+                                 "which glint does not apply (no skinning yet), so it is drawn "
+                                 "without the dequantization the skin's inverseBindMatrices hold");
+    m.views = {{float_positions}};
+    EXPECT_TRUE(load_gltf(write_model(m, "skinned_float")).warnings.empty());
 }
 
 TEST(GltfQuantization, CoreTypesNeedNoExtension) {
