@@ -10,6 +10,7 @@
 #include <glm/matrix.hpp>
 #include <set>
 
+#include "scene/gltf_attribute_types.h"
 #include "scene/gltf_context.h"
 #include "scene/gltf_extensions.h"
 #include "scene/gltf_file.h"
@@ -269,6 +270,14 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
                 decoded[node.mesh] = true;
                 scene.stats.primitives += meshes[node.mesh].size();
             }
+            // gltf-transform quantize puts a skinned mesh's dequantization in the skin's
+            // inverseBindMatrices (glTF ignores a skinned mesh node's own transform).
+            if (node.skin >= 0 && gltf::has_integer_positions(model, node.mesh))
+                ctx.warn("node " + std::to_string(item.node) + ": " +
+                         gltf::mesh_name(model, node.mesh) + " has quantized positions and skin " +
+                         std::to_string(node.skin) +
+                         ", which glint does not apply (no skinning yet), so it is drawn "
+                         "without the dequantization the skin's inverseBindMatrices hold");
             meshes_used.insert(node.mesh);
             ++scene.stats.instances;
             add_instance(scene, meshes[node.mesh], world);
@@ -322,6 +331,7 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     const tinygltf::Model model = gltf::read_model(file, scene.warnings);
     const Context ctx{model, file.string(), scene.warnings};
     warn_unsupported_extensions(ctx);
+    gltf::check_attribute_types(ctx);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), scene);
     if (scene.triangles.empty()) ctx.warn("the scene has no triangles to render");
