@@ -8,12 +8,15 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
+#include <limits>
 #include <set>
 
+#include "base/memory.h"
 #include "scene/gltf_attribute_types.h"
 #include "scene/gltf_context.h"
 #include "scene/gltf_extensions.h"
 #include "scene/gltf_file.h"
+#include "scene/gltf_instancing.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
 
@@ -133,14 +136,42 @@ glm::vec4 world_tangent(const glm::mat3& linear, const glm::vec4& t, bool mirror
     return glm::vec4(d / len, mirrored ? -t.w : t.w);
 }
 
-/// Room in `v` for `extra` more elements: one instance's worth exactly when that is more than
-/// doubling would give, so that one large mesh is allocated once at its size (push_back's
-/// doubling touches twice the memory and, at its last step, holds 1.5 times it) while many
-/// small instances still grow geometrically.
-template <class T>
-void reserve_for(std::vector<T>& v, std::size_t extra) {
-    const std::size_t needed = v.size() + extra;
-    if (needed > v.capacity()) v.reserve(std::max(needed, 2 * v.capacity()));
+/// One drawing of a mesh: which, and where.
+struct Placement {
+    int mesh;
+    glm::mat4 world;
+};
+
+/// Makes room in the scene for every placement at once (each array allocated once, at its
+/// size), after refusing a flattened scene past 2^32 vertices (its indices are 32-bit) or past
+/// the memory there is: shared meshes and instancing let a small file ask for more than any
+/// machine holds.
+void reserve_flattened(const Context& ctx, const std::vector<Placement>& placements,
+                       const std::vector<std::vector<gltf::PrimitiveData>>& meshes, Scene& scene) {
+    uint64_t vertices = 0, triangles = 0;
+    for (const Placement& p : placements)
+        for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
+            vertices += prim.positions.size();
+            triangles += prim.triangles.size();
+        }
+    if (vertices > std::numeric_limits<uint32_t>::max())
+        ctx.fail("the flattened scene would have " + std::to_string(vertices) +
+                 " vertices, more than the 2^32 glint indexes");
+    // Per vertex: position, normal, tangent, two UV sets and a colour; per triangle: corners,
+    // material and UV density.
+    constexpr uint64_t vertex_bytes = 12 + 12 + 16 + 8 + 8 + 16, triangle_bytes = 12 + 4 + 8;
+    const uint64_t bytes = vertices * vertex_bytes + triangles * triangle_bytes;
+    if (const uint64_t available = available_memory(); available > 0 && bytes > available)
+        ctx.fail("the flattened scene needs " + std::to_string(bytes >> 20) + " MiB (" +
+                 std::to_string(triangles) + " triangles), and only " +
+                 std::to_string(available >> 20) + " MiB of memory are available");
+    for (auto* v : {&scene.texcoords0, &scene.texcoords1}) v->reserve(std::size_t(vertices));
+    for (auto* v : {&scene.colors, &scene.tangents}) v->reserve(std::size_t(vertices));
+    scene.positions.reserve(std::size_t(vertices));
+    scene.normals.reserve(std::size_t(vertices));
+    scene.triangles.reserve(std::size_t(triangles));
+    scene.triangle_materials.reserve(std::size_t(triangles));
+    scene.triangle_uv_density.reserve(std::size_t(triangles));
 }
 
 /// Appends one instance of a decoded mesh, transformed to world space.
@@ -154,16 +185,7 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
     const uint32_t default_material = uint32_t(scene.materials.size() - 1);
     for (const gltf::PrimitiveData& p : mesh) {
         const uint32_t base = uint32_t(scene.positions.size());
-        const std::size_t vertices = p.positions.size(), triangles = p.triangles.size();
-        reserve_for(scene.positions, vertices);
-        reserve_for(scene.texcoords0, vertices);
-        reserve_for(scene.texcoords1, vertices);
-        reserve_for(scene.colors, vertices);
-        reserve_for(scene.normals, vertices);
-        reserve_for(scene.tangents, vertices);
-        reserve_for(scene.triangles, triangles);
-        reserve_for(scene.triangle_materials, triangles);
-        reserve_for(scene.triangle_uv_density, triangles);
+        const std::size_t vertices = p.positions.size();
         for (std::size_t i = 0; i < vertices; ++i) {
             const glm::vec3 pos = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
             scene.positions.push_back(pos);
@@ -239,6 +261,7 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
     constexpr int unvisited = -2, root = -1;
     std::vector<int> reached_from(model.nodes.size(), unvisited);
     std::set<int> meshes_used;
+    std::vector<Placement> placements;
     struct Item {
         int node;
         int parent_node;  ///< root for the scene's root nodes.
@@ -279,8 +302,11 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
                          ", which glint does not apply (no skinning yet), so it is drawn "
                          "without the dequantization the skin's inverseBindMatrices hold");
             meshes_used.insert(node.mesh);
-            ++scene.stats.instances;
-            add_instance(scene, meshes[node.mesh], world);
+            if (const auto instances = gltf::instance_transforms(ctx, item.node))
+                for (const glm::mat4& instance : *instances)
+                    placements.push_back({node.mesh, world * instance});
+            else
+                placements.push_back({node.mesh, world});
         }
         if (node.camera >= 0) {
             if (std::size_t(node.camera) >= model.cameras.size())
@@ -295,6 +321,9 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
             stack.push_back({*it, item.node, world});
     }
     scene.stats.meshes = meshes_used.size();
+    scene.stats.instances = placements.size();
+    reserve_flattened(ctx, placements, meshes, scene);
+    for (const Placement& p : placements) add_instance(scene, meshes[std::size_t(p.mesh)], p.world);
 }
 
 /// The root nodes to render: the requested scene, the default scene, or (for a file without

@@ -372,6 +372,27 @@ def matrix_vs_trs():
     g.write_datauri("matrix_vs_trs.gltf")
 
 
+def gpu_instancing():
+    # EXT_mesh_gpu_instancing: the unit triangle drawn three times by node 0, under a parent that
+    # moves by (0,0,5): at T(1,0,0); at Rz(90) (ROTATION as normalized shorts, as gltf-transform
+    # quantizes it); at S(2,2,2) T(0,3,0). Node 1 draws the same mesh once, plainly.
+    g = Gltf()
+    g.mesh([unit_triangle(g)], "shared")
+    t = g.data(FLOAT, "VEC3", [[1, 0, 0], [0, 0, 0], [0, 3, 0]])
+    q = [[0, 0, 0, 1], quat([0, 0, 1], 90), [0, 0, 0, 1]]
+    r = g.data(SHORT, "VEC4", [[round(c * 32767) for c in row] for row in q], normalized=True)
+    s = g.data(FLOAT, "VEC3", [[1, 1, 1], [1, 1, 1], [2, 2, 2]])
+    ext = {"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": t, "ROTATION": r,
+                                                        "SCALE": s}}}
+    g.node(name="instanced", mesh=0, extensions=ext)
+    g.node(name="plain", mesh=0, translation=[0, 0, -5])
+    g.node(name="parent", children=[0], translation=[0, 0, 5])
+    g.scene([2, 1])
+    g.doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing", "KHR_mesh_quantization"]
+    g.doc["extensionsRequired"] = ["KHR_mesh_quantization"]
+    g.write_datauri("gpu_instancing.gltf")
+
+
 def mirrored():
     g = Gltf()
     g.mesh([unit_triangle(g)])
@@ -680,6 +701,31 @@ def errors():
     g.scene([0])
     g.write_datauri(bad("cycle.gltf"))
 
+    # EXT_mesh_gpu_instancing with attributes of different counts, and with a zero rotation.
+    for name, rotations in (("instancing_counts_differ.gltf", [[0, 0, 0, 1]]),
+                            ("instancing_zero_rotation.gltf", [[0, 0, 0, 1], [0, 0, 0, 0]])):
+        g = Gltf()
+        g.mesh([unit_triangle(g)])
+        t = g.data(FLOAT, "VEC3", [[0, 0, 0], [1, 0, 0]])
+        r = g.data(FLOAT, "VEC4", rotations)
+        g.node(mesh=0, extensions={"EXT_mesh_gpu_instancing": {
+            "attributes": {"TRANSLATION": t, "ROTATION": r}}})
+        g.scene([0])
+        g.doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+        g.write_datauri(bad(name))
+
+    # 2^20 instances (a TRANSLATION accessor of zeros, which takes no bytes) of a mesh of 12288
+    # vertices: 12,884,901,888 vertices from a file of a few hundred bytes.
+    g = Gltf()
+    g.view(bytes(4))  # The buffer may not be empty.
+    pos = g.accessor(None, FLOAT, 12288, "VEC3", bounds=[[0, 0, 0]])
+    g.mesh([{"attributes": {"POSITION": pos}}])
+    t = g.accessor(None, FLOAT, 1 << 20, "VEC3")
+    g.node(mesh=0, extensions={"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": t}}})
+    g.scene([0])
+    g.doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+    g.write_datauri(bad("instancing_too_many_vertices.gltf"))
+
     # A required extension glint does not implement (an archived one it never will).
     g = Gltf()
     g.mesh([unit_triangle(g)])
@@ -917,6 +963,7 @@ def main():
     normalized_attrs()
     sparse()
     matrix_vs_trs()
+    gpu_instancing()
     mirrored()
     no_normals()
     points_lines()

@@ -50,6 +50,43 @@ TEST(GltfLoader, MatrixEqualsTrsAndHierarchyComposes) {
     EXPECT_TRUE(near(s.bounds.hi, glm::vec3(12, 4, 3)));
 }
 
+TEST(GltfLoader, GpuInstancingDrawsTheMeshAtEachInstanceTransform) {
+    // Node 0 under a parent T(0,0,5) draws the unit triangle at T(1,0,0), Rz(90) (a quantized
+    // ROTATION) and T(0,3,0) S(2), and not at its own transform; node 1 draws it once at
+    // T(0,0,-5).
+    const Scene s = load("gpu_instancing.gltf");
+    expect_consistent(s);
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.triangles.size(), 4u);
+    const std::vector<std::vector<glm::vec3>> placed = {{{1, 0, 5}, {2, 0, 5}, {1, 1, 5}},
+                                                        {{0, 0, 5}, {0, 1, 5}, {-1, 0, 5}},
+                                                        {{0, 3, 5}, {2, 3, 5}, {0, 5, 5}},
+                                                        {{0, 0, -5}, {1, 0, -5}, {0, 1, -5}}};
+    for (std::size_t t = 0; t < 4; ++t) {
+        const Triangle tri = s.triangle(t);
+        EXPECT_TRUE(near(tri.p0, placed[t][0], 1e-4f)) << "triangle " << t;
+        EXPECT_TRUE(near(tri.p1, placed[t][1], 1e-4f)) << "triangle " << t;
+        EXPECT_TRUE(near(tri.p2, placed[t][2], 1e-4f)) << "triangle " << t;
+        EXPECT_TRUE(near(geometric_normal(s, t), glm::vec3(0, 0, 1), 1e-4f)) << t;
+    }
+    EXPECT_EQ(s.stats.meshes, 1u);
+    EXPECT_EQ(s.stats.primitives, 1u);
+    EXPECT_EQ(s.stats.instances, 4u);
+}
+
+TEST(GltfBadInput, GpuInstancing) {
+    expect_bad_input("instancing_counts_differ.gltf",
+                     "node 0: EXT_mesh_gpu_instancing: ROTATION has 1 instances, not 2 as the "
+                     "attributes before it");
+    expect_bad_input("instancing_zero_rotation.gltf",
+                     "node 0: EXT_mesh_gpu_instancing: instance 1: ROTATION has zero or "
+                     "non-finite length");
+    // Refused before the 12.9 billion vertices are allocated (ASan would fail on the attempt).
+    expect_bad_input("instancing_too_many_vertices.gltf",
+                     "the flattened scene would have 12884901888 vertices, more than the 2^32 "
+                     "glint indexes");
+}
+
 TEST(GltfLoader, MirroringTransformSwapsWinding) {
     const Scene s = load("mirrored.gltf");
     expect_consistent(s);

@@ -1,0 +1,62 @@
+#include "scene/gltf_instancing.h"
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <string>
+
+#include "scene/gltf_accessors.h"
+
+namespace glint::gltf {
+
+std::optional<std::vector<glm::mat4>> instance_transforms(const Context& ctx, int node) {
+    const auto ext = ctx.model.nodes[std::size_t(node)].extensions.find("EXT_mesh_gpu_instancing");
+    if (ext == ctx.model.nodes[std::size_t(node)].extensions.end()) return std::nullopt;
+    const std::string where = "node " + std::to_string(node) + ": EXT_mesh_gpu_instancing";
+    const tinygltf::Value& attributes = ext->second.Get("attributes");
+    if (!attributes.IsObject()) ctx.fail(where + ": no attributes");
+
+    // Each attribute's values, and the one instance count they must share.
+    std::size_t count = 0;
+    bool counted = false;
+    auto read = [&](const char* name, int components) {
+        std::vector<float> values;
+        if (!attributes.Has(name)) return values;
+        const tinygltf::Value& index = attributes.Get(name);
+        const double i = index.IsNumber() ? index.GetNumberAsDouble() : -1.0;
+        if (!(i >= 0.0 && i < double(ctx.model.accessors.size()) && i == std::floor(i)))
+            ctx.fail(where + ": " + name + " accessor " + number(i) + " does not exist");
+        values = read_floats(ctx, int(i), components);
+        const std::size_t n = values.size() / std::size_t(components);
+        if (counted && n != count)
+            ctx.fail(where + ": " + name + " has " + std::to_string(n) + " instances, not " +
+                     std::to_string(count) + " as the attributes before it");
+        count = n;
+        counted = true;
+        return values;
+    };
+    const std::vector<float> t = read("TRANSLATION", 3);
+    const std::vector<float> r = read("ROTATION", 4);
+    const std::vector<float> s = read("SCALE", 3);
+    if (!counted) ctx.fail(where + ": none of TRANSLATION, ROTATION and SCALE");
+
+    std::vector<glm::mat4> out(count, glm::mat4(1.0f));
+    for (std::size_t k = 0; k < count; ++k) {
+        glm::mat4 m(1.0f);
+        if (!t.empty()) m = glm::translate(m, glm::vec3(t[3 * k], t[3 * k + 1], t[3 * k + 2]));
+        if (!r.empty()) {
+            // glTF stores x, y, z, w; a zero quaternion has no rotation to normalize to.
+            const glm::quat q(r[4 * k + 3], r[4 * k], r[4 * k + 1], r[4 * k + 2]);
+            const float len = glm::length(q);
+            if (!(len > 0.0f) || !std::isfinite(len))
+                ctx.fail(where + ": instance " + std::to_string(k) +
+                         ": ROTATION has zero or non-finite length");
+            m *= glm::mat4_cast(q / len);
+        }
+        if (!s.empty()) m = glm::scale(m, glm::vec3(s[3 * k], s[3 * k + 1], s[3 * k + 2]));
+        out[k] = m;
+    }
+    return out;
+}
+
+}  // namespace glint::gltf
