@@ -83,6 +83,34 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 
+# cmake --install build --prefix P: the program, its manual page, the bundled scenes and the
+# documentation. glint needs nothing from the source or build tree at run time.
+include(GNUInstallDirs)
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+option(GLINT_INSTALL_MICROBENCH "Install glint-microbench too (when Google Benchmark was found)" OFF)
+if(GLINT_INSTALL_MICROBENCH AND TARGET glint-microbench)
+  install(TARGETS glint-microbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(FILES docs/glint.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glint/scenes)
+install(FILES README.md CONTRIBUTING.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+
+# cpack -G DEB in the build folder: a .deb whose dependencies dpkg-shlibdeps reads from the
+# libraries the binary links (OpenImageIO, tinygltf, Draco, meshoptimizer, ...).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME glint)
+set(CPACK_PACKAGE_VENDOR "glint")
+set(CPACK_PACKAGE_CONTACT "glint maintainers <maintainers@glint.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "CPU ray tracer for glTF 2.0 scenes, for terminals and CI")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

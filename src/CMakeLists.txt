@@ -59,7 +59,14 @@ add_library(glint_check
   check/case_report.cpp check/html_report.cpp check/junit_report.cpp check/bless.cpp)
 target_link_libraries(glint_check PUBLIC glint_image PRIVATE nlohmann_json::nlohmann_json)
 
+# The git commit, for glint --version: regenerated at every build, rewritten only on change.
+add_custom_target(glint_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
 add_library(glint_app
+  app/build_info.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
   app/cli.cpp app/cli_checks.cpp app/render_flags.cpp app/render_outputs.cpp
   app/render_command.cpp app/info_command.cpp app/progress_display.cpp
   app/interrupt_watcher.cpp app/bench_command.cpp app/environment_setup.cpp
@@ -67,6 +74,7 @@ add_library(glint_app
 target_link_libraries(glint_app PUBLIC glint_render glint_frame glint_bench glint_check
                       PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+add_dependencies(glint_app glint_build_info)
 
 add_executable(glint app/main.cpp)
 target_link_libraries(glint PRIVATE glint_app)

@@ -88,6 +88,12 @@ set_tests_properties(cli_env PROPERTIES TIMEOUT 300)
 add_test(NAME batch_turntable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/batch_turntable_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/batch_turntable)
 set_tests_properties(batch_turntable PROPERTIES TIMEOUT 300)
+# The install and the .deb render from outside both trees like the build; the manual page is
+# complete. Skipped (exit 77) for the package part when dpkg-dev is missing.
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/install_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/install
+         ${PROJECT_BINARY_DIR})
+set_tests_properties(install PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # One frame rendered in parts (--tile, --region) and merged: bit-identical to a full render;
 # merge refuses gaps, overlaps and mismatched settings. The second runs the parts under GNU
 # parallel and is skipped (exit 77) when parallel is not installed.

@@ -2,14 +2,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/build_info.h"
 #include "app/commands.h"
-#include "app/version.h"
 
 namespace glint {
 
 CommandLine parse_command_line(int argc, const char* const* argv) {
     CLI::App app{"glint: a CPU ray tracer for glTF 2.0 scenes", "glint"};
-    app.set_version_flag("--version", glint_version);
+    app.set_version_flag("--version", version_text());
     app.require_subcommand(1);
 
     // Each command registers its own options beside the code that runs it.

@@ -231,6 +231,12 @@ ImageBuf decode_webp(std::span<const unsigned char> bytes) {
 
 }  // namespace
 
+std::string image_library_version() {
+    const int v = OIIO::openimageio_version();  // 10000 major + 100 minor + patch.
+    return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." +
+           std::to_string(v % 100);
+}
+
 RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
     const std::string format = sniff_format(bytes);
     ImageBuf buf = format == "webp"   ? decode_webp(bytes)

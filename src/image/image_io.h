@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <span>
+#include <string>
 
 #include "image/film.h"
 #include "image/frame_info.h"
@@ -28,6 +29,9 @@ RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb);
 
 /// Reads an image file as linear RGBA float, as stored (no colour conversion). Throws Error.
 RgbaImage read_image(const std::filesystem::path& path);
+
+/// The version of the OpenImageIO library the program runs with, e.g. "2.4.7".
+std::string image_library_version();
 
 /// True when OpenImageIO has a writer for the path's extension.
 bool can_write_image(const std::filesystem::path& path);
