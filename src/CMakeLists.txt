@@ -56,7 +56,8 @@ endif()
 # glint check: golden-image regression testing (manifests, comparison, reports).
 add_library(glint_check
   check/manifest.cpp check/manifest_settings.cpp check/case_compare.cpp check/render_jobs.cpp
-  check/case_report.cpp check/html_report.cpp check/junit_report.cpp check/bless.cpp)
+  check/case_report.cpp check/html_report.cpp check/junit_report.cpp check/bless.cpp
+  check/shards.cpp)
 target_link_libraries(glint_check PUBLIC glint_image PRIVATE nlohmann_json::nlohmann_json)
 
 # The git commit, for glint --version: regenerated at every build, rewritten only on change.

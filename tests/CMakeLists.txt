@@ -106,12 +106,15 @@ set_tests_properties(distributed distributed_parallel PROPERTIES TIMEOUT 120)
 set_tests_properties(distributed_parallel PROPERTIES SKIP_RETURN_CODE 77)
 # glint check: the comparison on synthetic images, manifests, and the command end to end.
 glint_test(check_test check/case_compare_test.cpp check/manifest_test.cpp
-           check/render_jobs_test.cpp)
+           check/render_jobs_test.cpp check/shards_test.cpp)
 target_link_libraries(check_test PRIVATE glint_check nlohmann_json::nlohmann_json PkgConfig::OIIO)
 add_test(NAME check_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_cli_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_cli)
 set_tests_properties(check_cli PROPERTIES TIMEOUT 300)
 # The HTML report in headless Chromium; skipped (77) only where Chromium is not installed.
+add_test(NAME check_shard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_shard_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_shard)
+set_tests_properties(check_shard PROPERTIES TIMEOUT 300)
 add_test(NAME check_report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check/check_report_browser_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/check_browser)
 set_tests_properties(check_report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/render_flags.h"
 #include "check/bless.h"
@@ -20,6 +21,8 @@
 #include "check/junit_report.h"
 #include "check/manifest.h"
 #include "check/render_jobs.h"
+#include "check/shards.h"
+#include "frame/frame_region.h"
 
 namespace glint {
 namespace {
@@ -164,12 +167,77 @@ bool bless_cases(const std::vector<CaseReport>& reports, bool all) {
     return ok;
 }
 
+/// --shard: the cases of this shard, with each case's cost estimated as pixels x samples (its
+/// render arguments parsed as `glint render` will parse them).
+std::vector<CheckCase> this_shard(const std::vector<CheckCase>& cases, const TileChoice& shard,
+                                  const fs::path& out_dir) {
+    std::vector<double> costs;
+    for (const CheckCase& c : cases) {
+        std::vector<std::string> args = render_args(c, render_path(out_dir, c));
+        args.insert(args.begin(), "glint");
+        std::vector<const char*> argv;
+        for (const std::string& a : args) argv.push_back(a.c_str());
+        const CommandLine line = parse_command_line(int(argv.size()), argv.data());
+        // Without --res, the render's default size (a camera's aspect changes it little).
+        double pixels = 1280.0 * 720.0, spp = 1.0;
+        if (line.render) {
+            if (line.render->width > 0) pixels = double(line.render->width) * line.render->height;
+            spp = line.render->spp;
+        }
+        costs.push_back(pixels * spp);
+    }
+    std::vector<CheckCase> out;
+    for (std::size_t i : shard_cases(cases, costs, shard.index, shard.count))
+        out.push_back(cases[i]);
+    return out;
+}
+
+/// The report files a run writes, and its exit code: 1 when a case failed.
+int report(const CheckArgs& args, const std::vector<CaseReport>& reports,
+           const std::string& manifest, const fs::path& out_dir) {
+    int failed = 0, warned = 0;
+    for (const CaseReport& r : reports) {
+        failed += r.status == Status::fail;
+        warned += r.status == Status::warn;
+    }
+    std::printf("%d failed, %d warned, %zu passed of %zu", failed, warned,
+                reports.size() - failed - warned, reports.size());
+    if (!out_dir.empty()) std::printf("; renders in %s", out_dir.string().c_str());
+    std::printf("\n");
+    const std::string title = "glint check: " + manifest;
+    if (!args.report.empty()) {
+        const auto files = write_html_report(args.report, reports, title);
+        std::printf("report: %s (%zu images beside it)\n", args.report.string().c_str(),
+                    files.size() - 1);
+    }
+    if (!args.junit.empty()) {
+        write_junit_report(args.junit, reports, title);
+        std::printf("junit: %s\n", args.junit.string().c_str());
+    }
+    return failed ? 1 : 0;
+}
+
+/// --collect: one report of several shards' results.
+int collect(const CheckArgs& args) {
+    std::string manifest;
+    std::vector<CaseReport> reports;
+    try {
+        reports = collect_shards(args.collect, manifest);
+    } catch (const CollectError& e) {
+        std::cerr << "glint: error: " << e.what() << '\n';
+        return 2;
+    }
+    for (const CaseReport& r : reports) std::printf("%s\n", summary_line(r).c_str());
+    return report(args, reports, manifest, {});
+}
+
 }  // namespace
 
 void add_check_options(CLI::App& check, CheckArgs& k) {
-    check.add_option("manifest", k.input, "A JSON manifest, or a folder of X.gltf + X.golden.*")
-        ->required()
-        ->check(CLI::ExistingPath);
+    CLI::Option* manifest =
+        check
+            .add_option("manifest", k.input, "A JSON manifest, or a folder of X.gltf + X.golden.*")
+            ->check(CLI::ExistingPath);
     check.add_option("--out", k.out_dir, "Folder for new renders and diffs (default: temporary)");
     check.add_option("--report", k.report, "Write an HTML report (images beside it)");
     check.add_option("--junit", k.junit, "Write a JUnit XML file");
@@ -179,14 +247,43 @@ void add_check_options(CLI::App& check, CheckArgs& k) {
     check.add_option("--jobs", k.jobs, "Cases rendered at once (default 1: each uses all cores)")
         ->check(CLI::Range(1, 256));
     check.add_option("--case", k.only, "Run only this case (repeatable)");
+    CLI::Option* shard =
+        check
+            .add_option("--shard", k.shard, "Run shard I (0-based) of N of the cases; needs --out")
+            ->check(parser_validator(parse_tile, "I/N with 0 <= I < N"));
+    CLI::Option* collect =
+        check
+            .add_option("--collect", k.collect,
+                        "Report the results of shard folders (--shard's --out) as one run")
+            ->check(CLI::ExistingDirectory)
+            ->excludes(manifest)
+            ->excludes(shard);
+    // Exactly one of a manifest to run and shards to collect.
+    check.callback([manifest, collect] {
+        if (manifest->count() == 0 && collect->count() == 0)
+            throw CLI::RequiredError("manifest (or --collect)");
+    });
+    shard->needs(manifest);
 }
 
 int run_check(const CheckArgs& args) {
+    if (!args.collect.empty()) return collect(args);
     std::vector<CheckCase> cases;
+    std::vector<std::string> identity;
     fs::path out_dir;
+    // The CLI has validated --shard already.
+    const bool sharded = !args.shard.empty();
+    const TileChoice shard = parse_tile(args.shard).value_or(TileChoice{});
     try {
         cases = load_cases(args);
+        if (sharded && args.out_dir.empty())
+            throw ManifestError("--shard " + args.shard +
+                                ": needs --out, the folder --collect will read");
         out_dir = make_out_dir(args);
+        if (sharded) {
+            identity = manifest_identity(cases);
+            cases = this_shard(cases, shard, out_dir);
+        }
         for (const CheckCase& c : cases) {
             std::error_code ec;
             if (fs::equivalent(render_path(out_dir, c), c.golden, ec))
@@ -220,25 +317,12 @@ int run_check(const CheckArgs& args) {
                      progress.show(done, cases.size(), std::min<std::size_t>(args.jobs, left));
              });
 
-    int failed = 0, warned = 0;
-    for (const CaseReport& r : reports) {
-        failed += r.status == Status::fail;
-        warned += r.status == Status::warn;
-    }
-    std::printf("%d failed, %d warned, %zu passed of %zu; renders in %s\n", failed, warned,
-                cases.size() - failed - warned, cases.size(), out_dir.string().c_str());
-    const std::string title = "glint check: " + args.input.string();
-    if (!args.report.empty()) {
-        const auto files = write_html_report(args.report, reports, title);
-        std::printf("report: %s (%zu images beside it)\n", args.report.string().c_str(),
-                    files.size() - 1);
-    }
-    if (!args.junit.empty()) {
-        write_junit_report(args.junit, reports, title);
-        std::printf("junit: %s\n", args.junit.string().c_str());
-    }
+    if (sharded)
+        write_shard_results(out_dir,
+                            {args.input.string(), identity, shard.index, shard.count, reports});
+    const int code = report(args, reports, args.input.string(), out_dir);
     if (args.update) return bless_cases(reports, args.all) ? 0 : 1;
-    return failed ? 1 : 0;
+    return code;
 }
 
 }  // namespace glint

@@ -104,6 +104,8 @@ struct CheckArgs {
     bool all = false;               ///< With update: every case, not only failing ones.
     int jobs = 1;                   ///< Cases rendered at once.
     std::vector<std::string> only;  ///< --case: run only these cases.
+    std::string shard;              ///< --shard I/N: run only that share of the cases.
+    std::vector<std::filesystem::path> collect;  ///< --collect: report these shards' results.
 };
 
 /// The parsed command line: exactly one of the commands, or an exit code when parsing already
