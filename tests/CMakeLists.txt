@@ -88,6 +88,13 @@ set_tests_properties(cli_env PROPERTIES TIMEOUT 300)
 add_test(NAME batch_turntable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/batch_turntable_test.sh
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/batch_turntable)
 set_tests_properties(batch_turntable PROPERTIES TIMEOUT 300)
+# A one-node Slurm cluster started for the test renders a frame through scripts/cluster/:
+# label "cluster" (ctest -L cluster, or -LE cluster to leave it out); skipped (exit 77) without
+# slurm-wlm and munge, or without root.
+add_test(NAME slurm_cluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/slurm_cluster)
+set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS cluster
+                     RUN_SERIAL TRUE)
 # The install and the .deb render from outside both trees like the build; the manual page is
 # complete. Skipped (exit 77) for the package part when dpkg-dev is missing.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/install_test.sh
