@@ -119,6 +119,14 @@ int run_info(const InfoArgs& args) {
     std::printf("  nodes       %zu\n", s.nodes);
     std::printf("  meshes      %zu (%zu primitives, %zu instances)\n", s.meshes, s.primitives,
                 s.instances);
+    for (const PrimitivePose& p : s.poses)
+        if (p.morph_targets > 0 || p.weight_sets > 0)
+            std::printf(
+                "    %s primitive %zu: %zu morph targets, %s\n", p.mesh.c_str(), p.primitive,
+                p.morph_targets,
+                p.skinned ? ("skinned (" + std::to_string(p.weight_sets) + " weight sets)").c_str()
+                : p.weight_sets > 0 ? "has joints and weights but no node skins it"
+                                    : "not skinned");
     std::printf("  triangles   %zu\n", scene.triangles.size());
     std::printf("  vertices    %zu\n", scene.positions.size());
     print_extensions(declared);

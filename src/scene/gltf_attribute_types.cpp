@@ -151,15 +151,4 @@ void check_attribute_types(const Context& ctx) {
                       : " (and " + std::to_string(undeclared - 1) + " more attributes like it)"));
 }
 
-bool has_integer_positions(const tinygltf::Model& model, int mesh) {
-    for (const tinygltf::Primitive& p : model.meshes[mesh].primitives) {
-        const auto it = p.attributes.find("POSITION");
-        if (it != p.attributes.end() && it->second >= 0 &&
-            std::size_t(it->second) < model.accessors.size() &&
-            model.accessors[it->second].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-            return true;
-    }
-    return false;
-}
-
 }  // namespace glint::gltf

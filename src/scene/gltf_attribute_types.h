@@ -12,10 +12,8 @@ namespace glint::gltf {
 /// fails with "<file>: mesh M primitive P: NORMAL (accessor A) is byte, which glTF does not
 /// allow; NORMAL may be ...". A type that only KHR_mesh_quantization allows, in a file that
 /// does not declare the extension, is read as the extension defines, with one warning for the
-/// whole file. Morph targets, which the extension widens further, are not read and not checked.
+/// whole file. Morph targets, which the extension widens further, are not checked here (they
+/// are read as read_floats reads any accessor).
 void check_attribute_types(const Context& ctx);
-
-/// Whether a primitive of mesh `mesh` has POSITION in integers (quantized) rather than floats.
-bool has_integer_positions(const tinygltf::Model& model, int mesh);
 
 }  // namespace glint::gltf

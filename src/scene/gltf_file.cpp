@@ -287,6 +287,11 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
                            : reader.LoadASCIIFromString(&model, &err, &warn,
                                                         reinterpret_cast<const char*>(input.data()),
                                                         input_length, base_dir);
+    // tinygltf 2.8 requires a skin's inverseBindMatrices, which glTF does not (identity when
+    // absent): it reports the missing property, then reads the skin anyway with -1.
+    for (const std::string missing = "'inverseBindMatrices' property is missing in Skin.\n";
+         err.find(missing) != std::string::npos;)
+        err.erase(err.find(missing), missing.size());
     if (!ok || !err.empty()) {
         std::string msg = first_line(err);
         throw Error(name + ": " + (msg.empty() ? "not a valid glTF file" : msg));

@@ -19,12 +19,15 @@
 #include "scene/gltf_instancing.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
+#include "scene/gltf_nodes.h"
+#include "scene/gltf_vertex_transform.h"
 
 namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
 using gltf::Context;
+using gltf::local_transform;
 using gltf::number;
 
 /// Warns once about each unsupported extension the file uses (read_model has refused the
@@ -34,23 +37,6 @@ void warn_unsupported_extensions(const Context& ctx) {
     for (const std::string& ext : ctx.model.extensionsUsed)
         if (seen.insert(ext).second && !gltf::is_supported_extension(ext))
             ctx.warn("extension " + ext + " is not supported; ignored");
-}
-
-/// The node's local transform: its matrix, or T * R * S.
-glm::mat4 local_transform(const tinygltf::Node& node) {
-    if (node.matrix.size() == 16) {
-        glm::dmat4 m = glm::make_mat4(node.matrix.data());  // glTF matrices are column-major.
-        return glm::mat4(m);
-    }
-    glm::dmat4 t(1.0), r(1.0), s(1.0);
-    if (node.translation.size() == 3)
-        t = glm::translate(glm::dmat4(1.0), glm::make_vec3(node.translation.data()));
-    if (node.rotation.size() == 4) {
-        const auto& q = node.rotation;  // glTF stores x, y, z, w.
-        r = glm::mat4_cast(glm::normalize(glm::dquat(q[3], q[0], q[1], q[2])));
-    }
-    if (node.scale.size() == 3) s = glm::scale(glm::dmat4(1.0), glm::make_vec3(node.scale.data()));
-    return glm::mat4(t * r * s);
 }
 
 /// The transform without scale or shear: orthonormal axes (Gram-Schmidt from -Z and +Y, so the
@@ -126,20 +112,13 @@ Light make_light(const Context& ctx, const tinygltf::Value& ref, const glm::mat4
     return out;
 }
 
-/// A mesh-space tangent in world space: a direction on the surface, so transformed by the
-/// linear part itself (the normal takes the inverse transpose) and re-normalised. A mirroring
-/// transform flips the bitangent sign: cross(M^-T n, M t) turns against M b when det M < 0.
-glm::vec4 world_tangent(const glm::mat3& linear, const glm::vec4& t, bool mirrored) {
-    const glm::vec3 d = linear * glm::vec3(t);
-    const float len = glm::length(d);
-    if (!(len > 0.0f) || !std::isfinite(len)) return glm::vec4(0, 0, 0, 1);
-    return glm::vec4(d / len, mirrored ? -t.w : t.w);
-}
-
-/// One drawing of a mesh: which, and where.
+/// One drawing of a mesh: which, where, by which node (whose morph weights it takes) and with
+/// which skin (-1: none; then `world` places the skinned result, glTF ignoring the node's own).
 struct Placement {
     int mesh;
     glm::mat4 world;
+    int node;
+    int skin;
 };
 
 /// Makes room in the scene for every placement at once (each array allocated once, at its
@@ -178,7 +157,7 @@ void reserve_flattened(const Context& ctx, const std::vector<Placement>& placeme
 void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                   const glm::mat4& world) {
     const glm::mat3 linear(world);
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+    const glm::mat3 normal_matrix = gltf::normal_matrix(linear);
     // A mirroring transform turns counter-clockwise into clockwise (glTF 3.7.4): swap corners
     // so that the stored winding keeps meaning "front".
     const bool mirrored = glm::determinant(linear) < 0.0f;
@@ -194,17 +173,20 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                                                             : p.texcoords1[i]);
             scene.colors.push_back(p.colors.empty() ? glm::vec4(1) : p.colors[i]);
             scene.normals.push_back(p.has_normals ? normal_matrix * p.normals[i] : glm::vec3(0));
-            scene.tangents.push_back(p.tangents.empty()
-                                         ? glm::vec4(0, 0, 0, 1)
-                                         : world_tangent(linear, p.tangents[i], mirrored));
+            scene.tangents.push_back(
+                p.tangents.empty() ? glm::vec4(0, 0, 0, 1)
+                                   : gltf::transform_tangent(linear, p.tangents[i], mirrored));
         }
         const uint32_t material =
             p.material >= 0 && std::size_t(p.material) < scene.materials.size() - 1
                 ? uint32_t(p.material)
                 : default_material;
         for (glm::uvec3 t : p.triangles) {
+            // A skin mirrors a triangle where its blend mirrors most of the corners.
+            const bool skin_mirrored =
+                !p.mirrored.empty() && p.mirrored[t.x] + p.mirrored[t.y] + p.mirrored[t.z] >= 2;
             t += base;
-            if (mirrored) std::swap(t.y, t.z);
+            if (mirrored != skin_mirrored) std::swap(t.y, t.z);
             // The bounds are those of the triangles: vertices no triangle uses (such as the
             // non-finite ones whose triangles were dropped) do not count.
             for (int k = 0; k < 3; ++k) scene.bounds.extend(scene.positions[t[k]]);
@@ -229,6 +211,71 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
             scene.normals[i] =
                 len > 0.0f && std::isfinite(len) ? scene.normals[i] / len : glm::vec3(0);
         }
+    }
+}
+
+bool is_skinned(const std::vector<gltf::PrimitiveData>& mesh) {
+    return std::any_of(mesh.begin(), mesh.end(),
+                       [](const gltf::PrimitiveData& p) { return p.influences.per_vertex > 0; });
+}
+
+bool has_morph_targets(const std::vector<gltf::PrimitiveData>& mesh) {
+    return std::any_of(mesh.begin(), mesh.end(),
+                       [](const gltf::PrimitiveData& p) { return !p.targets.empty(); });
+}
+
+/// The mesh as placement `p` poses it: morphed by its node's weights, then skinned (glTF
+/// 3.7.3.3's order), still to be placed at p.world.
+std::vector<gltf::PrimitiveData> posed(const Context& ctx, const Placement& p,
+                                       const std::vector<gltf::PrimitiveData>& mesh,
+                                       const std::vector<glm::mat4>& worlds) {
+    std::vector<gltf::PrimitiveData> out = mesh;
+    const std::vector<glm::mat4> joints =
+        p.skin >= 0 ? gltf::joint_matrices(ctx, p.skin, worlds) : std::vector<glm::mat4>{};
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        gltf::PrimitiveData& prim = out[i];
+        const std::string who =
+            gltf::mesh_name(ctx.model, p.mesh) + " primitive " + std::to_string(prim.primitive);
+        if (!prim.targets.empty())
+            gltf::apply_morph(prim.targets, gltf::morph_weights(ctx, p.node, prim.targets.size()),
+                              prim.positions, prim.normals, prim.tangents);
+        if (p.skin >= 0 && prim.influences.per_vertex > 0)
+            gltf::apply_skin(ctx, prim.influences, joints, p.skin, who, prim.positions,
+                             prim.normals, prim.tangents, prim.mirrored);
+    }
+    return out;
+}
+
+/// Adds every placement to the scene, posing those whose mesh morphs or is skinned.
+void place_all(const Context& ctx, const std::vector<Placement>& placements,
+               const std::vector<std::vector<gltf::PrimitiveData>>& meshes, Scene& scene) {
+    const bool any_skin = std::any_of(placements.begin(), placements.end(),
+                                      [](const Placement& p) { return p.skin >= 0; });
+    // Joints are nodes anywhere in the file, in or out of the rendered scene.
+    const std::vector<glm::mat4> worlds =
+        any_skin ? gltf::world_transforms(ctx) : std::vector<glm::mat4>{};
+    for (const Placement& p : placements) {
+        const auto& mesh = meshes[std::size_t(p.mesh)];
+        if (p.skin >= 0 || has_morph_targets(mesh))
+            add_instance(scene, posed(ctx, p, mesh, worlds), p.world);
+        else
+            add_instance(scene, mesh, p.world);
+    }
+}
+
+/// What `glint info` says of each used mesh's primitives: morph targets, weight sets, skinned.
+void describe_poses(const tinygltf::Model& model, const std::vector<Placement>& placements,
+                    const std::vector<std::vector<gltf::PrimitiveData>>& meshes,
+                    SceneStats& stats) {
+    std::set<int> skinned, seen;
+    for (const Placement& p : placements)
+        if (p.skin >= 0) skinned.insert(p.mesh);
+    for (const Placement& p : placements) {
+        if (!seen.insert(p.mesh).second) continue;
+        for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)])
+            stats.poses.push_back({gltf::mesh_name(model, p.mesh), prim.primitive,
+                                   prim.targets.size(), prim.influences.per_vertex / 4,
+                                   skinned.count(p.mesh) > 0});
     }
 }
 
@@ -293,20 +340,15 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
                 decoded[node.mesh] = true;
                 scene.stats.primitives += meshes[node.mesh].size();
             }
-            // gltf-transform quantize puts a skinned mesh's dequantization in the skin's
-            // inverseBindMatrices (glTF ignores a skinned mesh node's own transform).
-            if (node.skin >= 0 && gltf::has_integer_positions(model, node.mesh))
-                ctx.warn("node " + std::to_string(item.node) + ": " +
-                         gltf::mesh_name(model, node.mesh) + " has quantized positions and skin " +
-                         std::to_string(node.skin) +
-                         ", which glint does not apply (no skinning yet), so it is drawn "
-                         "without the dequantization the skin's inverseBindMatrices hold");
             meshes_used.insert(node.mesh);
+            // glTF ignores a skinned mesh node's own transform: its joints place it.
+            const int skin = node.skin >= 0 && is_skinned(meshes[node.mesh]) ? node.skin : -1;
+            const glm::mat4 placed = skin >= 0 ? glm::mat4(1) : world;
             if (const auto instances = gltf::instance_transforms(ctx, item.node))
                 for (const glm::mat4& instance : *instances)
-                    placements.push_back({node.mesh, world * instance});
+                    placements.push_back({node.mesh, placed * instance, item.node, skin});
             else
-                placements.push_back({node.mesh, world});
+                placements.push_back({node.mesh, placed, item.node, skin});
         }
         if (node.camera >= 0) {
             if (std::size_t(node.camera) >= model.cameras.size())
@@ -323,7 +365,8 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
     scene.stats.meshes = meshes_used.size();
     scene.stats.instances = placements.size();
     reserve_flattened(ctx, placements, meshes, scene);
-    for (const Placement& p : placements) add_instance(scene, meshes[std::size_t(p.mesh)], p.world);
+    describe_poses(model, placements, meshes, scene.stats);
+    place_all(ctx, placements, meshes, scene);
 }
 
 /// The root nodes to render: the requested scene, the default scene, or (for a file without
@@ -363,6 +406,9 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     gltf::check_attribute_types(ctx);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), scene);
+    if (!model.animations.empty())
+        ctx.warn(std::to_string(model.animations.size()) +
+                 " animations not played: glint draws the nodes' own transforms and weights");
     if (scene.triangles.empty()) ctx.warn("the scene has no triangles to render");
     return scene;
 }

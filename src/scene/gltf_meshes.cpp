@@ -76,37 +76,42 @@ std::vector<glm::vec4> tangents_for(const PrimitiveData& p, const TextureRef& ma
     return generate_tangents(p.positions, p.normals, uvs, p.triangles);
 }
 
-/// Replaces the primitive by a triangle soup (three fresh vertices per triangle).
-void unweld(PrimitiveData& p) {
-    PrimitiveData soup;
-    soup.material = p.material;
-    auto copy = [](const auto& from, auto& to, uint32_t i) {
-        if (!from.empty()) to.push_back(from[i]);
-    };
+/// from[corner[i]] for each i: a per-vertex array (of `stride` values per vertex) re-indexed.
+template <typename T>
+std::vector<T> gather(const std::vector<T>& from, const std::vector<uint32_t>& corner,
+                      std::size_t stride = 1) {
+    std::vector<T> to;
+    if (from.empty()) return to;
     // Sized once: growing by doubling touches twice the memory and holds 1.5 times it at the
     // last step, which on a 2M-triangle mesh is hundreds of megabytes of page faults.
-    const std::size_t corners = 3 * p.triangles.size();
-    auto reserve = [&](const auto& from, auto& to) {
-        if (!from.empty()) to.reserve(corners);
-    };
-    reserve(p.positions, soup.positions);
-    reserve(p.texcoords0, soup.texcoords0);
-    reserve(p.texcoords1, soup.texcoords1);
-    reserve(p.colors, soup.colors);
-    reserve(p.tangents, soup.tangents);
-    soup.triangles.reserve(p.triangles.size());
-    for (const glm::uvec3& t : p.triangles) {
-        const uint32_t base = uint32_t(soup.positions.size());
-        for (int k = 0; k < 3; ++k) {
-            copy(p.positions, soup.positions, t[k]);
-            copy(p.texcoords0, soup.texcoords0, t[k]);
-            copy(p.texcoords1, soup.texcoords1, t[k]);
-            copy(p.colors, soup.colors, t[k]);
-            copy(p.tangents, soup.tangents, t[k]);
-        }
-        soup.triangles.push_back({base, base + 1, base + 2});
+    to.reserve(corner.size() * stride);
+    for (uint32_t c : corner)
+        to.insert(to.end(), from.begin() + std::ptrdiff_t(c * stride),
+                  from.begin() + std::ptrdiff_t((c + 1) * stride));
+    return to;
+}
+
+/// Replaces the primitive by a triangle soup (three fresh vertices per triangle).
+void unweld(PrimitiveData& p) {
+    std::vector<uint32_t> corner;
+    corner.reserve(3 * p.triangles.size());
+    for (const glm::uvec3& t : p.triangles)
+        for (int k = 0; k < 3; ++k) corner.push_back(t[k]);
+    p.positions = gather(p.positions, corner);
+    p.texcoords0 = gather(p.texcoords0, corner);
+    p.texcoords1 = gather(p.texcoords1, corner);
+    p.colors = gather(p.colors, corner);
+    p.tangents = gather(p.tangents, corner);
+    for (MorphTarget& t : p.targets) {
+        t.positions = gather(t.positions, corner);
+        t.normals = gather(t.normals, corner);
+        t.tangents = gather(t.tangents, corner);
     }
-    p = std::move(soup);
+    const std::size_t n = p.influences.per_vertex;
+    p.influences.joints = gather(p.influences.joints, corner, n);
+    p.influences.weights = gather(p.influences.weights, corner, n);
+    for (uint32_t i = 0; i < p.triangles.size(); ++i)
+        p.triangles[i] = {3 * i, 3 * i + 1, 3 * i + 2};
 }
 
 }  // namespace
@@ -116,6 +121,7 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
     const tinygltf::Mesh& mesh = ctx.model.meshes[index];
     const std::string mesh_who = mesh_name(ctx.model, index);
     std::vector<PrimitiveData> out;
+    std::size_t unnormalized = 0;
     for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         const tinygltf::Primitive& prim = mesh.primitives[pi];
         const std::string who = mesh_who + " primitive " + std::to_string(pi);
@@ -136,6 +142,7 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
         }
         PrimitiveData p;
         p.material = prim.material;
+        p.primitive = pi;
         p.positions = to_vectors<glm::vec3, 3>(read_floats(ctx, position, 3));
         const std::size_t vertices = p.positions.size();
         if (int a = attribute("NORMAL"); a >= 0)
@@ -163,6 +170,9 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
             check_count(ctx, p.tangents, vertices, who, "TANGENT");
             for (glm::vec4& t : p.tangents) t.w = t.w < 0.0f ? -1.0f : 1.0f;
         }
+        p.targets =
+            read_morph_targets(ctx, prim, vertices, p.has_normals, !p.tangents.empty(), who);
+        p.influences = read_skin_influences(ctx, prim, vertices, who, unnormalized);
 
         std::vector<uint32_t> indices;
         if (prim.indices >= 0) {
@@ -196,6 +206,9 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
             p.tangents = tangents_for(p, *map);
         if (!p.triangles.empty()) out.push_back(std::move(p));
     }
+    if (unnormalized)
+        ctx.warn(mesh_who + ": the skin weights of " + std::to_string(unnormalized) +
+                 " vertices do not sum to 1; normalized");
     return out;
 }
 

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "scene/gltf_context.h"
+#include "scene/gltf_morph_targets.h"
+#include "scene/gltf_skins.h"
 #include "scene/scene.h"
 
 namespace glint::gltf {
@@ -22,13 +24,20 @@ struct PrimitiveData {
     std::vector<glm::vec2> texcoords0, texcoords1;
     std::vector<glm::vec4> colors;
     std::vector<glm::uvec3> triangles;
+    std::vector<MorphTarget> targets;  ///< Displacements per vertex, in mesh space.
+    SkinInfluences influences;         ///< per_vertex == 0 when not skinned.
+    /// Per vertex, once posed by a skin: whether its skin matrix mirrors. Empty otherwise.
+    std::vector<uint8_t> mirrored;
     int material = -1;
+    std::size_t primitive = 0;  ///< Its index in the glTF mesh, for messages.
     bool has_normals = false;
 };
 
-/// Decodes every triangle primitive of mesh `index`; points and lines are skipped with a
-/// warning, as are triangles with non-finite corners. `materials` (the loaded ones, default
-/// last) tell which primitives need tangents for a normal map. Throws on malformed data.
+/// Decodes every triangle primitive of mesh `index`, with its morph targets and skin
+/// influences (weights that do not sum to 1 are normalized, with one warning for the mesh);
+/// points and lines are skipped with a warning, as are triangles with non-finite corners.
+/// `materials` (the loaded ones, default last) tell which primitives need tangents for a normal
+/// map. Throws on malformed data.
 std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
                                        const std::vector<Material>& materials);
 

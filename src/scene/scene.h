@@ -114,12 +114,22 @@ struct Light {
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  ///< Where the light points (node's -Z).
 };
 
+/// How one drawn primitive is posed, for `glint info`.
+struct PrimitivePose {
+    std::string mesh;  ///< "mesh M 'name'", as messages name it.
+    std::size_t primitive = 0;
+    std::size_t morph_targets = 0;
+    std::size_t weight_sets = 0;  ///< JOINTS_n / WEIGHTS_n pairs.
+    bool skinned = false;         ///< Drawn by a node with a skin (so by its joints).
+};
+
 /// What loading found, for `glint info`: counts and every part that was skipped, and why.
 struct SceneStats {
     std::size_t nodes = 0;
     std::size_t meshes = 0;
     std::size_t primitives = 0;
-    std::size_t instances = 0;  ///< Mesh references by nodes.
+    std::size_t instances = 0;         ///< Mesh references by nodes.
+    std::vector<PrimitivePose> poses;  ///< Each primitive of each drawn mesh, once.
 };
 
 /// A scene flattened to world space: one vertex array and one triangle array for all mesh

@@ -744,6 +744,159 @@ def errors():
     g.write_datauri(bad("camera_yfov_zero.gltf"))
 
 
+# A column of two quads up +Y (x = 0 and 1 at y = 0, 1, 2), bent by a skin of two joints: joint 0
+# at the origin, joint 1 at (0,1,0) turned 90 degrees about Z, bound at (0,1,0). Row y=0 follows
+# joint 0, row y=2 joint 1, row y=1 half each. Normals point +X so that the bend turns them.
+SKIN_COLUMN = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [0, 2, 0], [1, 2, 0]]
+SKIN_COLUMN_INDICES = [0, 1, 3, 0, 3, 2, 2, 3, 5, 2, 5, 4]
+
+
+def mat4_accessor(g, matrices):
+    """A MAT4 float accessor over column-major matrices."""
+    return g.accessor(g.view(pack(FLOAT, flat(matrices))), FLOAT, len(matrices), "MAT4")
+
+
+def translation_matrix(x, y, z):
+    return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1]
+
+
+def skinned_document(weight_attributes, inverse_bind=True, joint1_scale=None):
+    """The column and its two-joint skin; the mesh node moves by (100,0,0), which glTF ignores
+    for a skinned mesh, and the skin's skeleton is joint 1, which changes nothing."""
+    g = Gltf()
+    attrs = {"POSITION": g.positions(SKIN_COLUMN),
+             "NORMAL": g.data(FLOAT, "VEC3", [[1, 0, 0]] * 6)}
+    attrs.update(weight_attributes(g))
+    g.mesh([{"attributes": attrs, "indices": g.indices(UNSIGNED_SHORT, SKIN_COLUMN_INDICES)}],
+           "column")
+    g.node(name="joint0", children=[1])
+    joint1 = {"translation": [0, 1, 0], "rotation": quat([0, 0, 1], 90)}
+    if joint1_scale:
+        joint1 = {"scale": joint1_scale}
+    g.node(name="joint1", **joint1)
+    g.node(name="column", mesh=0, skin=0, translation=[100, 0, 0])
+    skin = {"joints": [0, 1], "skeleton": 1}
+    if inverse_bind:
+        skin["inverseBindMatrices"] = mat4_accessor(
+            g, [translation_matrix(0, 0, 0), translation_matrix(0, -1, 0)])
+    g.doc["skins"] = [skin]
+    g.scene([0, 2])
+    return g
+
+
+def weights_rows(middle):
+    """WEIGHTS_0 rows of the column: 1 on joint 0, `middle` on the middle row, 1 on joint 1."""
+    return [[1, 0, 0, 0]] * 2 + [middle] * 2 + [[0, 1, 0, 0]] * 2
+
+
+def skins():
+    one_set = lambda ctype: lambda g: {
+        "JOINTS_0": g.data(ctype, "VEC4", [[0, 1, 0, 0]] * 6),
+        "WEIGHTS_0": g.data(FLOAT, "VEC4", weights_rows([0.5, 0.5, 0, 0]))}
+    skinned_document(one_set(UNSIGNED_BYTE)).write_datauri("skin_float_weights.gltf")
+    skinned_document(one_set(UNSIGNED_SHORT)).write_datauri("skin_u16_joints.gltf")
+    # Normalized bytes: 51/255 = 0.2 on joint 0 and 204/255 = 0.8 on joint 1 in the middle row.
+    skinned_document(lambda g: {
+        "JOINTS_0": g.data(UNSIGNED_BYTE, "VEC4", [[0, 1, 0, 0]] * 6),
+        "WEIGHTS_0": g.data(UNSIGNED_BYTE, "VEC4",
+                            [[255 * c for c in r] for r in weights_rows([0.2, 0.8, 0, 0])][:2] +
+                            [[51, 204, 0, 0]] * 2 + [[0, 255, 0, 0]] * 2, normalized=True)}
+    ).write_datauri("skin_u8_weights.gltf")
+    # Two sets: joint 0 in WEIGHTS_0 and joint 1 in WEIGHTS_1 (same pose as the float one).
+    skinned_document(lambda g: {
+        "JOINTS_0": g.data(UNSIGNED_BYTE, "VEC4", [[0, 0, 0, 0]] * 6),
+        "WEIGHTS_0": g.data(FLOAT, "VEC4", [[1, 0, 0, 0]] * 2 + [[0.5, 0, 0, 0]] * 2 +
+                            [[0, 0, 0, 0]] * 2),
+        "JOINTS_1": g.data(UNSIGNED_BYTE, "VEC4", [[1, 0, 0, 0]] * 6),
+        "WEIGHTS_1": g.data(FLOAT, "VEC4", [[0, 0, 0, 0]] * 2 + [[0.5, 0, 0, 0]] * 2 +
+                            [[1, 0, 0, 0]] * 2)}).write_datauri("skin_two_sets.gltf")
+    # Weights summing to 0.5 in the middle row: normalized, with a warning.
+    skinned_document(lambda g: {
+        "JOINTS_0": g.data(UNSIGNED_BYTE, "VEC4", [[0, 1, 0, 0]] * 6),
+        "WEIGHTS_0": g.data(FLOAT, "VEC4", weights_rows([0.25, 0.25, 0, 0]))}
+    ).write_datauri("skin_unnormalized.gltf")
+    # Joint 1 mirrors x (scale -1,1,1) and holds every vertex; no inverseBindMatrices (identity).
+    skinned_document(lambda g: {
+        "JOINTS_0": g.data(UNSIGNED_BYTE, "VEC4", [[1, 0, 0, 0]] * 6),
+        "WEIGHTS_0": g.data(FLOAT, "VEC4", [[1, 0, 0, 0]] * 6)},
+        inverse_bind=False, joint1_scale=[-1, 1, 1]).write_datauri("skin_mirrored.gltf")
+
+
+def morphs():
+    # The unit triangle with two targets: 0 lifts every vertex by (0,0,1); 1 (sparse) moves
+    # vertex 2 by (0,2,0) and tilts every normal by (1,0,0). The mesh's weights are (0.5, 0.25);
+    # node "own_weights" overrides them with (1, 0) and moves by (10,0,0).
+    g = Gltf()
+    lift = g.data(FLOAT, "VEC3", [[0, 0, 1]] * 3)
+    stretch = g.accessor(None, FLOAT, 3, "VEC3", bounds=[[0, 0, 0], [0, 2, 0]])
+    g.doc["accessors"][stretch]["sparse"] = {
+        "count": 1,
+        "indices": {"bufferView": g.view(pack(UNSIGNED_BYTE, [2])),
+                    "componentType": UNSIGNED_BYTE},
+        "values": {"bufferView": g.view(pack(FLOAT, [0, 2, 0]))}}
+    tilt = g.data(FLOAT, "VEC3", [[1, 0, 0]] * 3)
+    prim = unit_triangle(g)
+    prim["targets"] = [{"POSITION": lift}, {"POSITION": stretch, "NORMAL": tilt}]
+    m = g.mesh([prim], "morphing")
+    g.doc["meshes"][m]["weights"] = [0.5, 0.25]
+    g.node(name="mesh_weights", mesh=0)
+    g.node(name="own_weights", mesh=0, weights=[1, 0], translation=[10, 0, 0])
+    g.scene([0, 1])
+    g.write_datauri("morph_weights.gltf")
+
+    # Morph, then skin: target 0 moves every vertex by (1,0,0) at weight 1, and the one joint
+    # turns 90 degrees about Z. Morphing first puts vertex 0 at (0,1,0); skinning first, at (1,0,0).
+    g = Gltf()
+    prim = unit_triangle(g)
+    prim["attributes"]["JOINTS_0"] = g.data(UNSIGNED_BYTE, "VEC4", [[0, 0, 0, 0]] * 3)
+    prim["attributes"]["WEIGHTS_0"] = g.data(FLOAT, "VEC4", [[1, 0, 0, 0]] * 3)
+    prim["targets"] = [{"POSITION": g.data(FLOAT, "VEC3", [[1, 0, 0]] * 3)}]
+    m = g.mesh([prim], "morph_then_skin")
+    g.doc["meshes"][m]["weights"] = [1]
+    g.node(name="joint", rotation=quat([0, 0, 1], 90))
+    g.node(name="skinned", mesh=0, skin=0)
+    g.doc["skins"] = [{"joints": [0]}]
+    g.scene([0, 1])
+    g.write_datauri("morph_then_skin.gltf")
+
+
+def bad_poses():
+    def one_set(joints, weights):
+        return lambda g: {"JOINTS_0": g.data(UNSIGNED_BYTE, "VEC4", joints),
+                          "WEIGHTS_0": g.data(FLOAT, "VEC4", weights)}
+
+    # Joint index 2 (with weight 1) into a skin of two joints.
+    skinned_document(one_set([[0, 1, 0, 0]] * 5 + [[0, 2, 0, 0]], weights_rows([0.5, 0.5, 0, 0]))
+                     ).write_datauri(bad("skin_joint_past_list.gltf"))
+    # One inverse bind matrix for two joints.
+    g = skinned_document(one_set([[0, 1, 0, 0]] * 6, weights_rows([0.5, 0.5, 0, 0])))
+    g.doc["skins"][0]["inverseBindMatrices"] = mat4_accessor(g, [translation_matrix(0, 0, 0)])
+    g.write_datauri(bad("skin_inverse_bind_count.gltf"))
+    # A joint that is node 7, in a file of three nodes.
+    g = skinned_document(one_set([[0, 1, 0, 0]] * 6, weights_rows([0.5, 0.5, 0, 0])))
+    g.doc["skins"][0]["joints"] = [0, 7]
+    g.write_datauri(bad("skin_joint_not_node.gltf"))
+    # WEIGHTS_0 with 5 values for 6 vertices.
+    skinned_document(one_set([[0, 1, 0, 0]] * 6, weights_rows([0.5, 0.5, 0, 0])[:5])
+                     ).write_datauri(bad("skin_weights_count.gltf"))
+
+    # Two morph targets and mesh weights of one value.
+    g = Gltf()
+    prim = unit_triangle(g)
+    prim["targets"] = [{"POSITION": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 3)},
+                       {"POSITION": g.data(FLOAT, "VEC3", [[0, 0, 2]] * 3)}]
+    g.doc["meshes"] = [{"primitives": [prim], "weights": [1]}]
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(bad("morph_weights_count.gltf"))
+    # A target POSITION with 2 values for 3 vertices.
+    g = Gltf()
+    prim = unit_triangle(g)
+    prim["targets"] = [{"POSITION": g.data(FLOAT, "VEC3", [[0, 0, 1]] * 2)}]
+    g.mesh([prim])
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(bad("morph_target_count.gltf"))
+
+
 # --- Bad-input corpus (bad/): malformed files the loader must refuse or survive -----------------
 # Fatal cases must throw one precise glint::Error; recoverable ones (named "warn_*") must load with
 # a warning and keep the good geometry. Each is described beside its test in gltf_*_test.cpp.
@@ -948,6 +1101,7 @@ def bad_inputs():
     bad_geometry()
     bad_nodes()
     bad_cameras()
+    bad_poses()
 
 
 def main():
@@ -975,6 +1129,8 @@ def main():
     checker()
     scene_select()
     mesh_glb()
+    skins()
+    morphs()
     errors()
     bad_inputs()
 

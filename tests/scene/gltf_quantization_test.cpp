@@ -459,20 +459,13 @@ TEST(GltfQuantization, UndeclaredExtensionIsReadWithOneWarning) {
     EXPECT_TRUE(near(s.normals[0], glm::normalize(glm::vec3(-1, 1, 0))));
 }
 
-TEST(GltfQuantization, SkinnedQuantizedMeshIsWarnedAbout) {
-    // glint does not skin, and gltf-transform quantize dequantizes a skinned mesh in its
-    // inverseBindMatrices: without a word, such a model would come out tiny.
+TEST(GltfQuantization, SkinnedQuantizedMeshIsNotWarnedAbout) {
+    // gltf-transform quantize dequantizes a skinned mesh in its inverseBindMatrices, which
+    // glint applies with the skin (gltf_skin_test.cpp): nothing to warn about.
     Model m = model_with({"POSITION", i16, true, i16_xyz});
     m.skinned = true;
-    const fs::path path = write_model(m, "skinned");
-    const Scene s = load_gltf(path);
-    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
-    EXPECT_EQ(s.warnings[0], path.string() +
-                                 ": node 0: mesh 0 'quantized' has quantized positions and skin 0, "
-                                 "which glint does not apply (no skinning yet), so it is drawn "
-                                 "without the dequantization the skin's inverseBindMatrices hold");
-    m.views = {{float_positions}};
-    EXPECT_TRUE(load_gltf(write_model(m, "skinned_float")).warnings.empty());
+    const Scene s = load_gltf(write_model(m, "skinned"));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
 }
 
 TEST(GltfQuantization, CoreTypesNeedNoExtension) {
