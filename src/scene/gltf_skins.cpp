@@ -55,8 +55,18 @@ SkinInfluences read_skin_influences(const Context& ctx, const tinygltf::Primitiv
         for (std::size_t s = 0; s < joint_sets.size(); ++s)
             for (std::size_t c = 0; c < 4; ++c) {
                 const std::size_t k = v * out.per_vertex + 4 * s + c;
-                out.joints[k] = uint32_t(joint_sets[s][4 * v + c]);
-                out.weights[k] = weight_sets[s][4 * v + c];
+                const float joint = joint_sets[s][4 * v + c], weight = weight_sets[s][4 * v + c];
+                // Unsigned bytes and shorts always pass; a float JOINTS_n (which glTF does not
+                // allow) must still hold indices before it is cast to one.
+                if (!(joint >= 0.0f && joint < 65536.0f && joint == std::floor(joint)))
+                    ctx.fail(who + ": JOINTS_" + std::to_string(s) + " of vertex " +
+                             std::to_string(v) + " is " + number(joint) +
+                             ", which is not a joint index");
+                if (!std::isfinite(weight))
+                    ctx.fail(who + ": WEIGHTS_" + std::to_string(s) + " of vertex " +
+                             std::to_string(v) + " is not finite");
+                out.joints[k] = uint32_t(joint);
+                out.weights[k] = weight;
                 sum += out.weights[k];
             }
         if (!(std::abs(sum - 1.0f) <= tolerance)) ++unnormalized;

@@ -810,6 +810,10 @@ def skins():
         "JOINTS_1": g.data(UNSIGNED_BYTE, "VEC4", [[1, 0, 0, 0]] * 6),
         "WEIGHTS_1": g.data(FLOAT, "VEC4", [[0, 0, 0, 0]] * 2 + [[0.5, 0, 0, 0]] * 2 +
                             [[1, 0, 0, 0]] * 2)}).write_datauri("skin_two_sets.gltf")
+    # The joints are not in the scene, which holds only the mesh node: they still bend it.
+    g = skinned_document(one_set(UNSIGNED_BYTE))
+    g.scene([2])
+    g.write_datauri("skin_joints_outside_scene.gltf")
     # Weights summing to 0.5 in the middle row: normalized, with a warning.
     skinned_document(lambda g: {
         "JOINTS_0": g.data(UNSIGNED_BYTE, "VEC4", [[0, 1, 0, 0]] * 6),
@@ -876,6 +880,13 @@ def bad_poses():
     g = skinned_document(one_set([[0, 1, 0, 0]] * 6, weights_rows([0.5, 0.5, 0, 0])))
     g.doc["skins"][0]["joints"] = [0, 7]
     g.write_datauri(bad("skin_joint_not_node.gltf"))
+    # A NaN weight, and a float JOINTS_0 (which glTF does not allow) holding 1.5.
+    skinned_document(one_set([[0, 1, 0, 0]] * 6, weights_rows([float("nan"), 0.5, 0, 0]))
+                     ).write_datauri(bad("skin_weight_nan.gltf"))
+    skinned_document(lambda g: {
+        "JOINTS_0": g.data(FLOAT, "VEC4", [[0, 1, 0, 0]] * 3 + [[0, 1.5, 0, 0]] * 3),
+        "WEIGHTS_0": g.data(FLOAT, "VEC4", weights_rows([0.5, 0.5, 0, 0]))}
+    ).write_datauri(bad("skin_joint_not_integer.gltf"))
     # WEIGHTS_0 with 5 values for 6 vertices.
     skinned_document(one_set([[0, 1, 0, 0]] * 6, weights_rows([0.5, 0.5, 0, 0])[:5])
                      ).write_datauri(bad("skin_weights_count.gltf"))

@@ -42,6 +42,14 @@ TEST(GltfSkin, TwoJointsBendTheColumn) {
     }
 }
 
+TEST(GltfSkin, JointsOutsideTheSceneStillMoveTheMesh) {
+    // glTF makes joints nodes, not necessarily of the rendered scene: their world transforms
+    // come from their own parents.
+    const Scene s = load("skin_joints_outside_scene.gltf");
+    EXPECT_EQ(s.stats.nodes, 1u);
+    expect_bent_column(s, 0.5f, {0.5f, 1.5f, 0}, {half_sqrt2, half_sqrt2, 0});
+}
+
 TEST(GltfSkin, NormalizedByteWeights) {
     // 51/255 = 0.2 on joint 0, 204/255 = 0.8 on joint 1: (1,1,0) -> 0.2 (1,1,0) + 0.8 (0,2,0);
     // the normal turns by atan2(0.8, 0.2), to (0.2, 0.8) / |(0.2, 0.8)|.
@@ -109,6 +117,11 @@ TEST(GltfSkin, BadSkinsAreRefused) {
     expect_bad_input("skin_inverse_bind_count.gltf",
                      "skin 0: inverseBindMatrices has 1 matrices for 2 joints");
     expect_bad_input("skin_joint_not_node.gltf", "skin 0: joint 1 is node 7, which does not exist");
+    expect_bad_input("skin_weight_nan.gltf",
+                     "mesh 0 'column' primitive 0: WEIGHTS_0 of vertex 2 is not finite");
+    expect_bad_input("skin_joint_not_integer.gltf",
+                     "mesh 0 'column' primitive 0: JOINTS_0 of vertex 3 is 1.5, which is not a "
+                     "joint index");
     expect_bad_input("skin_weights_count.gltf",
                      "mesh 0 'column' primitive 0: WEIGHTS_0 has 5 values but POSITION has 6");
 }
