@@ -32,7 +32,7 @@ add_library(glint_scene
   scene/gltf_accessors.cpp scene/gltf_meshes.cpp scene/gltf_materials.cpp scene/gltf_textures.cpp
   scene/gltf_draco.cpp scene/gltf_meshopt.cpp scene/gltf_extensions.cpp
   scene/gltf_attribute_types.cpp scene/gltf_instancing.cpp scene/keyframes.cpp
-  scene/tangents.cpp)
+  scene/gltf_animation.cpp scene/tangents.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image
                       PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer
                               nlohmann_json::nlohmann_json)

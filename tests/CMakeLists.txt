@@ -49,7 +49,7 @@ target_link_libraries(app_test PRIVATE glint_app CLI11::CLI11 nlohmann_json::nlo
 glint_test(scene_test scene/gltf_file_test.cpp scene/gltf_accessors_test.cpp
            scene/gltf_meshes_test.cpp scene/gltf_materials_test.cpp scene/gltf_loader_test.cpp
            scene/gltf_draco_test.cpp scene/gltf_meshopt_test.cpp scene/gltf_textures_test.cpp
-           scene/gltf_quantization_test.cpp scene/keyframes_test.cpp
+           scene/gltf_quantization_test.cpp scene/gltf_animation_test.cpp scene/keyframes_test.cpp
            scene/texture_test.cpp scene/tangents_test.cpp)
 target_link_libraries(scene_test PRIVATE glint_scene meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json)

@@ -65,6 +65,8 @@ struct RenderArgs {
     BackgroundArgs background;          ///< --background: what escaped camera rays show.
     bool fit = false;                   ///< --fit: move the scene's camera to frame the model.
     int turntable = 0;                  ///< --turntable N: N views orbiting the model; 0 = off.
+    std::optional<double> anim_time;    ///< --anim-time: seconds into the animation; unset = off.
+    std::string animation;              ///< --animation: index, name or "all"; empty = 0.
 };
 
 /// The --spp cap when --noise or --time is given without --spp.

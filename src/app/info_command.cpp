@@ -113,7 +113,8 @@ int run_info(const InfoArgs& args) {
                             e.name.c_str());
         return 0;
     }
-    const Scene scene = load_gltf(args.scene, {args.scene_index});
+    const Scene scene =
+        load_gltf(args.scene, {.scene = args.scene_index, .anim_time = {}, .animation = {}});
     const SceneStats& s = scene.stats;
     std::printf("%s\n", scene.source.c_str());
     std::printf("  nodes       %zu\n", s.nodes);
@@ -145,6 +146,17 @@ int run_info(const InfoArgs& args) {
         const Light& l = scene.lights[i];
         std::printf("    %zu: '%s' %s, intensity %g\n", i, l.name.c_str(), light_type(l.type),
                     l.intensity);
+    }
+    std::printf("  animations  %zu\n", scene.animations.size());
+    for (std::size_t i = 0; i < scene.animations.size(); ++i) {
+        const AnimationInfo& a = scene.animations[i];
+        if (a.problem.empty())
+            std::printf("    %zu: '%s' %g s, %zu channel%s, %s\n", i, a.name.c_str(), a.duration,
+                        a.channels, a.channels == 1 ? "" : "s",
+                        a.targets.empty() ? "no targets" : a.targets.c_str());
+        else
+            std::printf("    %zu: '%s' cannot be played: %s\n", i, a.name.c_str(),
+                        a.problem.c_str());
     }
     if (scene.bounds.empty()) {
         std::printf("  bounds      (empty)\n");

@@ -277,6 +277,28 @@ constexpr RenderFlag table[] = {
                         "missing) takes the frame number")
              ->check(CLI::Range(1, 100000));
      }},
+    {"anim-time", Type::number, "glint:anim_time",
+     [](const RenderArgs& r, glm::ivec2) {
+         return r.anim_time ? float_text(float(*r.anim_time)) : std::string("none");
+     },
+     "0.5", "",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--anim-time", r.anim_time,
+                        "Pose the scene at this many seconds into its animation (default: the "
+                        "file's own transforms, no animation)")
+             ->check(finite_in(0.0f, 1e9f));
+     }},
+    {"animation", Type::string_or_integer, "glint:animation",
+     [](const RenderArgs& r, glm::ivec2) {
+         // The choice alone: glint:anim_time says whether anything played.
+         return r.animation.empty() ? std::string("0") : r.animation;
+     },
+     "all", "--anim-time 0.5",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--animation", r.animation,
+                        "Which animation --anim-time plays: index, name, or all (default 0)")
+             ->needs(cli.get_option("--anim-time"));
+     }},
     {"format", Type::none, "", nullptr, "exr", "-o batch/",
      [](CLI::App& cli, RenderArgs& r) {
          cli.add_option("--format", r.format,

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "base/memory.h"
+#include "scene/gltf_animation.h"
 #include "scene/gltf_attribute_types.h"
 #include "scene/gltf_context.h"
 #include "scene/gltf_extensions.h"
@@ -357,9 +358,15 @@ std::vector<int> scene_roots(const Context& ctx, int requested) {
 Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     Scene scene;
     scene.source = file.string();
-    const tinygltf::Model model = gltf::read_model(file, scene.warnings);
+    // Not const: an animation writes its pose into the nodes, so that everything the node
+    // graph places (meshes, cameras, lights) follows it.
+    tinygltf::Model model = gltf::read_model(file, scene.warnings);
     const Context ctx{model, file.string(), scene.warnings};
     warn_unsupported_extensions(ctx);
+    const std::vector<gltf::Animation> animations = gltf::read_animations(ctx);
+    scene.animations = gltf::describe_animations(animations);
+    if (options.anim_time)
+        gltf::pose_nodes(ctx, animations, options.animation, *options.anim_time, model);
     gltf::check_attribute_types(ctx);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), scene);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,10 @@ namespace glint {
 /// What to take from a glTF file.
 struct LoadOptions {
     int scene = -1;  ///< Index of the glTF scene; -1 = the file's default scene.
+    /// Seconds into the animation at which to pose the nodes; unset: the file's own transforms.
+    std::optional<double> anim_time;
+    /// With anim_time, which animation plays: an index, a name, or "all"; empty = 0.
+    std::string animation;
 };
 
 /// Loads a .gltf or .glb file (told apart by content, not extension) and flattens the chosen

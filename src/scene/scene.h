@@ -122,6 +122,16 @@ struct SceneStats {
     std::size_t instances = 0;  ///< Mesh references by nodes.
 };
 
+/// One glTF animation, as `glint info` lists it.
+struct AnimationInfo {
+    std::string name;
+    double duration = 0.0;  ///< Its last key's time, in seconds.
+    std::size_t channels = 0;
+    /// Which nodes it moves, grouped by what: "3 nodes: translation, rotation; 1 node: weights".
+    std::string targets;
+    std::string problem;  ///< Why it cannot be played; empty when it can.
+};
+
 /// A scene flattened to world space: one vertex array and one triangle array for all mesh
 /// instances, and everything else by integer index. No pointers, no ownership cycles.
 struct Scene {
@@ -157,7 +167,8 @@ struct Scene {
 
     Aabb bounds;
     SceneStats stats;
-    std::vector<std::string> warnings;  ///< Everything skipped, one line each.
+    std::vector<AnimationInfo> animations;  ///< The file's, whether or not one was played.
+    std::vector<std::string> warnings;      ///< Everything skipped, one line each.
 
     /// The corners of triangle i.
     Triangle triangle(std::size_t i) const {

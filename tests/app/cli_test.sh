@@ -164,4 +164,25 @@ recoverable bad/degenerate_triangles.gltf 6
 # An unsupported extension that is used but not required: one warning, and the file renders.
 recoverable material_extensions.gltf 4 'extension EXT_glint_unknown is not supported; ignored'
 
+# Animation (tests/data/gltf/animated.gltf): usage errors, the listing, and that --anim-time poses
+# the nodes: the camera's dolly and the mover's slide change the image, and t = 0, where every
+# first key equals its node's own transform, renders bit for bit what no flag renders.
+anim=$data/animated.gltf
+expect 2 'anim-time: expected a finite number from 0' -- render "$anim" -o a.png --anim-time -1
+expect 2 'anim-time: expected a finite number from 0' -- render "$anim" -o a.png --anim-time nan
+expect 2 '--animation requires --anim-time' -- render "$anim" -o a.png --animation 1
+expect 1 "animated.gltf: animation 'walk' does not exist \(the file has animation 0 'slide', animation 1 'spin', animation 2 'dolly', animation 3 'morph'\)" -- render "$anim" -o a.png --anim-time 1 --animation walk
+expect 1 "anim_nan_input.gltf: animation 0 'slide' channel 0 sampler 0: input time 1 is nan" -- render "$data/bad/anim_nan_input.gltf" -o a.png --anim-time 1
+[ -e a.png ] && fail "a failed animated render left a.png behind" || pass
+expect 0 "^    0: 'slide' 3 s, 2 channels, 1 node: translation, scale$" -- info "$anim"
+has "^    1: 'spin' 1 s, 1 channel, 1 node: rotation$"
+has "^  animations  4$"
+"$glint" render "$anim" -o still.exr --res 48x32 --spp 2 -q &&
+  "$glint" render "$anim" -o t0.exr --res 48x32 --spp 2 -q --anim-time 0 --animation all &&
+  idiff -a -fail 0 -warn 0 still.exr t0.exr >/dev/null 2>&1 && pass ||
+  fail "--anim-time 0 changed the image of a file whose first keys are its nodes' transforms"
+"$glint" render "$anim" -o t1.exr --res 48x32 --spp 2 -q --anim-time 1.5 --animation all &&
+  ! idiff -a -fail 0 -warn 0 still.exr t1.exr >/dev/null 2>&1 && pass ||
+  fail "--anim-time 1.5 did not change the image"
+
 finish

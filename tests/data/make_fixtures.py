@@ -941,6 +941,110 @@ def bad_cameras():
         g.write_datauri(bad(name))
 
 
+# --- Animations (animated.gltf and bad/anim_*) ---------------------------------------------------
+
+
+def key_times(g, times):
+    """A sampler input; min and max as glTF requires, when they are finite (JSON has no NaN)."""
+    a = g.data(FLOAT, "SCALAR", times, target=None)
+    if all(math.isfinite(t) for t in times):
+        g.doc["accessors"][a]["min"], g.doc["accessors"][a]["max"] = [min(times)], [max(times)]
+    return a
+
+
+def animation(g, name, channels):
+    """channels: (node, path, interpolation, times, output accessor) each, one sampler each."""
+    samplers, chans = [], []
+    for node, path, interp, times, output in channels:
+        chans.append({"sampler": len(samplers), "target": {"node": node, "path": path}})
+        samplers.append({"input": key_times(g, times), "output": output, "interpolation": interp})
+    return g.add("animations", {"name": name, "channels": chans, "samplers": samplers})
+
+
+def animated_document():
+    """Four animations, each on its own node, whose first keys equal the nodes' own TRS:
+    0 'slide' moves node 0 (LINEAR translation, non-uniform keys) and scales it (STEP);
+    1 'spin' turns node 1 about +Z by 90 degrees in 1 s (LINEAR, quantized to normalized shorts);
+    2 'dolly' moves the camera node 2 from z = 5 to z = 10 in 2 s (CUBICSPLINE, flat tangents);
+    3 'morph' animates node 3's two morph weights (LINEAR)."""
+    g = Gltf()
+    g.mesh([unit_triangle(g)], "triangle")
+    deltas = g.positions([[0, 0, 0.5]] * 3)
+    prim = unit_triangle(g)
+    prim["targets"] = [{"POSITION": deltas}, {"POSITION": deltas}]
+    g.mesh([prim], "morphing")
+    g.doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}}]
+    g.node(name="mover", mesh=0, translation=[1, 2, 3])
+    g.node(name="spinner", mesh=0, translation=[-2, 0, 0])
+    g.node(name="cam", camera=0, translation=[0, 0, 5])
+    g.node(name="morpher", mesh=1, translation=[0, -2, 0], weights=[0, 0])
+    g.scene([0, 1, 2, 3])
+    q90 = [round(c * 32767) for c in quat([0, 0, 1], 90)]
+    animation(g, "slide", [
+        (0, "translation", "LINEAR", [0, 1, 3],
+         g.data(FLOAT, "VEC3", [[1, 2, 3], [3, 2, 3], [3, 6, 3]], target=None)),
+        (0, "scale", "STEP", [0, 1], g.data(FLOAT, "VEC3", [[1, 1, 1], [2, 2, 2]], target=None))])
+    animation(g, "spin", [
+        (1, "rotation", "LINEAR", [0, 1],
+         g.data(SHORT, "VEC4", [[0, 0, 0, 32767], q90], target=None, normalized=True))])
+    # CUBICSPLINE: in-tangent, value, out-tangent per key.
+    animation(g, "dolly", [
+        (2, "translation", "CUBICSPLINE", [0, 2],
+         g.data(FLOAT, "VEC3", [[0, 0, 0], [0, 0, 5], [0, 0, 0], [0, 0, 0], [0, 0, 10], [0, 0, 0]],
+                target=None))])
+    animation(g, "morph", [
+        (3, "weights", "LINEAR", [0, 1], g.data(FLOAT, "SCALAR", [0, 0, 1, 0.5], target=None))])
+    return g
+
+
+def animations():
+    animated_document().write_datauri("animated.gltf")
+
+
+def bad_animations():
+    """Each breaks animation 0 'slide' (channel 0: translation, sampler 0; channel 1: scale)."""
+    def broken(name, edit):
+        g = animated_document()
+        edit(g, g.doc["animations"][0], g.doc["accessors"])
+        g.write_datauri(bad(name))
+
+    def set_times(g, anim, times):
+        anim["samplers"][0]["input"] = key_times(g, times)
+
+    broken("anim_nan_input.gltf", lambda g, a, acc: set_times(g, a, [0, math.nan, 3]))
+    broken("anim_infinite_output.gltf", lambda g, a, acc: a["samplers"][0].update(
+        output=g.accessor(g.view(pack(FLOAT, [1, 2, 3, math.inf, 2, 3, 3, 6, 3])), FLOAT, 3,
+                          "VEC3")))  # No min/max: JSON has no infinity.
+    broken("anim_input_not_increasing.gltf", lambda g, a, acc: set_times(g, a, [0, 1, 1]))
+    broken("anim_cubic_count.gltf",
+           lambda g, a, acc: a["samplers"][0].update(interpolation="CUBICSPLINE"))
+    broken("anim_linear_count.gltf", lambda g, a, acc: set_times(g, a, [0, 1]))
+    broken("anim_target_node_missing.gltf",
+           lambda g, a, acc: a["channels"][0]["target"].update(node=99))
+    broken("anim_sampler_missing.gltf", lambda g, a, acc: a["channels"][0].update(sampler=7))
+    broken("anim_matrix_node.gltf", lambda g, a, acc: (
+        g.doc["nodes"][0].pop("translation"),
+        g.doc["nodes"][0].update(matrix=[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1])))
+    broken("warn_anim_unknown_path.gltf",
+           lambda g, a, acc: a["channels"][1]["target"].update(path="colour"))
+
+    # Animation 3 'morph': three weights for a mesh of two morph targets.
+    g = animated_document()
+    g.doc["animations"][3]["samplers"][0]["output"] = g.data(FLOAT, "SCALAR", [0, 0, 1],
+                                                             target=None)
+    g.write_datauri(bad("anim_weights_count.gltf"))
+
+    # KHR_animation_pointer channels (one on a node, one without): ignored, one warning.
+    g = animated_document()
+    g.doc["extensionsUsed"] = ["KHR_animation_pointer"]
+    ptr = {"KHR_animation_pointer": {"pointer": "/materials/0/emissiveFactor"}}
+    g.doc["animations"][0]["channels"].append(
+        {"sampler": 1, "target": {"node": 0, "path": "pointer", "extensions": ptr}})
+    g.doc["animations"][1]["channels"].append(
+        {"sampler": 0, "target": {"node": 1, "path": "pointer", "extensions": ptr}})
+    g.write_datauri(bad("warn_anim_pointer.gltf"))
+
+
 def bad_inputs():
     bad_glb()
     bad_accessors()
@@ -948,6 +1052,7 @@ def bad_inputs():
     bad_geometry()
     bad_nodes()
     bad_cameras()
+    bad_animations()
 
 
 def main():
@@ -975,6 +1080,7 @@ def main():
     checker()
     scene_select()
     mesh_glb()
+    animations()
     errors()
     bad_inputs()
 

@@ -43,7 +43,8 @@ Metrics compare(const Film& film, const RgbaImage& ref) {
 }
 
 Film render_cbox(int spp, int max_depth) {
-    const Scene scene = load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf", {1});
+    const Scene scene = load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf",
+                                  LoadOptions{.scene = 1, .anim_time = {}, .animation = {}});
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment black;

@@ -221,20 +221,20 @@ TEST(GltfLoader, DefaultSceneAndExplicitScene) {
     EXPECT_TRUE(near(by_default.positions[0], glm::vec3(10, 0, 0)));
     EXPECT_TRUE(near(by_default.positions[3], glm::vec3(20, 0, 0)));
 
-    const Scene first = load("scene_select.gltf", LoadOptions{0});
+    const Scene first = load("scene_select.gltf", scene_index(0));
     ASSERT_EQ(first.triangles.size(), 1u);
     EXPECT_EQ(first.stats.nodes, 1u);
     EXPECT_TRUE(near(first.positions[0], glm::vec3(0, 0, 0)));
     EXPECT_TRUE(near(first.positions[1], glm::vec3(1, 0, 0)));
 
-    const Scene second = load("scene_select.gltf", LoadOptions{1});
+    const Scene second = load("scene_select.gltf", scene_index(1));
     ASSERT_EQ(second.positions.size(), by_default.positions.size());
     for (std::size_t i = 0; i < second.positions.size(); ++i)
         EXPECT_TRUE(near(second.positions[i], by_default.positions[i])) << i;
 }
 
 TEST(GltfLoader, SceneIndexOutOfRangeThrows) {
-    expect_load_error("scene_select.gltf", "scene 2 does not exist", LoadOptions{2});
+    expect_load_error("scene_select.gltf", "scene 2 does not exist", scene_index(2));
 }
 
 // --- Broken files -----------------------------------------------------------------------------

@@ -36,6 +36,13 @@ inline std::filesystem::path fixture(const std::string& name) {
     return std::filesystem::path(GLINT_SOURCE_DIR) / "tests" / "data" / "gltf" / name;
 }
 
+/// The options that choose glTF scene `index`.
+inline LoadOptions scene_index(int index) {
+    LoadOptions options;
+    options.scene = index;
+    return options;
+}
+
 inline Scene load(const std::string& name, const LoadOptions& options = {}) {
     return load_gltf(fixture(name), options);
 }

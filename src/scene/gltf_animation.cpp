@@ -1,0 +1,239 @@
+#include "scene/gltf_animation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "scene/gltf_accessors.h"
+
+namespace glint::gltf {
+namespace {
+
+/// A problem that makes an animation unplayable (not the whole file unreadable).
+struct Invalid {
+    std::string what;
+};
+
+/// "animation 2 'Walk'", as messages name an animation.
+std::string animation_name(const tinygltf::Model& model, int a) {
+    const std::string& name = model.animations[std::size_t(a)].name;
+    return "animation " + std::to_string(a) + (name.empty() ? "" : " '" + name + "'");
+}
+
+/// Values per key of each path (weights: the target mesh's morph target count).
+std::size_t path_width(const Context& ctx, const std::string& path, int node,
+                       const std::string& who) {
+    if (path == "translation" || path == "scale") return 3;
+    if (path == "rotation") return 4;
+    const tinygltf::Node& n = ctx.model.nodes[std::size_t(node)];
+    const bool has_mesh = n.mesh >= 0 && std::size_t(n.mesh) < ctx.model.meshes.size();
+    const std::size_t targets =
+        has_mesh && !ctx.model.meshes[std::size_t(n.mesh)].primitives.empty()
+            ? ctx.model.meshes[std::size_t(n.mesh)].primitives[0].targets.size()
+            : 0;
+    if (targets == 0)
+        throw Invalid{who + ": animates the weights of node " + std::to_string(node) +
+                      ", whose mesh has no morph targets"};
+    return targets;
+}
+
+/// Reads an accessor, turning the accessor reader's error into this animation's problem.
+std::vector<float> read_keys(const Context& ctx, int accessor, int components,
+                             const std::string& who) {
+    try {
+        return read_floats(ctx, accessor, components);
+    } catch (const Error& e) {
+        std::string what = e.what();
+        if (what.rfind(ctx.file + ": ", 0) == 0) what.erase(0, ctx.file.size() + 2);
+        throw Invalid{who + ": " + what};
+    }
+}
+
+Interpolation interpolation(const std::string& name, const std::string& who) {
+    if (name == "LINEAR" || name.empty()) return Interpolation::linear;
+    if (name == "STEP") return Interpolation::step;
+    if (name == "CUBICSPLINE") return Interpolation::cubic_spline;
+    throw Invalid{who + ": unknown interpolation '" + name + "'"};
+}
+
+/// Sampler `s`'s keys for a channel on `path`, checked: finite, strictly increasing times and
+/// finite values, as many as the interpolation needs.
+Keyframes read_sampler(const Context& ctx, const tinygltf::Animation& anim, int s,
+                       const std::string& path, std::size_t width, const std::string& who) {
+    const tinygltf::AnimationSampler& sampler = anim.samplers[std::size_t(s)];
+    Keyframes keys;
+    keys.width = width;
+    keys.quaternion = path == "rotation";
+    keys.interpolation = interpolation(sampler.interpolation, who);
+    keys.times = read_keys(ctx, sampler.input, 1, who + " input");
+    if (keys.times.empty()) throw Invalid{who + ": input has no keys"};
+    for (std::size_t k = 0; k < keys.times.size(); ++k) {
+        if (!std::isfinite(keys.times[k]))
+            throw Invalid{who + ": input time " + std::to_string(k) + " is " +
+                          number(keys.times[k]) + ", not a finite number"};
+        if (k > 0 && !(keys.times[k] > keys.times[k - 1]))
+            throw Invalid{who + ": input times are not strictly increasing (key " +
+                          std::to_string(k) + " at " + number(keys.times[k]) + " s after " +
+                          number(keys.times[k - 1]) + " s)"};
+    }
+    // Weights are scalars, one per morph target and key; the others one element per key.
+    keys.values =
+        read_keys(ctx, sampler.output, path == "weights" ? 1 : int(width), who + " output");
+    for (std::size_t i = 0; i < keys.values.size(); ++i)
+        if (!std::isfinite(keys.values[i]))
+            throw Invalid{who + ": output value " + std::to_string(i) + " is " +
+                          number(keys.values[i]) + ", not a finite number"};
+    const std::size_t per_key = keys.interpolation == Interpolation::cubic_spline ? 3 : 1;
+    if (path == "weights" && keys.values.size() % width != 0)
+        throw Invalid{who + ": output has " + std::to_string(keys.values.size()) +
+                      " weights, not a multiple of the target's " + std::to_string(width) +
+                      " morph targets"};
+    const std::size_t elements = keys.values.size() / width;
+    if (elements != keys.times.size() * per_key)
+        throw Invalid{who + ": output has " + std::to_string(elements) + " values for " +
+                      std::to_string(keys.times.size()) + " keys; " +
+                      (per_key == 3 ? "CUBICSPLINE needs 3 per key (in-tangent, value, "
+                                      "out-tangent)"
+                                    : "it needs 1 per key")};
+    return keys;
+}
+
+/// Reads animation `a`'s channels, throwing Invalid for anything that is not valid glTF.
+void read_channels(const Context& ctx, int a, Animation& out) {
+    const tinygltf::Animation& anim = ctx.model.animations[std::size_t(a)];
+    for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+        const tinygltf::AnimationChannel& ch = anim.channels[c];
+        const std::string who = animation_name(ctx.model, a) + " channel " + std::to_string(c);
+        static const std::set<std::string> paths = {"translation", "rotation", "scale", "weights"};
+        if (!paths.count(ch.target_path)) {
+            // "pointer" is KHR_animation_pointer's: warned about once, as the extension is.
+            if (ch.target_path != "pointer")
+                ctx.warn(who + ": unknown target path '" + ch.target_path + "'; ignored");
+            ++out.channels_ignored;
+            continue;
+        }
+        if (ch.sampler < 0 || std::size_t(ch.sampler) >= anim.samplers.size())
+            throw Invalid{who + ": sampler " + std::to_string(ch.sampler) + " does not exist"};
+        if (ch.target_node < 0 || std::size_t(ch.target_node) >= ctx.model.nodes.size())
+            throw Invalid{who + ": target node " + std::to_string(ch.target_node) +
+                          " does not exist"};
+        // glTF 3.11: "When a node is targeted for animation, only TRS properties MAY be
+        // present"; which transform the author meant cannot be told, so it is not guessed.
+        if (ch.target_path != "weights" &&
+            ctx.model.nodes[std::size_t(ch.target_node)].matrix.size() == 16)
+            throw Invalid{who + ": target node " + std::to_string(ch.target_node) +
+                          " has a matrix (glTF: an animated node must use translation, "
+                          "rotation and scale)"};
+        const std::size_t width = path_width(ctx, ch.target_path, ch.target_node, who);
+        out.channels.push_back({ch.target_node, ch.target_path,
+                                read_sampler(ctx, anim, ch.sampler, ch.target_path, width,
+                                             who + " sampler " + std::to_string(ch.sampler))});
+    }
+}
+
+/// The animations `choice` names, by index.
+std::vector<std::size_t> chosen(const Context& ctx, const std::vector<Animation>& animations,
+                                const std::string& choice) {
+    std::vector<std::size_t> out;
+    if (choice == "all") {
+        for (std::size_t a = 0; a < animations.size(); ++a) out.push_back(a);
+        return out;
+    }
+    const std::string wanted = choice.empty() ? "0" : choice;
+    const bool is_index =
+        std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; });
+    for (std::size_t a = 0; a < animations.size() && out.empty(); ++a)
+        if (is_index ? wanted == std::to_string(a) : animations[a].name == wanted) out.push_back(a);
+    if (out.empty()) {
+        std::string known;
+        for (std::size_t a = 0; a < animations.size(); ++a)
+            known += (a ? ", " : "") + animation_name(ctx.model, int(a));
+        ctx.fail("animation '" + wanted + "' does not exist (" +
+                 (known.empty() ? "the file has no animations" : "the file has " + known) + ")");
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<Animation> read_animations(const Context& ctx) {
+    std::vector<Animation> out(ctx.model.animations.size());
+    std::size_t pointers = 0;
+    for (std::size_t a = 0; a < out.size(); ++a) {
+        out[a].name = ctx.model.animations[a].name;
+        try {
+            read_channels(ctx, int(a), out[a]);
+        } catch (const Invalid& e) {
+            out[a].channels.clear();
+            out[a].problem = e.what;
+            ctx.warn(e.what + "; the animation cannot be played");
+        }
+        for (const auto& ch : ctx.model.animations[a].channels)
+            pointers += ch.target_path == "pointer";
+    }
+    // A file that declares the extension has been warned about it already.
+    const auto& used = ctx.model.extensionsUsed;
+    if (pointers > 0 && std::find(used.begin(), used.end(), "KHR_animation_pointer") == used.end())
+        ctx.warn(std::to_string(pointers) +
+                 " animation channels target KHR_animation_pointer paths, which glint does not "
+                 "animate; ignored");
+    return out;
+}
+
+std::vector<AnimationInfo> describe_animations(const std::vector<Animation>& animations) {
+    static const std::vector<std::string> order = {"translation", "rotation", "scale", "weights"};
+    std::vector<AnimationInfo> out;
+    for (const Animation& a : animations) {
+        AnimationInfo info;
+        info.name = a.name;
+        info.channels = a.channels.size() + a.channels_ignored;
+        info.problem = a.problem;
+        std::map<int, std::set<std::string>> paths_of;  // node -> what moves it
+        std::vector<int> nodes;
+        for (const Channel& c : a.channels) {
+            info.duration = std::max(info.duration, double(c.keys.times.back()));
+            if (paths_of[c.node].empty()) nodes.push_back(c.node);
+            paths_of[c.node].insert(c.path);
+        }
+        // Nodes grouped by the same set of paths, in the order the groups first appear.
+        std::vector<std::pair<std::string, int>> groups;
+        for (int n : nodes) {
+            std::string what;
+            for (const std::string& p : order)
+                if (paths_of[n].count(p)) what += (what.empty() ? "" : ", ") + p;
+            auto it = std::find_if(groups.begin(), groups.end(),
+                                   [&](const auto& g) { return g.first == what; });
+            if (it == groups.end())
+                groups.push_back({what, 1});
+            else
+                ++it->second;
+        }
+        for (const auto& [what, count] : groups)
+            info.targets += (info.targets.empty() ? "" : "; ") + std::to_string(count) +
+                            (count == 1 ? " node: " : " nodes: ") + what;
+        out.push_back(info);
+    }
+    return out;
+}
+
+void pose_nodes(const Context& ctx, const std::vector<Animation>& animations,
+                const std::string& choice, double time, tinygltf::Model& model) {
+    for (std::size_t a : chosen(ctx, animations, choice)) {
+        if (!animations[a].problem.empty()) ctx.fail(animations[a].problem);
+        for (const Channel& c : animations[a].channels) {
+            const std::vector<double> v = sample(c.keys, time);
+            tinygltf::Node& node = model.nodes[std::size_t(c.node)];
+            if (c.path == "translation")
+                node.translation = v;
+            else if (c.path == "rotation")
+                node.rotation = v;
+            else if (c.path == "scale")
+                node.scale = v;
+            else
+                node.weights = v;
+        }
+    }
+}
+
+}  // namespace glint::gltf

@@ -1,0 +1,43 @@
+#pragma once
+
+// Internal to the glTF loader: animations read, checked and sampled at a time (glTF 3.11).
+
+#include <string>
+#include <vector>
+
+#include "scene/gltf_context.h"
+#include "scene/keyframes.h"
+#include "scene/scene.h"
+
+namespace glint::gltf {
+
+/// One animated property of a node: "translation", "rotation", "scale" or "weights".
+struct Channel {
+    int node = -1;
+    std::string path;
+    Keyframes keys;
+};
+
+/// A glTF animation, checked. One that is not valid glTF keeps no channels and says why.
+struct Animation {
+    std::string name;
+    std::vector<Channel> channels;
+    std::size_t channels_ignored = 0;  ///< Paths glint does not animate (KHR_animation_pointer).
+    std::string problem;               ///< Empty when it can be played.
+};
+
+/// Reads every animation of the file. One that is not valid glTF is warned about, not refused:
+/// it matters only when it is played.
+std::vector<Animation> read_animations(const Context& ctx);
+
+/// What `glint info` says of each animation.
+std::vector<AnimationInfo> describe_animations(const std::vector<Animation>& animations);
+
+/// Samples the animations `choice` names ("" or an index: that one; a name; "all": every one at
+/// once) at `time` seconds and writes the results into `model`'s nodes (translation, rotation,
+/// scale, weights); ctx.model must be `model`. Throws, naming the file, for a choice that does
+/// not exist (listing those that do) and for an animation it plays that is not valid glTF.
+void pose_nodes(const Context& ctx, const std::vector<Animation>& animations,
+                const std::string& choice, double time, tinygltf::Model& model);
+
+}  // namespace glint::gltf

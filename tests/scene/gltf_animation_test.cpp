@@ -1,0 +1,170 @@
+// Animations at a time (LoadOptions::anim_time) on animated.gltf and bad/anim_*.gltf: see
+// animated_document() in tests/data/make_fixtures.py for what each animation does.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gltf_test_helpers.h"
+
+namespace glint {
+namespace {
+
+LoadOptions at(double t, const std::string& animation = "") {
+    LoadOptions o;
+    o.anim_time = t;
+    o.animation = animation;
+    return o;
+}
+
+// Placements in depth-first order: mover (vertices 0-2), spinner (3-5), morpher (6-8).
+constexpr std::size_t mover = 0, spinner = 3;
+
+TEST(GltfAnimation, WithoutATimeTheNodesKeepTheirOwnTransforms) {
+    const Scene s = load("animated.gltf");
+    EXPECT_TRUE(near(s.positions[mover], {1, 2, 3}));
+    EXPECT_TRUE(near(s.positions[spinner + 1], {-1, 0, 0}));
+    ASSERT_EQ(s.cameras.size(), 1u);
+    EXPECT_TRUE(near(glm::vec3(s.cameras[0].to_world[3]), {0, 0, 5}));
+}
+
+TEST(GltfAnimation, AtTimeZeroFirstKeysEqualToTheNodesChangeNothing) {
+    const Scene plain = load("animated.gltf");
+    for (const char* which : {"0", "1", "2", "3", "all"}) {
+        const Scene posed = load("animated.gltf", at(0.0, which));
+        EXPECT_EQ(posed.positions, plain.positions) << which;
+        EXPECT_EQ(posed.normals, plain.normals) << which;
+        EXPECT_EQ(posed.cameras[0].to_world, plain.cameras[0].to_world) << which;
+    }
+}
+
+TEST(GltfAnimation, TranslationLinearAndScaleStep) {
+    // t = 2: half-way from (3, 2, 3) at 1 s to (3, 6, 3) at 3 s; scale 2 since 1 s.
+    const Scene s = load("animated.gltf", at(2.0));
+    EXPECT_TRUE(near(s.positions[mover], {3, 4, 3}));
+    EXPECT_TRUE(near(s.positions[mover + 1], {5, 4, 3}));
+    EXPECT_TRUE(near(s.positions[mover + 2], {3, 6, 3}));
+    // Just before the scale's second key: still 1.
+    const Scene before = load("animated.gltf", at(0.5));
+    EXPECT_TRUE(near(before.positions[mover], {2, 2, 3}));
+    EXPECT_TRUE(near(before.positions[mover + 1], {3, 2, 3}));
+}
+
+TEST(GltfAnimation, QuantizedRotationSlerps) {
+    // Normalized shorts; 45 degrees about +Z at 0.5 s turns (1, 0, 0) to (h, h, 0).
+    const Scene s = load("animated.gltf", at(0.5, "spin"));
+    const float h = std::sqrt(0.5f);
+    EXPECT_TRUE(near(s.positions[spinner + 1], {-2 + h, h, 0}, 1e-4f));
+    EXPECT_TRUE(near(s.normals[spinner], {0, 0, 1}, 1e-5f));
+    // Only 'spin' plays: the mover stays.
+    EXPECT_TRUE(near(s.positions[mover], {1, 2, 3}));
+}
+
+TEST(GltfAnimation, AllPlaysEveryAnimationAtOnce) {
+    const Scene s = load("animated.gltf", at(2.0, "all"));
+    EXPECT_TRUE(near(s.positions[mover], {3, 4, 3}));
+    EXPECT_TRUE(near(s.positions[spinner + 1], {-2, 1, 0}, 1e-4f));  // Clamped at 90 degrees.
+    EXPECT_TRUE(near(glm::vec3(s.cameras[0].to_world[3]), {0, 0, 10}));
+    // The same time with only animation 0: the spinner and the camera stay.
+    const Scene one = load("animated.gltf", at(2.0));
+    EXPECT_TRUE(near(one.positions[spinner + 1], {-1, 0, 0}));
+    EXPECT_TRUE(near(glm::vec3(one.cameras[0].to_world[3]), {0, 0, 5}));
+}
+
+TEST(GltfAnimation, ACameraFollowsItsAnimatedNode) {
+    // CUBICSPLINE with flat tangents, half-way from z = 5 to z = 10: h00 5 + h01 10 = 7.5.
+    const Scene s = load("animated.gltf", at(1.0, "dolly"));
+    EXPECT_TRUE(near(glm::vec3(s.cameras[0].to_world[3]), {0, 0, 7.5f}));
+    EXPECT_TRUE(
+        near(glm::vec3(load("animated.gltf", at(9.0, "2")).cameras[0].to_world[3]), {0, 0, 10}));
+}
+
+TEST(GltfAnimation, InfoDescribesEachAnimation) {
+    const Scene s = load("animated.gltf");
+    ASSERT_EQ(s.animations.size(), 4u);
+    EXPECT_EQ(s.animations[0].name, "slide");
+    EXPECT_EQ(s.animations[0].duration, 3.0);
+    EXPECT_EQ(s.animations[0].channels, 2u);
+    EXPECT_EQ(s.animations[0].targets, "1 node: translation, scale");
+    EXPECT_EQ(s.animations[1].targets, "1 node: rotation");
+    EXPECT_EQ(s.animations[2].duration, 2.0);
+    EXPECT_EQ(s.animations[3].targets, "1 node: weights");
+    EXPECT_TRUE(s.animations[3].problem.empty());
+}
+
+TEST(GltfAnimation, AnAnimationThatDoesNotExistListsThoseThatDo) {
+    const std::string known =
+        "(the file has animation 0 'slide', animation 1 'spin', animation 2 'dolly', "
+        "animation 3 'morph')";
+    expect_load_error("animated.gltf", "animation 'walk' does not exist " + known, at(1, "walk"));
+    expect_load_error("animated.gltf", "animation '4' does not exist", at(1, "4"));
+    expect_load_error("triangle_datauri.gltf",
+                      "animation '0' does not exist (the file has no animations)", at(1));
+}
+
+TEST(GltfAnimation, BadKeyframesAreFatalWhenPlayed) {
+    const std::string slide = "animation 0 'slide' channel 0";
+    expect_load_error("bad/anim_nan_input.gltf",
+                      slide + " sampler 0: input time 1 is nan, not a finite number", at(1));
+    expect_load_error("bad/anim_infinite_output.gltf",
+                      slide + " sampler 0: output value 3 is inf, not a finite number", at(1));
+    expect_load_error("bad/anim_input_not_increasing.gltf",
+                      slide +
+                          " sampler 0: input times are not strictly increasing (key 2 at 1 s "
+                          "after 1 s)",
+                      at(1));
+    expect_load_error("bad/anim_cubic_count.gltf",
+                      slide +
+                          " sampler 0: output has 3 values for 3 keys; CUBICSPLINE needs 3 "
+                          "per key (in-tangent, value, out-tangent)",
+                      at(1));
+    expect_load_error("bad/anim_linear_count.gltf",
+                      slide + " sampler 0: output has 3 values for 2 keys; it needs 1 per key",
+                      at(1));
+    expect_load_error("bad/anim_target_node_missing.gltf",
+                      slide + ": target node 99 does not exist", at(1));
+    expect_load_error("bad/anim_sampler_missing.gltf", slide + ": sampler 7 does not exist", at(1));
+    expect_load_error("bad/anim_matrix_node.gltf",
+                      slide +
+                          ": target node 0 has a matrix (glTF: an animated node must use "
+                          "translation, rotation and scale)",
+                      at(1));
+    expect_load_error("bad/anim_weights_count.gltf",
+                      "animation 3 'morph' channel 0 sampler 0: output has 3 weights, not a "
+                      "multiple of the target's 2 morph targets",
+                      at(1, "morph"));
+}
+
+TEST(GltfAnimation, BadKeyframesOnlyWarnWhenNotPlayed) {
+    for (const char* name : {"bad/anim_nan_input.gltf", "bad/anim_matrix_node.gltf"}) {
+        const Scene s = load(name);
+        ASSERT_EQ(s.warnings.size(), 1u) << name;
+        EXPECT_TRUE(contains(s.warnings[0], "animation 0 'slide' channel 0"));
+        EXPECT_TRUE(contains(s.warnings[0], "; the animation cannot be played"));
+        EXPECT_FALSE(s.animations[0].problem.empty());
+        // Another animation of the file still plays.
+        const Scene spun = load(name, at(1.0, "spin"));
+        EXPECT_TRUE(near(spun.positions[spinner + 1], {-2, 1, 0}, 1e-4f));
+    }
+}
+
+TEST(GltfAnimation, AnUnknownPathIsIgnoredWithAWarning) {
+    const Scene s = load("bad/warn_anim_unknown_path.gltf", at(2.0));
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_TRUE(contains(s.warnings[0],
+                         "animation 0 'slide' channel 1: unknown target path "
+                         "'colour'; ignored"));
+    EXPECT_TRUE(near(s.positions[mover + 1], {4, 4, 3}));  // Translated, not scaled.
+    EXPECT_EQ(s.animations[0].channels, 2u);
+    EXPECT_EQ(s.animations[0].targets, "1 node: translation");
+}
+
+TEST(GltfAnimation, AnimationPointerChannelsAreIgnoredWithOneWarning) {
+    const Scene s = load("bad/warn_anim_pointer.gltf", at(2.0, "all"));
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_TRUE(contains(s.warnings[0], "extension KHR_animation_pointer is not supported"));
+    EXPECT_TRUE(near(s.positions[mover], {3, 4, 3}));
+}
+
+}  // namespace
+}  // namespace glint
