@@ -1,8 +1,9 @@
 // libFuzzer target for the glTF loading path: load_gltf on arbitrary bytes (a .glb if they start
 // with its magic, else .gltf JSON, as for any file), then the binary and the 4-wide BVH over the
-// result and a few rays through both. glint::Error is the expected answer to bad input; anything
-// else (another exception, a crash, an ASan or UBSan report, a hang, an inconsistent Scene, the
-// two trees disagreeing on a hit) is a bug. Build and run it with scripts/fuzz.
+// result and a few rays through both; with animations, also posed by all of them. glint::Error is
+// the expected answer to bad input; anything else (another exception, a crash, an ASan or UBSan
+// report, a hang, an inconsistent Scene, the two trees disagreeing on a hit) is a bug. Build and
+// run it with scripts/fuzz.
 
 #include <unistd.h>
 
@@ -136,6 +137,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         check_consistent(scene);
         trace(scene);
         sample(scene);
+        if (!scene.animations.empty()) {
+            // Every animation at once, at a time between keys, so that sampling runs too.
+            glint::LoadOptions posed;
+            posed.anim_time = 0.37;
+            posed.animation = "all";
+            check_consistent(glint::load_gltf(file, posed));
+        }
     } catch (const glint::Error&) {
         // Bad input, reported the way the command line reports it: expected.
     }
