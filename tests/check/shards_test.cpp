@@ -107,6 +107,7 @@ CaseReport sample_report(const fs::path& dir, const std::string& name) {
 
 TEST(Shards, ResultsSurviveTheRoundTripAndAMove) {
     const fs::path base = test_scratch_dir("shards_round_trip");
+    fs::remove_all(base);
     const std::vector<CheckCase> cases = named_cases(2);
     const std::vector<std::string> identity = manifest_identity(cases);
     for (int s = 0; s < 2; ++s) {
@@ -150,6 +151,7 @@ TEST(Shards, ResultsSurviveTheRoundTripAndAMove) {
 
 TEST(Shards, IncompleteOrForeignCollectionsAreRefusedByName) {
     const fs::path base = test_scratch_dir("shards_refused");
+    fs::remove_all(base);
     const std::vector<CheckCase> cases = named_cases(3);
     auto write = [&](const std::string& dir, int s, int n, const std::vector<CheckCase>& from) {
         fs::create_directories(base / dir);
