@@ -96,6 +96,11 @@ add_test(NAME slurm_cluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_te
          $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/slurm_cluster)
 set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS cluster
                      RUN_SERIAL TRUE)
+# scripts/cluster/'s Kubernetes files against the API schema (kubernetes-validate, strict); label
+# "cluster"; skipped (exit 77) when the validator could not be installed.
+add_test(NAME k8s_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/k8s_validate_test.sh
+         $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/k8s_validate)
+set_tests_properties(k8s_validate PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS cluster)
 # The install and the .deb render from outside both trees like the build; the manual page is
 # complete. Skipped (exit 77) for the package part when dpkg-dev is missing.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/install_test.sh
