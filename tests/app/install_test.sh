@@ -63,9 +63,18 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$PWD/package" >cpack.log 2>
 deb=$(ls package/*.deb 2>/dev/null | head -1)
 if [ -n "$deb" ]; then
   depends=$(dpkg-deb -f "$deb" Depends)
-  for lib in libopenimageio 'libdraco' 'libmeshoptimizer' 'libtinygltf' 'libc6'; do
-    grep -q "$lib" <<<"$depends" && pass || fail "the package does not depend on $lib: $depends"
-  done
+  # Every library the binary itself needs (NEEDED, found where ldd finds it) comes from a
+  # package the .deb depends on. Which ones depends on the build: a sanitizer build has tinygltf
+  # compiled in, and needs libasan.
+  names=$(tr ',' '\n' <<<"$depends" | awk '{print $1}')
+  while read -r lib path; do
+    pkg=$( (dpkg -S "$path" || dpkg -S "$(readlink -f "$path")") 2>/dev/null | head -1 | cut -d: -f1)
+    [ -n "$pkg" ] || { fail "no Debian package holds $path"; continue; }
+    grep -qxF "$pkg" <<<"$names" && pass ||
+      fail "the package does not depend on $pkg (for $lib): $depends"
+  done < <(join <(objdump -p "$glint" | awk '/NEEDED/ {print $2}' | sort) \
+                 <(ldd "$glint" | awk '$2 == "=>" && $3 ~ /^\// {print $1, $3}' | sort))
+  grep -q libopenimageio <<<"$depends" && pass || fail "the package does not depend on OpenImageIO"
   [ "$(dpkg-deb -f "$deb" Package)" = glint ] && pass || fail "package name"
   dpkg-deb -x "$deb" unpacked && pass || fail "dpkg-deb -x"
   [ -f unpacked/usr/share/man/man1/glint.1.gz ] || [ -f unpacked/usr/share/man/man1/glint.1 ] &&
