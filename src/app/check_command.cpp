@@ -74,21 +74,26 @@ std::vector<std::string> render_args(const CheckCase& c, const fs::path& output)
 
 /// Rejects settings `glint render` would reject (bad values, not only bad keys) up front, as a
 /// manifest error, by parsing the render command line the case will use. The parser's message
-/// (printed to std::cerr by CLI11) is captured to become part of the one-line error.
-void validate_settings(const std::string& manifest, const CheckCase& c, const fs::path& output) {
+/// (printed to std::cerr by CLI11) is captured to become part of the one-line error. Returns
+/// the case's cost for --shard: its pixels times its samples per pixel.
+double validate_settings(const std::string& manifest, const CheckCase& c, const fs::path& output) {
     std::vector<std::string> args = render_args(c, output);
     args.insert(args.begin(), "glint");
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
     std::ostringstream message;
     std::streambuf* const cerr = std::cerr.rdbuf(message.rdbuf());
-    const bool rejected = parse_command_line(int(argv.size()), argv.data()).exit_code.has_value();
+    const CommandLine line = parse_command_line(int(argv.size()), argv.data());
     std::cerr.rdbuf(cerr);
-    if (rejected) {
+    if (line.exit_code || !line.render) {
         const std::string text = message.str();
         throw ManifestError(manifest + ": case '" + c.name +
                             "': settings: " + text.substr(0, text.find('\n')));
     }
+    // Without --res, the render's default size (a camera's aspect changes it little).
+    const RenderArgs& r = *line.render;
+    const double pixels = r.width > 0 ? double(r.width) * r.height : 1280.0 * 720.0;
+    return pixels * r.spp;
 }
 
 /// Renders share the machine: with several at once, each gets a share of the cores (unless its
@@ -165,31 +170,6 @@ bool bless_cases(const std::vector<CaseReport>& reports, bool all) {
         std::printf("blessed %s: wrote %s\n", r.name.c_str(), r.golden.string().c_str());
     }
     return ok;
-}
-
-/// --shard: the cases of this shard, with each case's cost estimated as pixels x samples (its
-/// render arguments parsed as `glint render` will parse them).
-std::vector<CheckCase> this_shard(const std::vector<CheckCase>& cases, const TileChoice& shard,
-                                  const fs::path& out_dir) {
-    std::vector<double> costs;
-    for (const CheckCase& c : cases) {
-        std::vector<std::string> args = render_args(c, render_path(out_dir, c));
-        args.insert(args.begin(), "glint");
-        std::vector<const char*> argv;
-        for (const std::string& a : args) argv.push_back(a.c_str());
-        const CommandLine line = parse_command_line(int(argv.size()), argv.data());
-        // Without --res, the render's default size (a camera's aspect changes it little).
-        double pixels = 1280.0 * 720.0, spp = 1.0;
-        if (line.render) {
-            if (line.render->width > 0) pixels = double(line.render->width) * line.render->height;
-            spp = line.render->spp;
-        }
-        costs.push_back(pixels * spp);
-    }
-    std::vector<CheckCase> out;
-    for (std::size_t i : shard_cases(cases, costs, shard.index, shard.count))
-        out.push_back(cases[i]);
-    return out;
 }
 
 /// The report files a run writes, and its exit code: 1 when a case failed.
@@ -280,16 +260,21 @@ int run_check(const CheckArgs& args) {
             throw ManifestError("--shard " + args.shard +
                                 ": needs --out, the folder --collect will read");
         out_dir = make_out_dir(args);
-        if (sharded) {
-            identity = manifest_identity(cases);
-            cases = this_shard(cases, shard, out_dir);
-        }
+        // Every case is checked, also in a shard: a manifest error fails every shard alike.
+        std::vector<double> costs;
         for (const CheckCase& c : cases) {
             std::error_code ec;
             if (fs::equivalent(render_path(out_dir, c), c.golden, ec))
                 throw ManifestError("--out " + out_dir.string() + ": the new render of '" + c.name +
                                     "' would overwrite its golden " + c.golden.string());
-            validate_settings(args.input.string(), c, render_path(out_dir, c));
+            costs.push_back(validate_settings(args.input.string(), c, render_path(out_dir, c)));
+        }
+        if (sharded) {
+            identity = manifest_identity(cases);
+            std::vector<CheckCase> mine;
+            for (std::size_t i : shard_cases(cases, costs, shard.index, shard.count))
+                mine.push_back(cases[i]);
+            cases = std::move(mine);
         }
     } catch (const ManifestError& e) {
         std::cerr << "glint: error: " << e.what() << '\n';

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "base/error.h"
 #include "scene/gltf_loader.h"
 
 namespace glint {
@@ -93,6 +94,25 @@ bool requires_unsupported(const std::vector<ExtensionUse>& declared) {
                        [](const ExtensionUse& e) { return e.required && !e.supported; });
 }
 
+/// A file that needs an extension glint does not read is still described: its extensions are
+/// the answer its user is looking for. Returns false for a file that failed for another reason.
+bool describe_unloadable(const std::filesystem::path& file) {
+    std::vector<ExtensionUse> declared;
+    try {
+        declared = gltf_extensions(file);
+    } catch (const Error&) {
+        return false;
+    }
+    if (!requires_unsupported(declared)) return false;
+    std::printf("%s\n", file.string().c_str());
+    print_extensions(declared);
+    for (const ExtensionUse& e : declared)
+        if (e.required && !e.supported)
+            std::printf("  cannot render: required extension %s is not supported\n",
+                        e.name.c_str());
+    return true;
+}
+
 }  // namespace
 
 void add_info_options(CLI::App& info, InfoArgs& i) {
@@ -101,20 +121,14 @@ void add_info_options(CLI::App& info, InfoArgs& i) {
 }
 
 int run_info(const InfoArgs& args) {
-    const std::vector<ExtensionUse> declared = gltf_extensions(args.scene);
-    // A file that needs an extension glint does not read is still described: its extensions are
-    // the answer its user is looking for.
-    if (requires_unsupported(declared)) {
-        std::printf("%s\n", args.scene.string().c_str());
-        print_extensions(declared);
-        for (const ExtensionUse& e : declared)
-            if (e.required && !e.supported)
-                std::printf("  cannot render: required extension %s is not supported\n",
-                            e.name.c_str());
-        return 0;
+    Scene scene;
+    try {
+        scene =
+            load_gltf(args.scene, {.scene = args.scene_index, .anim_time = {}, .animation = {}});
+    } catch (const Error&) {
+        if (describe_unloadable(args.scene)) return 0;
+        throw;
     }
-    const Scene scene =
-        load_gltf(args.scene, {.scene = args.scene_index, .anim_time = {}, .animation = {}});
     const SceneStats& s = scene.stats;
     std::printf("%s\n", scene.source.c_str());
     std::printf("  nodes       %zu\n", s.nodes);
@@ -130,7 +144,7 @@ int run_info(const InfoArgs& args) {
                                     : "not skinned");
     std::printf("  triangles   %zu\n", scene.triangles.size());
     std::printf("  vertices    %zu\n", scene.positions.size());
-    print_extensions(declared);
+    print_extensions(s.extensions);
     std::printf("  materials   %zu\n", scene.materials.size() - 1);
     for (std::size_t i = 0; i + 1 < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];

@@ -3,6 +3,7 @@
 // Internal to the glTF loader: typed, bounds-checked reads of accessors.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "scene/gltf_context.h"
@@ -15,6 +16,14 @@ namespace glint::gltf {
 /// component count read through `components_read`. Throws on anything out of bounds.
 std::vector<float> read_floats(const Context& ctx, int index, int components,
                                int alt_components = 0, int* components_read = nullptr);
+
+/// Throws "<who>: NAME has COUNT values but POSITION has VERTICES" unless they agree.
+inline void check_vertex_count(const Context& ctx, std::size_t count, std::size_t vertices,
+                               const std::string& who, const std::string& name) {
+    if (count != vertices)
+        ctx.fail(who + ": " + name + " has " + std::to_string(count) + " values but POSITION has " +
+                 std::to_string(vertices));
+}
 
 /// Reads an index accessor (unsigned byte, short or int scalars).
 std::vector<uint32_t> read_indices(const Context& ctx, int index);

@@ -30,7 +30,7 @@ struct Rule {
     std::vector<Encoding> core, quantized;
 };
 
-// The attributes glint reads. JOINTS_n and WEIGHTS_n are not read, so not checked.
+// The attributes glint reads, but JOINTS_n and WEIGHTS_n: read_skin_influences checks those.
 const std::vector<Rule> rules = {
     {"POSITION", false, {f32}, {i8, i8n, u8, u8n, i16, i16n, u16, u16n}},
     {"NORMAL", false, {f32}, {i8n, i16n}},

@@ -253,7 +253,8 @@ void decode_other_data_uris(tinygltf::Model& model) {
 
 }  // namespace
 
-tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warnings) {
+tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warnings,
+                           std::vector<ExtensionUse>* declared) {
     const std::string name = file.string();
     const GltfBytes in = read_container(file, warnings);
 
@@ -267,7 +268,9 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
     if (in.json().find("\"extensions") != std::string_view::npos) {
         nlohmann::json doc = parse_json(in.json());
         if (!doc.is_discarded()) {
-            check_required_extensions(name, declared_extensions(doc));
+            const std::vector<ExtensionUse> extensions = declared_extensions(doc);
+            check_required_extensions(name, extensions);
+            if (declared) *declared = extensions;
             hidden = hide_draco_indices(doc);
             fallbacks = stub_meshopt_fallbacks(doc);
             if (!hidden.empty() || !fallbacks.empty())

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scene/gltf_accessors.h"
+#include "scene/gltf_json.h"
 
 namespace glint::gltf {
 
@@ -13,7 +14,7 @@ std::optional<std::vector<glm::mat4>> instance_transforms(const Context& ctx, in
     const auto ext = ctx.model.nodes[std::size_t(node)].extensions.find("EXT_mesh_gpu_instancing");
     if (ext == ctx.model.nodes[std::size_t(node)].extensions.end()) return std::nullopt;
     const std::string where = "node " + std::to_string(node) + ": EXT_mesh_gpu_instancing";
-    const tinygltf::Value& attributes = ext->second.Get("attributes");
+    const tinygltf::Value& attributes = member(ext->second, "attributes");
     if (!attributes.IsObject()) ctx.fail(where + ": no attributes");
 
     // Each attribute's values, and the one instance count they must share.
@@ -22,11 +23,13 @@ std::optional<std::vector<glm::mat4>> instance_transforms(const Context& ctx, in
     auto read = [&](const char* name, int components) {
         std::vector<float> values;
         if (!attributes.Has(name)) return values;
-        const tinygltf::Value& index = attributes.Get(name);
-        const double i = index.IsNumber() ? index.GetNumberAsDouble() : -1.0;
-        if (!(i >= 0.0 && i < double(ctx.model.accessors.size()) && i == std::floor(i)))
-            ctx.fail(where + ": " + name + " accessor " + number(i) + " does not exist");
-        values = read_floats(ctx, int(i), components);
+        const tinygltf::Value& ref = attributes.Get(name);
+        const std::optional<std::size_t> accessor =
+            index_below(ref, double(ctx.model.accessors.size()));
+        if (!accessor)
+            ctx.fail(where + ": " + name + " accessor " + number(number_or(ref, -1.0f)) +
+                     " does not exist");
+        values = read_floats(ctx, int(*accessor), components);
         const std::size_t n = values.size() / std::size_t(components);
         if (counted && n != count)
             ctx.fail(where + ": " + name + " has " + std::to_string(n) + " instances, not " +

@@ -5,7 +5,9 @@
 
 #include <tiny_gltf.h>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <optional>
 
 namespace glint::gltf {
 
@@ -29,6 +31,16 @@ inline int int_or(const tinygltf::Value& v, int fallback) {
     if (!(d > double(std::numeric_limits<int>::min()))) return std::numeric_limits<int>::min();
     if (!(d < double(std::numeric_limits<int>::max()))) return std::numeric_limits<int>::max();
     return int(d);
+}
+
+/// The index a JSON number names when it is a whole number in [0, count), else nullopt (also
+/// for no number at all). Checked as a double: tinygltf's GetNumberAsInt() casts a real such as
+/// 1e10 straight to int, which is undefined behaviour.
+inline std::optional<std::size_t> index_below(const tinygltf::Value& v, double count) {
+    if (!v.IsNumber()) return std::nullopt;
+    const double d = v.GetNumberAsDouble();
+    if (!(d >= 0.0 && d < count && d == std::floor(d))) return std::nullopt;
+    return std::size_t(d);
 }
 
 }  // namespace glint::gltf

@@ -2,13 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "base/memory.h"
@@ -18,6 +15,7 @@
 #include "scene/gltf_extensions.h"
 #include "scene/gltf_file.h"
 #include "scene/gltf_instancing.h"
+#include "scene/gltf_json.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
 #include "scene/gltf_nodes.h"
@@ -85,14 +83,13 @@ CameraSpec make_camera(const Context& ctx, const tinygltf::Node& node, const glm
 
 /// The light that `ref`, a node's KHR_lights_punctual "light" value, names, placed at `world`.
 Light make_light(const Context& ctx, const tinygltf::Value& ref, const glm::mat4& world) {
-    // Checked as a double: tinygltf's GetNumberAsInt() casts a JSON real such as 1e10 straight
-    // to int, which is undefined behaviour.
     if (!ref.IsNumber()) ctx.fail("KHR_lights_punctual: light is not a number");
-    const double i = ref.GetNumberAsDouble();
-    if (!(i >= 0.0 && i < double(ctx.model.lights.size()) && i == std::floor(i)))
-        ctx.fail("KHR_lights_punctual light " + number(i) + " does not exist");
-    const int index = int(i);
-    const tinygltf::Light& l = ctx.model.lights[index];
+    const std::optional<std::size_t> index =
+        gltf::index_below(ref, double(ctx.model.lights.size()));
+    if (!index)
+        ctx.fail("KHR_lights_punctual light " + number(ref.GetNumberAsDouble()) +
+                 " does not exist");
+    const tinygltf::Light& l = ctx.model.lights[*index];
     Light out;
     out.name = l.name;
     if (l.type == "directional")
@@ -102,7 +99,7 @@ Light make_light(const Context& ctx, const tinygltf::Value& ref, const glm::mat4
     else if (l.type == "point")
         out.type = LightType::point;
     else
-        ctx.fail("light " + std::to_string(index) + ": unknown type '" + l.type + "'");
+        ctx.fail("light " + std::to_string(*index) + ": unknown type '" + l.type + "'");
     if (l.color.size() == 3) out.color = {l.color[0], l.color[1], l.color[2]};
     out.intensity = float(l.intensity);
     out.range = float(l.range);
@@ -220,34 +217,38 @@ bool is_skinned(const std::vector<gltf::PrimitiveData>& mesh) {
                        [](const gltf::PrimitiveData& p) { return p.influences.per_vertex > 0; });
 }
 
-bool has_morph_targets(const std::vector<gltf::PrimitiveData>& mesh) {
-    return std::any_of(mesh.begin(), mesh.end(),
-                       [](const gltf::PrimitiveData& p) { return !p.targets.empty(); });
+/// Whether placement `p` moves any vertex of its mesh by morphing: the mesh has targets and
+/// its node's (or mesh's) weights are not all 0. Throws for weights the targets do not match.
+bool morphs(const Context& ctx, const Placement& p, const std::vector<gltf::PrimitiveData>& mesh) {
+    for (const gltf::PrimitiveData& prim : mesh) {
+        if (prim.targets.empty()) continue;
+        const std::vector<float> w = gltf::morph_weights(ctx, p.node, prim.targets.size());
+        if (std::any_of(w.begin(), w.end(), [](float x) { return x != 0.0f; })) return true;
+    }
+    return false;
 }
 
-/// The mesh as placement `p` poses it: morphed by its node's weights, then skinned (glTF
-/// 3.7.3.3's order), still to be placed at p.world.
+/// The mesh as placement `p` poses it: morphed by its node's weights, then skinned by `joints`
+/// (glTF 3.7.3.3's order), still to be placed at p.world.
 std::vector<gltf::PrimitiveData> posed(const Context& ctx, const Placement& p,
                                        const std::vector<gltf::PrimitiveData>& mesh,
-                                       const std::vector<glm::mat4>& worlds) {
+                                       const std::vector<glm::mat4>& joints) {
     std::vector<gltf::PrimitiveData> out = mesh;
-    const std::vector<glm::mat4> joints =
-        p.skin >= 0 ? gltf::joint_matrices(ctx, p.skin, worlds) : std::vector<glm::mat4>{};
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        gltf::PrimitiveData& prim = out[i];
-        const std::string who =
-            gltf::mesh_name(ctx.model, p.mesh) + " primitive " + std::to_string(prim.primitive);
+    for (gltf::PrimitiveData& prim : out) {
         if (!prim.targets.empty())
             gltf::apply_morph(prim.targets, gltf::morph_weights(ctx, p.node, prim.targets.size()),
                               prim.positions, prim.normals, prim.tangents);
         if (p.skin >= 0 && prim.influences.per_vertex > 0)
-            gltf::apply_skin(ctx, prim.influences, joints, p.skin, who, prim.positions,
-                             prim.normals, prim.tangents, prim.mirrored);
+            gltf::apply_skin(
+                ctx, prim.influences, joints, p.skin,
+                gltf::mesh_name(ctx.model, p.mesh) + " primitive " + std::to_string(prim.primitive),
+                prim.positions, prim.normals, prim.tangents, prim.mirrored);
     }
     return out;
 }
 
-/// Adds every placement to the scene, posing those whose mesh morphs or is skinned.
+/// Adds every placement to the scene, posing those whose mesh morphs or is skinned. Each skin's
+/// joint matrices are computed once, however many nodes and instances use it.
 void place_all(const Context& ctx, const std::vector<Placement>& placements,
                const std::vector<std::vector<gltf::PrimitiveData>>& meshes, Scene& scene) {
     const bool any_skin = std::any_of(placements.begin(), placements.end(),
@@ -255,10 +256,15 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
     // Joints are nodes anywhere in the file, in or out of the rendered scene.
     const std::vector<glm::mat4> worlds =
         any_skin ? gltf::world_transforms(ctx) : std::vector<glm::mat4>{};
+    std::map<int, std::vector<glm::mat4>> joints;
+    const std::vector<glm::mat4> unskinned;
     for (const Placement& p : placements) {
         const auto& mesh = meshes[std::size_t(p.mesh)];
-        if (p.skin >= 0 || has_morph_targets(mesh))
-            add_instance(scene, posed(ctx, p, mesh, worlds), p.world);
+        if (p.skin >= 0 && !joints.count(p.skin))
+            joints[p.skin] = gltf::joint_matrices(ctx, p.skin, worlds);
+        if (p.skin >= 0 || morphs(ctx, p, mesh))
+            add_instance(scene, posed(ctx, p, mesh, p.skin >= 0 ? joints[p.skin] : unskinned),
+                         p.world);
         else
             add_instance(scene, mesh, p.world);
     }
@@ -403,7 +409,7 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     scene.source = file.string();
     // Not const: an animation writes its pose into the nodes, so that everything the node
     // graph places (meshes, cameras, lights) follows it.
-    tinygltf::Model model = gltf::read_model(file, scene.warnings);
+    tinygltf::Model model = gltf::read_model(file, scene.warnings, &scene.stats.extensions);
     const Context ctx{model, file.string(), scene.warnings};
     warn_unsupported_extensions(ctx);
     const std::vector<gltf::Animation> animations = gltf::read_animations(ctx);

@@ -23,13 +23,6 @@ struct LoadOptions {
 /// (skipped primitives, unreadable optional textures) are recorded in Scene::warnings.
 Scene load_gltf(const std::filesystem::path& file, const LoadOptions& options = {});
 
-/// One extension a file declares, and whether glint reads it.
-struct ExtensionUse {
-    std::string name;
-    bool required = false;  ///< Listed in extensionsRequired, not only in extensionsUsed.
-    bool supported = false;
-};
-
 /// The extensions the file declares (extensionsUsed, then any only in extensionsRequired), read
 /// from its JSON alone: this works for files that load_gltf refuses for an extension too.
 /// Throws Error for a file whose container or JSON cannot be read.

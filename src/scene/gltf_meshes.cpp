@@ -53,9 +53,7 @@ std::vector<Vec> to_vectors(const std::vector<float>& f, int stride = N) {
 template <typename Vec>
 void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t vertices,
                  const std::string& who, const char* name) {
-    if (!attr.empty() && attr.size() != vertices)
-        ctx.fail(who + ": " + name + " has " + std::to_string(attr.size()) +
-                 " values but POSITION has " + std::to_string(vertices));
+    if (!attr.empty()) check_vertex_count(ctx, attr.size(), vertices, who, name);
 }
 
 /// The normal map of glTF material `material`, or none (also for the default material).

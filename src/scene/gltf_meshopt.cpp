@@ -10,6 +10,7 @@
 
 #include "base/error.h"
 #include "base/parallel_for.h"
+#include "scene/gltf_json.h"
 
 namespace glint::gltf {
 namespace {
@@ -54,12 +55,10 @@ uint64_t unsigned_field(const tinygltf::Value& e, const char* key, const std::st
         if (fallback) return *fallback;
         throw Error(where + ": no " + key);
     }
-    const tinygltf::Value& v = e.Get(key);
-    const double d = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
-    // Checked as a double: a JSON real such as 1e30 must not reach an integer cast.
-    if (!(d >= 0.0 && d <= 9007199254740992.0 && d == std::floor(d)))
-        throw Error(where + ": " + key + " is not a non-negative integer");
-    return uint64_t(d);
+    // Up to 2^53, where doubles stop holding every integer.
+    const std::optional<std::size_t> value = index_below(e.Get(key), 0x1p53);
+    if (!value) throw Error(where + ": " + key + " is not a non-negative integer");
+    return *value;
 }
 
 std::string string_field(const tinygltf::Value& e, const char* key, const std::string& where,
@@ -267,13 +266,13 @@ void decode_meshopt(const std::string& name, tinygltf::Model& model,
     std::vector<uint64_t> needed(model.buffers.size(), 0);
     for (const CompressedView* place : by_place) {
         const CompressedView& c = *place;
-        const uint64_t end = c.target_offset + c.count * c.stride;
-        if (needed[std::size_t(c.target_buffer)] > c.target_offset)
+        uint64_t& end = needed[std::size_t(c.target_buffer)];
+        if (end > c.target_offset)
             throw Error(c.where + ": overlaps another compressed bufferView in buffer " +
                         std::to_string(c.target_buffer));
-        needed[std::size_t(c.target_buffer)] = std::max(
-            needed[std::size_t(c.target_buffer)],
-            std::max(end, c.target_offset + model.bufferViews[std::size_t(c.view)].byteLength));
+        // Sorted by offset and apart: the last view's end is the buffer's. read_view has checked
+        // that the decoded bytes fit in the view.
+        end = c.target_offset + model.bufferViews[std::size_t(c.view)].byteLength;
     }
     for (const MeshoptFallback& f : fallbacks)
         if (f.buffer >= 0 && std::size_t(f.buffer) < model.buffers.size())

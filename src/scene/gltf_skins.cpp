@@ -41,9 +41,7 @@ SkinInfluences read_skin_influences(const Context& ctx, const tinygltf::Primitiv
         weight_sets.push_back(read_floats(ctx, w->second, 4));
         for (const auto& [name, values] : {std::pair{&joints_name, &joint_sets.back()},
                                            std::pair{&weights_name, &weight_sets.back()}})
-            if (values->size() / 4 != vertices)
-                ctx.fail(who + ": " + *name + " has " + std::to_string(values->size() / 4) +
-                         " values but POSITION has " + std::to_string(vertices));
+            check_vertex_count(ctx, values->size() / 4, vertices, who, *name);
         tolerance += sum_tolerance(ctx.model, w->second);
     }
     if (joint_sets.empty()) return out;

@@ -124,12 +124,20 @@ struct PrimitivePose {
 };
 
 /// What loading found, for `glint info`: counts and every part that was skipped, and why.
+/// One extension a file declares, and whether glint reads it.
+struct ExtensionUse {
+    std::string name;
+    bool required = false;  ///< Listed in extensionsRequired, not only in extensionsUsed.
+    bool supported = false;
+};
+
 struct SceneStats {
     std::size_t nodes = 0;
     std::size_t meshes = 0;
     std::size_t primitives = 0;
-    std::size_t instances = 0;         ///< Mesh references by nodes.
-    std::vector<PrimitivePose> poses;  ///< Each primitive of each drawn mesh, once.
+    std::size_t instances = 0;             ///< Mesh references by nodes.
+    std::vector<PrimitivePose> poses;      ///< Each primitive of each drawn mesh, once.
+    std::vector<ExtensionUse> extensions;  ///< extensionsUsed, then any only in extensionsRequired.
 };
 
 /// One glTF animation, as `glint info` lists it.

@@ -29,15 +29,8 @@ std::string read_text(const fs::path& p) {
 
 TEST(GltfDraco, DecodesToTheSceneOfTheUncompressedFile) {
     const Scene draco = load("draco_scene.gltf");
-    const Scene plain = multi_camera_scene();
-    expect_consistent(draco);
-    EXPECT_TRUE(draco.warnings.empty()) << draco.warnings.front();
-    expect_same_triangles(draco, plain, 1e-3f);
-    expect_same_triangles(plain, draco, 1e-3f);
-    EXPECT_LT(glm::length(draco.bounds.lo - plain.bounds.lo), 1e-3f);
-    EXPECT_LT(glm::length(draco.bounds.hi - plain.bounds.hi), 1e-3f);
-    EXPECT_EQ(draco.cameras.size(), plain.cameras.size());
-    EXPECT_EQ(draco.materials.size(), plain.materials.size());
+    expect_multi_camera_twin(draco, 1e-3f);
+    EXPECT_EQ(draco.materials.size(), multi_camera_scene().materials.size());
 }
 
 TEST(GltfDraco, GlbDecodesLikeGltf) {

@@ -453,14 +453,8 @@ TEST(GltfMeshopt, GltfTransformOutputLoadsAsTheSceneItWasMadeFrom) {
     for (const char* name : {"meshopt_scene.glb", "meshopt_scene.gltf"}) {
         SCOPED_TRACE(name);
         const Scene m = load(name);
-        expect_consistent(m);
-        EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
         // Positions are quantized to 14 bits over each mesh's bounds.
-        expect_same_triangles(m, plain, 2e-3f);
-        expect_same_triangles(plain, m, 2e-3f);
-        EXPECT_LT(glm::length(m.bounds.lo - plain.bounds.lo), 2e-3f);
-        EXPECT_LT(glm::length(m.bounds.hi - plain.bounds.hi), 2e-3f);
-        EXPECT_EQ(m.cameras.size(), plain.cameras.size());
+        expect_multi_camera_twin(m, 2e-3f);
         // Octahedral 8-bit normals: each within a few degrees of the original's at that place.
         for (std::size_t i = 0; i < m.positions.size(); ++i) {
             float best = 2.0f;

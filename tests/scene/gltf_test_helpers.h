@@ -134,6 +134,19 @@ inline void expect_same_triangles(const Scene& a, const Scene& b, float toleranc
     }
 }
 
+/// `twin`, a compressed copy of scenes/multi_camera.gltf, loads cleanly as the same scene: the
+/// same triangles both ways, bounds and cameras, within `tolerance`.
+inline void expect_multi_camera_twin(const Scene& twin, float tolerance) {
+    const Scene plain = multi_camera_scene();
+    expect_consistent(twin);
+    EXPECT_TRUE(twin.warnings.empty()) << twin.warnings.front();
+    expect_same_triangles(twin, plain, tolerance);
+    expect_same_triangles(plain, twin, tolerance);
+    EXPECT_LT(glm::length(twin.bounds.lo - plain.bounds.lo), tolerance);
+    EXPECT_LT(glm::length(twin.bounds.hi - plain.bounds.hi), tolerance);
+    EXPECT_EQ(twin.cameras.size(), plain.cameras.size());
+}
+
 /// The message of the glint::Error that loading `file` throws, or "(loaded)".
 inline std::string load_error(const std::filesystem::path& file) {
     try {
