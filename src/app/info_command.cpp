@@ -123,8 +123,9 @@ void add_info_options(CLI::App& info, InfoArgs& i) {
 int run_info(const InfoArgs& args) {
     Scene scene;
     try {
-        scene =
-            load_gltf(args.scene, {.scene = args.scene_index, .anim_time = {}, .animation = {}});
+        scene = load_gltf(
+            args.scene,
+            {.scene = args.scene_index, .anim_time = {}, .animation = {}, .memory_budget = 0});
     } catch (const Error&) {
         if (describe_unloadable(args.scene)) return 0;
         throw;

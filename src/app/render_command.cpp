@@ -136,7 +136,8 @@ std::optional<glm::vec3> background_radiance(const RenderArgs& args) {
 int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     StageTimes stages;
     stages.start("load");
-    const Scene scene = load_gltf(args.scene, {args.scene_index, args.anim_time, args.animation});
+    const Scene scene =
+        load_gltf(args.scene, {args.scene_index, args.anim_time, args.animation, 0});
     for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
 
     const CameraSpec* scene_camera =

@@ -124,7 +124,8 @@ struct Placement {
 /// the memory there is: shared meshes and instancing let a small file ask for more than any
 /// machine holds.
 void reserve_flattened(const Context& ctx, const std::vector<Placement>& placements,
-                       const std::vector<std::vector<gltf::PrimitiveData>>& meshes, Scene& scene) {
+                       const std::vector<std::vector<gltf::PrimitiveData>>& meshes,
+                       std::size_t budget, Scene& scene) {
     uint64_t vertices = 0, triangles = 0;
     for (const Placement& p : placements)
         for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
@@ -138,7 +139,8 @@ void reserve_flattened(const Context& ctx, const std::vector<Placement>& placeme
     // material and UV density.
     constexpr uint64_t vertex_bytes = 12 + 12 + 16 + 8 + 8 + 16, triangle_bytes = 12 + 4 + 8;
     const uint64_t bytes = vertices * vertex_bytes + triangles * triangle_bytes;
-    if (const uint64_t available = available_memory(); available > 0 && bytes > available)
+    const uint64_t available = budget > 0 ? budget : available_memory();
+    if (available > 0 && bytes > available)
         ctx.fail("the flattened scene needs " + std::to_string(bytes >> 20) + " MiB (" +
                  std::to_string(triangles) + " triangles), and only " +
                  std::to_string(available >> 20) + " MiB of memory are available");
@@ -307,7 +309,8 @@ std::string node_graph_error(const std::vector<int>& reached_from, int node, int
 
 /// Walks the chosen scene depth-first (roots in order, children in order), instancing meshes
 /// and collecting cameras and lights in that order.
-void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene) {
+void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t memory_budget,
+                Scene& scene) {
     const auto& model = ctx.model;
     std::vector<std::vector<gltf::PrimitiveData>> meshes(model.meshes.size());
     std::vector<bool> decoded(model.meshes.size(), false);
@@ -371,7 +374,7 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, Scene& scene)
     }
     scene.stats.meshes = meshes_used.size();
     scene.stats.instances = placements.size();
-    reserve_flattened(ctx, placements, meshes, scene);
+    reserve_flattened(ctx, placements, meshes, memory_budget, scene);
     describe_poses(model, placements, meshes, scene.stats);
     place_all(ctx, placements, meshes, scene);
 }
@@ -418,7 +421,7 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
         gltf::pose_nodes(ctx, animations, options.animation, *options.anim_time, model);
     gltf::check_attribute_types(ctx);
     gltf::load_materials(ctx, scene);
-    walk_nodes(ctx, scene_roots(ctx, options.scene), scene);
+    walk_nodes(ctx, scene_roots(ctx, options.scene), options.memory_budget, scene);
     if (!model.animations.empty() && !options.anim_time)
         ctx.warn(std::to_string(model.animations.size()) +
                  " animations not played (no animation time asked for): glint draws the nodes' "

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -16,6 +17,8 @@ struct LoadOptions {
     std::optional<double> anim_time;
     /// With anim_time, which animation plays: an index, a name, or "all"; empty = 0.
     std::string animation;
+    /// Bytes the flattened scene may take; 0 = the memory the system has available.
+    std::size_t memory_budget = 0;
 };
 
 /// Loads a .gltf or .glb file (told apart by content, not extension) and flattens the chosen

@@ -726,6 +726,11 @@ def errors():
     g.doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
     g.write_datauri(bad("instancing_too_many_vertices.gltf"))
 
+    # The same mesh instanced 12288 times (its own positions as translations): 151 million
+    # vertices, within 2^32, about 11 GiB flattened; found by the fuzzer, which has 2 GiB.
+    g.doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"] = pos
+    g.write_datauri(bad("instancing_huge_scene.gltf"))
+
     # A required extension glint does not implement (an archived one it never will).
     g = Gltf()
     g.mesh([unit_triangle(g)])

@@ -132,14 +132,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         std::ofstream out(file, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
     }
+    // Under libFuzzer's -rss_limit_mb=2048 (scripts/fuzz), the loader must refuse a scene too
+    // large for it as it refuses one too large for the machine: a small file can ask for
+    // gigabytes through instancing and data-less accessors.
+    glint::LoadOptions options;
+    options.memory_budget = std::size_t(256) << 20;
     try {
-        const glint::Scene scene = glint::load_gltf(file);
+        const glint::Scene scene = glint::load_gltf(file, options);
         check_consistent(scene);
         trace(scene);
         sample(scene);
         if (!scene.animations.empty()) {
             // Every animation at once, at a time between keys, so that sampling runs too.
-            glint::LoadOptions posed;
+            glint::LoadOptions posed = options;
             posed.anim_time = 0.37;
             posed.animation = "all";
             check_consistent(glint::load_gltf(file, posed));

@@ -43,8 +43,9 @@ Metrics compare(const Film& film, const RgbaImage& ref) {
 }
 
 Film render_cbox(int spp, int max_depth) {
-    const Scene scene = load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf",
-                                  LoadOptions{.scene = 1, .anim_time = {}, .animation = {}});
+    const Scene scene =
+        load_gltf(std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf",
+                  LoadOptions{.scene = 1, .anim_time = {}, .animation = {}, .memory_budget = 0});
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment black;

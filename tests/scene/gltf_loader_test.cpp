@@ -87,6 +87,15 @@ TEST(GltfBadInput, GpuInstancing) {
                      "glint indexes");
 }
 
+TEST(GltfBadInput, AFlattenedSceneOverTheMemoryBudgetIsRefusedUnallocated) {
+    LoadOptions small;
+    small.memory_budget = std::size_t(256) << 20;
+    expect_load_error("bad/instancing_huge_scene.gltf",
+                      "the flattened scene needs 11520 MiB (50331648 triangles), and only 256 MiB "
+                      "of memory are available",
+                      small);
+}
+
 TEST(GltfLoader, MirroringTransformSwapsWinding) {
     const Scene s = load("mirrored.gltf");
     expect_consistent(s);
