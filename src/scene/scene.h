@@ -80,6 +80,20 @@ struct Material {
     /// through an infinitely thin wall, with no refraction of the ray.
     bool thin_walled() const { return !(thickness_factor > 0.0f); }
 
+    // KHR_materials_clearcoat: a smooth-to-rough dielectric coat (IOR 1.5) over everything.
+    float clearcoat_factor = 0.0f;
+    TextureRef clearcoat_texture;  ///< Linear; R = coat weight.
+    float clearcoat_roughness_factor = 0.0f;
+    TextureRef clearcoat_roughness_texture;  ///< Linear; G = coat roughness.
+    TextureRef clearcoat_normal_texture;     ///< Linear tangent-space normal map of the coat.
+    float clearcoat_normal_scale = 1.0f;
+
+    // KHR_materials_sheen: a layer of fibres over the base (velvet, cloth); black = none.
+    glm::vec3 sheen_color_factor{0.0f};
+    TextureRef sheen_color_texture;  ///< sRGB, decoded to linear; RGB = sheen colour.
+    float sheen_roughness_factor = 0.0f;
+    TextureRef sheen_roughness_texture;  ///< Linear; A = sheen roughness.
+
     /// The KHR_* extensions this material uses that glint reads, for `glint info`.
     std::vector<std::string> extensions;
 };
