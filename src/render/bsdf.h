@@ -4,40 +4,34 @@
 #include <glm/vec3.hpp>
 #include <optional>
 
+#include "render/bsdf_sample.h"
+#include "render/coat_layer.h"
 #include "render/material_eval.h"
-#include "render/sampling.h"
+#include "render/metal_rough_bsdf.h"
+#include "render/sheen_layer.h"
 
 namespace glint {
 
-/// A direction drawn from a BSDF.
-struct BsdfSample {
-    glm::vec3 wi;      ///< Unit, world space.
-    glm::vec3 weight;  ///< f |cos theta_i| / pdf: what the path throughput is multiplied by.
-    float pdf;         ///< Solid-angle density; for a delta lobe, the probability of choosing it.
-    bool delta;        ///< From a perfectly smooth lobe: light sampling could not have found it.
-};
-
-/// glTF 2.0's metallic-roughness BSDF at one shading point, seen from one direction:
-///   mix(dielectric, metal, metallic), where
-///   metal      = GGX specular with Schlick's Fresnel towards the base colour, and
-///   dielectric = fresnel_mix of a GGX specular layer (KHR_materials_specular weight and colour,
-///                KHR_materials_ior's f0) over mix(Lambert diffuse, thin GGX transmission,
-///                KHR_materials_transmission), as the specification's Appendix B and the
-///                extensions' reference formulas define it.
-/// The GGX lobes use height-correlated Smith masking and visible-normal sampling; the energy
-/// single scattering loses between microfacets comes back through Kulla and Conty's (2017)
-/// multiple-scattering lobe, which is reciprocal and sampled as its own cosine-weighted lobe.
-/// The dielectric's multiple-scattering lobe is part of its specular layer: the base beneath
-/// receives, per pair of directions, what the layer's single and multiple scattering leave, so
-/// a white dielectric reflects no more than a white single-scattering one does.
-/// Roughness near 0 becomes a delta (mirror) lobe.
-/// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
-/// other side without bending, spread by the GGX lobe mirrored through the surface.
+/// A glTF material's BSDF at one shading point, seen from one direction: the layers of the
+/// specification's Appendix B and the KHR material extensions, top to bottom,
+///   f = coat + T_coat (sheen + T_sheen base),
+/// with base the metallic-roughness BSDF (MetalRoughBsdf) and each layer's T its albedo
+/// scaling of what lies below (min over the two directions of 1 - its directional albedo),
+/// which keeps f reciprocal and the sum of layers from reflecting more than comes in.
+/// Directions are chosen one lobe at a time in proportion to each layer's albedo from wo, and
+/// every non-delta direction is weighted by the whole f over the whole mixture density, so
+/// light sampling and BSDF sampling agree (MIS) whatever the layers.
+/// A material without coat and sheen costs what MetalRoughBsdf alone does.
 class Bsdf {
   public:
-    /// `normal` is the shading normal turned to the side wo is on; wo points away from the
-    /// surface (towards the viewer), both unit length.
-    Bsdf(const ShadingParams& params, const glm::vec3& normal, const glm::vec3& wo);
+    /// `normal` is the shading normal turned to the side wo is on, `coat_normal` the coat's
+    /// (KHR_materials_clearcoat's own normal map, else the unmapped shading normal) turned the
+    /// same way; wo points away from the surface (towards the viewer); all unit length.
+    Bsdf(const ShadingParams& params, const glm::vec3& normal, const glm::vec3& coat_normal,
+         const glm::vec3& wo);
+    /// Without a separate coat normal: the coat, if any, follows `normal`.
+    Bsdf(const ShadingParams& params, const glm::vec3& normal, const glm::vec3& wo)
+        : Bsdf(params, normal, normal, wo) {}
 
     /// f(wo, wi) |cos theta_i| over the non-delta lobes.
     glm::vec3 eval(const glm::vec3& wi) const;
@@ -47,35 +41,25 @@ class Bsdf {
     std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const;
 
     /// Whether every lobe is a delta, so that light sampling cannot contribute.
-    bool only_delta_lobes() const { return p_diffuse_ == 0.0f && delta_; }
-    /// Whether the BSDF reflects or transmits anything at all.
-    bool is_black() const {
-        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ == 0.0f;
+    bool only_delta_lobes() const {
+        return !sheen_.present() && (!coat_.present() || coat_.delta()) &&
+               (base_.is_black() || base_.only_delta_lobes());
     }
+    /// Whether the BSDF reflects or transmits anything at all.
+    bool is_black() const { return p_coat_ + p_sheen_ + p_base_ == 0.0f; }
 
   private:
-    /// Dielectric Fresnel reflectance (RGB) and metal reflectance at cos(theta) = c.
-    glm::vec3 dielectric_fresnel(float c) const;
-    glm::vec3 metal_fresnel(float c) const;
-    /// The weight of the layer under the dielectric specular one (diffuse and transmission) at
-    /// the half-vector cosine c, for directions whose multiple scattering (times pi) is `ms`.
-    float under_weight(float c, float ms) const;
-    /// f cos for a reflected local direction (wi.z > 0) or a transmitted one (wi.z < 0).
-    glm::vec3 eval_local(const glm::vec3& wi) const;
-    float pdf_local(const glm::vec3& wi) const;
+    bool layered() const { return coat_.present() || sheen_.present(); }
+    /// What reaches the base through the layers above it, for the pair (wo, wi).
+    float base_transmittance(const glm::vec3& wi) const {
+        return coat_.transmittance(wi) * sheen_.transmittance(wi);
+    }
 
-    Frame frame_;
-    glm::vec3 wo_;  ///< Local.
-    glm::vec3 base_color_;
-    float metallic_, transmission_, specular_weight_;
-    glm::vec3 dielectric_f0_;
-    float alpha_;
-    bool delta_;  ///< The GGX lobes are mirrors.
-    /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the
-    /// specular weight.
-    glm::vec3 multiple_dielectric_{0.0f}, multiple_metal_{0.0f};
-    /// Lobe probabilities (diffuse, multiple scattering, GGX reflection, GGX transmission).
-    float p_diffuse_ = 0.0f, p_multiple_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f;
+    MetalRoughBsdf base_;
+    CoatLayer coat_;
+    SheenLayer sheen_;
+    /// Lobe probabilities: the coat, the sheen and the base (which chooses among its own).
+    float p_coat_ = 0.0f, p_sheen_ = 0.0f, p_base_ = 0.0f;
 };
 
 }  // namespace glint

@@ -28,13 +28,13 @@ glm::vec4 lookup(const Scene& scene, const TextureRef& ref, const SurfacePoint& 
 
 /// The normal-mapped shading normal (glTF 3.9.3): normalize(TBN * ((2 tex - 1) * (scale,
 /// scale, 1))), with T the surface tangent, B = cross(N, T) * w and N the shading normal.
-glm::vec3 mapped_normal(const Scene& scene, const Material& m, const SurfacePoint& s,
-                        float footprint) {
+/// `map` is the normal texture (the base's, or the clear coat's) and `scale` its scale.
+glm::vec3 mapped_normal(const Scene& scene, const TextureRef& map, float scale,
+                        const SurfacePoint& s, float footprint) {
     const glm::vec3& n = s.shading_normal;
-    if (m.normal_texture.texture < 0) return n;
-    const glm::vec3 tex =
-        glm::vec3(lookup(scene, m.normal_texture, s, glm::vec4(0.5f, 0.5f, 1, 1), footprint));
-    const glm::vec3 c = (2.0f * tex - 1.0f) * glm::vec3(m.normal_scale, m.normal_scale, 1.0f);
+    if (map.texture < 0) return n;
+    const glm::vec3 tex = glm::vec3(lookup(scene, map, s, glm::vec4(0.5f, 0.5f, 1, 1), footprint));
+    const glm::vec3 c = (2.0f * tex - 1.0f) * glm::vec3(scale, scale, 1.0f);
     const glm::vec3 t = glm::vec3(s.tangent);
     const glm::vec3 b = glm::cross(n, t) * s.tangent.w;
     glm::vec3 mapped = c.x * t + c.y * b + c.z * n;
@@ -93,8 +93,24 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float fo
     p.transmission =
         m.transmission_factor * lookup(scene, m.transmission_texture, s, one, footprint).r;
     p.thin_walled = m.thin_walled();
-    p.normal = mapped_normal(scene, m, s, footprint);
+    p.normal = mapped_normal(scene, m.normal_texture, m.normal_scale, s, footprint);
     p.unlit = m.unlit;
+    if (m.clearcoat_factor > 0.0f) {
+        // The coat's textures: weight in R, roughness in G (KHR_materials_clearcoat).
+        p.clearcoat = m.clearcoat_factor * lookup(scene, m.clearcoat_texture, s, one, footprint).r;
+        p.clearcoat_roughness = m.clearcoat_roughness_factor *
+                                lookup(scene, m.clearcoat_roughness_texture, s, one, footprint).g;
+        // Without its own map the coat is smooth: the base's normal map does not apply to it.
+        p.clearcoat_normal = mapped_normal(scene, m.clearcoat_normal_texture,
+                                           m.clearcoat_normal_scale, s, footprint);
+    }
+    if (m.sheen_color_factor != glm::vec3(0.0f)) {
+        // Colour in RGB, roughness in A (KHR_materials_sheen).
+        p.sheen_color = m.sheen_color_factor *
+                        glm::vec3(lookup(scene, m.sheen_color_texture, s, one, footprint));
+        p.sheen_roughness = m.sheen_roughness_factor *
+                            lookup(scene, m.sheen_roughness_texture, s, one, footprint).a;
+    }
     return p;
 }
 

@@ -28,6 +28,15 @@ struct ShadingParams {
     /// SurfacePoint::shading_normal (the integrator flips both for back faces).
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
     bool unlit = false;  ///< KHR_materials_unlit.
+    // KHR_materials_clearcoat: the coat's weight and roughness (0 = no coat), and its unit
+    // world-space normal (its own normal map, else the unmapped shading normal), on the same
+    // side as `normal`.
+    float clearcoat = 0.0f;
+    float clearcoat_roughness = 0.0f;
+    glm::vec3 clearcoat_normal{0.0f, 0.0f, 1.0f};
+    // KHR_materials_sheen (black = no sheen).
+    glm::vec3 sheen_color{0.0f};
+    float sheen_roughness = 0.0f;
 };
 
 /// Evaluates the hit's material. `footprint` is the world-space width of the ray's footprint at

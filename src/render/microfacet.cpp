@@ -5,6 +5,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "render/fresnel.h"
+#include "render/lookup_table.h"
 #include "render/sampling.h"
 
 namespace glint::ggx {
@@ -53,62 +55,63 @@ namespace {
 constexpr int table_size = 32;
 
 /// E(mu, alpha) on a table_size^2 grid over mu, alpha in [0, 1], by stratified visible-normal
-/// sampling: with F = 1 each sample's weight f cos / pdf is exactly G2 / G1(wo). E_avg(alpha)
-/// integrates each row exactly as directional_albedo() interpolates it (linearly in mu).
-struct AlbedoTable {
-    std::array<float, table_size * table_size> e{};
+/// sampling: with F = 1 each sample's weight f cos / pdf is exactly G2 / G1(wo); with
+/// Schlick's F it is that times F(wo.h), whose f0-free part is tabulated as e_schlick.
+/// E_avg(alpha) integrates each row exactly as directional_albedo() interpolates it (linearly
+/// in mu).
+struct AlbedoTables {
+    LookupTable2D<table_size> e, e_schlick;
     std::array<float, table_size> e_avg{};
 
-    AlbedoTable() {
+    AlbedoTables() {
         constexpr int strata = 32;  // 32 x 32 stratified samples per entry.
         for (int j = 0; j < table_size; ++j) {
-            const float alpha = std::max(1e-3f, float(j) / float(table_size - 1));
+            const float alpha = std::max(1e-3f, e.coordinate(j));
             for (int i = 0; i < table_size; ++i) {
-                const float mu = std::max(1e-3f, float(i) / float(table_size - 1));
+                const float mu = std::max(1e-3f, e.coordinate(i));
                 const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
-                double sum = 0.0;
+                double sum = 0.0, sum_schlick = 0.0;
                 for (int a = 0; a < strata; ++a)
                     for (int b = 0; b < strata; ++b) {
                         const glm::vec2 u((float(a) + 0.5f) / strata, (float(b) + 0.5f) / strata);
                         const glm::vec3 h = sample_visible_normal(wo, alpha, u);
                         const glm::vec3 wi = -glm::reflect(wo, h);
                         if (wi.z <= 0.0f) continue;
-                        sum += masking_shadowing(wo, wi, alpha) / masking(wo, alpha);
+                        const double w = masking_shadowing(wo, wi, alpha) / masking(wo, alpha);
+                        sum += w;
+                        sum_schlick += w * schlick_weight(glm::dot(wo, h));
                     }
-                e[std::size_t(j * table_size + i)] = float(sum / double(strata * strata));
+                e(i, j) = float(sum / double(strata * strata));
+                e_schlick(i, j) = float(sum_schlick / double(strata * strata));
             }
             double integral = 0.0;  // Of E(mu) mu over [0, 1], one linear segment at a time.
             for (int i = 0; i + 1 < table_size; ++i) {
-                const double a = double(i) / (table_size - 1), b = double(i + 1) / (table_size - 1);
-                const double ea = e[std::size_t(j * table_size + i)];
-                const double eb = e[std::size_t(j * table_size + i + 1)];
-                integral += (b - a) * (ea * (2.0 * a + b) + eb * (a + 2.0 * b)) / 6.0;
+                const double a = e.coordinate(i), b = e.coordinate(i + 1);
+                integral += (b - a) * (e(i, j) * (2.0 * a + b) + e(i + 1, j) * (a + 2.0 * b)) / 6.0;
             }
             e_avg[std::size_t(j)] = float(2.0 * integral);
         }
     }
 };
 
-const AlbedoTable& albedo_table() {
-    static const AlbedoTable table;  // Immutable once built; C++ makes the first use thread-safe.
-    return table;
+const AlbedoTables& albedo_tables() {
+    static const AlbedoTables tables;  // Immutable once built; C++ makes the first use thread-safe.
+    return tables;
 }
 
 }  // namespace
 
 float directional_albedo(float mu, float alpha) {
-    const auto& e = albedo_table().e;
-    const float x = std::clamp(mu, 0.0f, 1.0f) * float(table_size - 1);
-    const float y = std::clamp(alpha, 0.0f, 1.0f) * float(table_size - 1);
-    const int i = std::min(int(x), table_size - 2), j = std::min(int(y), table_size - 2);
-    const float fx = x - float(i), fy = y - float(j);
-    const auto at = [&](int a, int b) { return e[std::size_t(b * table_size + a)]; };
-    return (1.0f - fy) * ((1.0f - fx) * at(i, j) + fx * at(i + 1, j)) +
-           fy * ((1.0f - fx) * at(i, j + 1) + fx * at(i + 1, j + 1));
+    return albedo_tables().e.lookup(mu, alpha);
+}
+
+float directional_albedo(float mu, float alpha, float f0) {
+    const AlbedoTables& t = albedo_tables();
+    return f0 * t.e.lookup(mu, alpha) + (1.0f - f0) * t.e_schlick.lookup(mu, alpha);
 }
 
 float average_albedo(float alpha) {
-    const auto& e_avg = albedo_table().e_avg;
+    const auto& e_avg = albedo_tables().e_avg;
     const float y = std::clamp(alpha, 0.0f, 1.0f) * float(table_size - 1);
     const int j = std::min(int(y), table_size - 2);
     const float fy = y - float(j);

@@ -34,6 +34,10 @@ float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha);
 /// 1 - E is the energy that single scattering loses to multiple bounces between microfacets.
 float directional_albedo(float mu, float alpha);
 
+/// The same with Schlick's Fresnel term F = f0 + (1 - f0) (1 - wo.h)^5 in place of F = 1: the
+/// fraction of light a GGX dielectric or coat of reflectance f0 reflects at cos(theta_o) = mu.
+float directional_albedo(float mu, float alpha, float f0);
+
 /// E_avg(alpha) = 2 * integral of E(mu) mu dmu: the cosine-weighted hemispherical average of
 /// directional_albedo(), from a table derived once from E's.
 float average_albedo(float alpha);

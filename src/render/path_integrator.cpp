@@ -164,7 +164,10 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         }
         if (depth >= options_.max_depth + 1) break;
 
-        const Bsdf bsdf(params, ns, wo);
+        // The coat's normal is turned to the viewer as the base's is.
+        const glm::vec3 nc =
+            params.clearcoat > 0.0f ? facing_normals(s, params.clearcoat_normal, ray).shading : ns;
+        const Bsdf bsdf(params, ns, nc, wo);
         if (bsdf.is_black()) break;
         const Vertex v{s, ng, ns, bsdf};
         if (!bsdf.only_delta_lobes()) {

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <algorithm>
+
+namespace glint {
+
+/// Schlick's Fresnel weight (1 - c)^5 at cos(theta) = c: F = f0 + (1 - f0) schlick_weight(c).
+inline float schlick_weight(float c) {
+    const float m = std::clamp(1.0f - c, 0.0f, 1.0f);
+    const float m2 = m * m;
+    return m2 * m2 * m;
+}
+
+/// The F0 of a dielectric of index of refraction ior against air: ((ior - 1) / (ior + 1))^2.
+inline float dielectric_f0(float ior) {
+    const float r = (ior - 1.0f) / (ior + 1.0f);
+    return r * r;
+}
+
+}  // namespace glint

@@ -1,0 +1,182 @@
+#include "render/metal_rough_bsdf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/fresnel.h"
+#include "render/microfacet.h"
+
+namespace glint {
+namespace {
+
+/// Below this GGX alpha the lobes are treated as perfect mirrors: the microfacet density would
+/// be too peaked for light sampling to find, and too peaked for float to evaluate well.
+constexpr float delta_alpha = 1e-3f;
+
+float max_component(const glm::vec3& v) {
+    return std::max(v.x, std::max(v.y, v.z));
+}
+float average(const glm::vec3& v) {
+    return (v.x + v.y + v.z) / 3.0f;
+}
+
+/// Schlick's Fresnel averaged over the hemisphere with cosine weight: 2 integral F(mu) mu dmu.
+glm::vec3 schlick_average(const glm::vec3& f0) {
+    return f0 + (1.0f - f0) / 21.0f;
+}
+
+/// The transmitted direction of a thin surface seen as its reflection mirrored to the far side.
+glm::vec3 mirror_through_surface(const glm::vec3& w) {
+    return {w.x, w.y, -w.z};
+}
+
+}  // namespace
+
+MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, const glm::vec3& wo)
+    : frame_(normal),
+      wo_(frame_.to_local(wo)),
+      base_color_(glm::clamp(p.base_color, 0.0f, 1.0f)),
+      metallic_(std::clamp(p.metallic, 0.0f, 1.0f)),
+      transmission_(std::clamp(p.transmission, 0.0f, 1.0f)),
+      specular_weight_(std::clamp(p.specular, 0.0f, 1.0f)),
+      alpha_(std::clamp(p.roughness, 0.0f, 1.0f) * std::clamp(p.roughness, 0.0f, 1.0f)),
+      delta_(alpha_ < delta_alpha) {
+    dielectric_f0_ = glm::min(dielectric_f0(p.ior) * glm::max(p.specular_color, 0.0f), 1.0f);
+    if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
+
+    const float c = wo_.z;
+    float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
+    if (!delta_) {
+        const float e_avg = ggx::average_albedo(alpha_);
+        multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
+                                                      schlick_average(dielectric_f0_), e_avg);
+        multiple_metal_ = ggx::multiple_scattering_fresnel(schlick_average(base_color_), e_avg);
+        single = ggx::directional_albedo(c, alpha_);
+    }
+    // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
+    // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
+    const float lost = std::max(0.0f, 1.0f - single);
+    const float under =
+        (1.0f - metallic_) *
+        std::max(0.0f, 1.0f - specular_weight_ * max_component(dielectric_fresnel(c)) -
+                           max_component(multiple_dielectric_) * lost) *
+        average(base_color_);
+    const float spec =
+        single * average((1.0f - metallic_) * specular_weight_ * dielectric_fresnel(c) +
+                         metallic_ * metal_fresnel(c));
+    const float multiple =
+        lost * average((1.0f - metallic_) * multiple_dielectric_ + metallic_ * multiple_metal_);
+    const float diffuse = under * (1.0f - transmission_);
+    const float transmitted = under * transmission_;
+    const float total = spec + multiple + diffuse + transmitted;
+    if (!(total > 0.0f)) return;
+    albedo_estimate_ = total;
+    p_specular_ = spec / total;
+    p_multiple_ = multiple / total;
+    p_diffuse_ = diffuse / total;
+    p_transmission_ = transmitted / total;
+}
+
+glm::vec3 MetalRoughBsdf::dielectric_fresnel(float c) const {
+    return dielectric_f0_ + (1.0f - dielectric_f0_) * schlick_weight(c);
+}
+
+glm::vec3 MetalRoughBsdf::metal_fresnel(float c) const {
+    return base_color_ + (1.0f - base_color_) * schlick_weight(c);
+}
+
+float MetalRoughBsdf::under_weight(float c, float ms) const {
+    // fresnel_mix, with the multiple scattering taken out of the base as well: both depend on
+    // wo and wi symmetrically, so the BSDF stays reciprocal.
+    const float layer = specular_weight_ * max_component(dielectric_fresnel(c)) +
+                        max_component(multiple_dielectric_) * ms;
+    return (1.0f - metallic_) * std::max(0.0f, 1.0f - layer);
+}
+
+glm::vec3 MetalRoughBsdf::eval(const glm::vec3& wi) const {
+    if (is_black()) return glm::vec3(0.0f);
+    return eval_local(frame_.to_local(wi));
+}
+
+float MetalRoughBsdf::pdf(const glm::vec3& wi) const {
+    if (is_black()) return 0.0f;
+    return pdf_local(frame_.to_local(wi));
+}
+
+glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
+    const bool reflected = wi.z > 0.0f;
+    const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);  // On wo's side.
+    if (!(wr.z > 0.0f)) return glm::vec3(0.0f);
+    const glm::vec3 h = glm::normalize(wo_ + wr);
+    const float c = std::abs(glm::dot(wo_, h));
+    const glm::vec3 fr = dielectric_fresnel(c);
+    // The GGX lobe times cos(theta_i): D G2 / (4 cos_o).
+    const float ggx = delta_ ? 0.0f
+                             : ggx::distribution(h, alpha_) *
+                                   ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
+    const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_.z, wr.z, alpha_);
+    const float under = under_weight(c, ms);
+    if (!reflected) return under * transmission_ * base_color_ * ggx;
+    const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);
+    const glm::vec3 single =
+        ((1.0f - metallic_) * specular_weight_ * fr + metallic_ * metal_fresnel(c)) * ggx;
+    const glm::vec3 multiple =
+        ((1.0f - metallic_) * multiple_dielectric_ + metallic_ * multiple_metal_) *
+        (ms * wr.z / pi);
+    return diffuse + single + multiple;
+}
+
+float MetalRoughBsdf::pdf_local(const glm::vec3& wi) const {
+    const bool reflected = wi.z > 0.0f;
+    const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);
+    if (!(wr.z > 0.0f)) return 0.0f;
+    float pdf = reflected ? (p_diffuse_ + p_multiple_) * wr.z / pi : 0.0f;  // Cosine lobes.
+    if (!delta_) {
+        // Visible-normal sampling then reflection: pdf(wi) = pdf(h) / (4 |wo.h|).
+        const glm::vec3 h = glm::normalize(wo_ + wr);
+        const float lobe = ggx::pdf_visible_normal(wo_, h, alpha_) / (4.0f * glm::dot(wo_, h));
+        pdf += (reflected ? p_specular_ : p_transmission_) * lobe;
+    }
+    return pdf;
+}
+
+std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) const {
+    if (is_black()) return std::nullopt;
+    glm::vec3 wi;
+    if (u_lobe < p_diffuse_ + p_multiple_) {
+        wi = sample_cosine_hemisphere(u);  // Diffuse or multiple scattering: both cosine lobes.
+    } else {
+        // The probabilities may sum to just under 1: a lobe that does not exist is never picked.
+        const bool transmit =
+            p_transmission_ > 0.0f &&
+            (u_lobe >= p_diffuse_ + p_multiple_ + p_specular_ || !(p_specular_ > 0.0f));
+        if (!transmit && !(p_specular_ > 0.0f)) return std::nullopt;
+        if (delta_) {
+            // A mirror reflects about the normal; a smooth thin surface passes light straight on.
+            const float c = wo_.z;
+            const glm::vec3 fr = dielectric_fresnel(c);
+            glm::vec3 weight;
+            float p;
+            if (transmit) {
+                wi = -wo_;
+                p = p_transmission_;
+                weight = under_weight(c, 0.0f) * transmission_ * base_color_;
+            } else {
+                wi = {-wo_.x, -wo_.y, wo_.z};
+                p = p_specular_;
+                weight = (1.0f - metallic_) * specular_weight_ * fr + metallic_ * metal_fresnel(c);
+            }
+            return BsdfSample{frame_.to_world(wi), weight / p, p, true};
+        }
+        const glm::vec3 h = ggx::sample_visible_normal(wo_, alpha_, u);
+        wi = -glm::reflect(wo_, h);  // wo mirrored about h: 2 (wo . h) h - wo.
+        if (!(wi.z > 0.0f)) return std::nullopt;
+        if (transmit) wi = mirror_through_surface(wi);
+    }
+    const float p = pdf_local(wi);
+    if (!(p > 0.0f)) return std::nullopt;
+    return BsdfSample{frame_.to_world(wi), eval_local(wi) / p, p, false};
+}
+
+}  // namespace glint

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+
+#include "render/bsdf_sample.h"
+#include "render/material_eval.h"
+#include "render/sampling.h"
+
+namespace glint {
+
+/// glTF 2.0's metallic-roughness BSDF at one shading point, seen from one direction:
+///   mix(dielectric, metal, metallic), where
+///   metal      = GGX specular with Schlick's Fresnel towards the base colour, and
+///   dielectric = fresnel_mix of a GGX specular layer (KHR_materials_specular weight and colour,
+///                KHR_materials_ior's f0) over mix(Lambert diffuse, thin GGX transmission,
+///                KHR_materials_transmission), as the specification's Appendix B and the
+///                extensions' reference formulas define it.
+/// The GGX lobes use height-correlated Smith masking and visible-normal sampling; the energy
+/// single scattering loses between microfacets comes back through Kulla and Conty's (2017)
+/// multiple-scattering lobe, which is reciprocal and sampled as its own cosine-weighted lobe.
+/// The dielectric's multiple-scattering lobe is part of its specular layer: the base beneath
+/// receives, per pair of directions, what the layer's single and multiple scattering leave, so
+/// a white dielectric reflects no more than a white single-scattering one does.
+/// Roughness near 0 becomes a delta (mirror) lobe.
+/// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
+/// other side without bending, spread by the GGX lobe mirrored through the surface.
+class MetalRoughBsdf {
+  public:
+    /// `normal` is the shading normal turned to the side wo is on; wo points away from the
+    /// surface (towards the viewer), both unit length.
+    MetalRoughBsdf(const ShadingParams& params, const glm::vec3& normal, const glm::vec3& wo);
+
+    /// f(wo, wi) |cos theta_i| over the non-delta lobes.
+    glm::vec3 eval(const glm::vec3& wi) const;
+    /// The solid-angle density with which sample() draws wi (non-delta lobes only).
+    float pdf(const glm::vec3& wi) const;
+    /// Draws a direction: u_lobe picks the lobe, u the direction within it.
+    std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const;
+
+    /// Whether every lobe is a delta, so that light sampling cannot contribute.
+    bool only_delta_lobes() const { return p_diffuse_ == 0.0f && delta_; }
+    /// Whether the BSDF reflects or transmits anything at all.
+    bool is_black() const {
+        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ == 0.0f;
+    }
+    /// An estimate of the directional albedo seen from wo (exact for the multiple-scattering
+    /// lobe), by which the lobes are chosen; layers above use it to choose between themselves.
+    float albedo_estimate() const { return albedo_estimate_; }
+
+  private:
+    /// Dielectric Fresnel reflectance (RGB) and metal reflectance at cos(theta) = c.
+    glm::vec3 dielectric_fresnel(float c) const;
+    glm::vec3 metal_fresnel(float c) const;
+    /// The weight of the layer under the dielectric specular one (diffuse and transmission) at
+    /// the half-vector cosine c, for directions whose multiple scattering (times pi) is `ms`.
+    float under_weight(float c, float ms) const;
+    /// f cos for a reflected local direction (wi.z > 0) or a transmitted one (wi.z < 0).
+    glm::vec3 eval_local(const glm::vec3& wi) const;
+    float pdf_local(const glm::vec3& wi) const;
+
+    Frame frame_;
+    glm::vec3 wo_;  ///< Local.
+    glm::vec3 base_color_;
+    float metallic_, transmission_, specular_weight_;
+    glm::vec3 dielectric_f0_;
+    float alpha_;
+    bool delta_;  ///< The GGX lobes are mirrors.
+    /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the
+    /// specular weight.
+    glm::vec3 multiple_dielectric_{0.0f}, multiple_metal_{0.0f};
+    /// Lobe probabilities (diffuse, multiple scattering, GGX reflection, GGX transmission).
+    float p_diffuse_ = 0.0f, p_multiple_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f;
+    float albedo_estimate_ = 0.0f;
+};
+
+}  // namespace glint

@@ -1,0 +1,95 @@
+#include "render/sheen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/lookup_table.h"
+#include "render/sampling.h"
+
+namespace glint::sheen {
+namespace {
+
+/// Below this alpha the fitted visibility no longer bounds the distribution at grazing angles:
+/// the white sheen alone would reflect more than comes in (at alpha = 0.01, 1.6 times at
+/// cos 0.02). three.js clamps at the same value.
+constexpr float min_alpha = 0.07f;
+
+/// The extension's alpha is sheenRoughness itself (its implementation notes: alphaG =
+/// sheenRoughness), unlike the GGX lobes' perceptual roughness.
+float alpha_of(float roughness) {
+    return std::clamp(roughness, min_alpha, 1.0f);
+}
+
+/// Estevez and Kulla's fit of log Lambda, interpolated between its alpha = 0 and alpha = 1
+/// coefficients by (1 - alpha)^2.
+float log_lambda_fit(float x, float alpha) {
+    const float t = (1.0f - alpha) * (1.0f - alpha);
+    const auto mix = [t](float at_one, float at_zero) { return at_one + t * (at_zero - at_one); };
+    const float a = mix(21.5473f, 25.3245f), b = mix(3.82987f, 3.32435f);
+    const float c = mix(0.19823f, 0.16801f), d = mix(-1.97760f, -1.27393f);
+    const float e = mix(-4.32054f, -4.85967f);
+    return a / (1.0f + b * std::pow(x, c)) + d * x + e;
+}
+
+constexpr int table_size = 32;
+
+/// E(mu, roughness) = the integral of reflectance over the hemisphere of wi, by the midpoint
+/// rule in (cos theta_i, phi_i), in which dw = dcos dphi and the integrand stays bounded at
+/// grazing angles (cosine-weighted sampling there read E 5 % low). Indexed by sqrt(mu), as E
+/// changes fastest at grazing angles, where an underestimate would let the sheen and the base
+/// reflect more than comes in.
+struct SheenAlbedoTable {
+    LookupTable2D<table_size> e;
+
+    SheenAlbedoTable() {
+        constexpr int steps_mu = 96, steps_phi = 48;  // phi over [0, pi]: wo is in the xz plane.
+        for (int j = 0; j < table_size; ++j)
+            for (int i = 0; i < table_size; ++i) {
+                const float mu = std::max(1e-4f, e.coordinate(i) * e.coordinate(i));
+                const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+                double sum = 0.0;
+                for (int a = 0; a < steps_mu; ++a)
+                    for (int b = 0; b < steps_phi; ++b) {
+                        const float cos_i = (float(a) + 0.5f) / steps_mu;
+                        const float phi = pi * (float(b) + 0.5f) / steps_phi;
+                        const float sin_i = std::sqrt(1.0f - cos_i * cos_i);
+                        const glm::vec3 wi(sin_i * std::cos(phi), sin_i * std::sin(phi), cos_i);
+                        sum += reflectance(wo, wi, e.coordinate(j));
+                    }
+                e(i, j) = float(sum * 2.0 * double(pi) / (double(steps_mu) * steps_phi));
+            }
+    }
+};
+
+}  // namespace
+
+float distribution(float cos_h, float roughness) {
+    const float inv_alpha = 1.0f / alpha_of(roughness);
+    const float sin2 = std::max(0.0f, 1.0f - cos_h * cos_h);
+    return (2.0f + inv_alpha) * std::pow(sin2, 0.5f * inv_alpha) / (2.0f * pi);
+}
+
+float lambda(float cos_theta, float roughness) {
+    const float alpha = alpha_of(roughness);
+    const float c = std::abs(cos_theta);
+    // The fit holds below 1/2; above, it is continued so that Lambda stays smooth at 1/2.
+    return c < 0.5f
+               ? std::exp(log_lambda_fit(c, alpha))
+               : std::exp(2.0f * log_lambda_fit(0.5f, alpha) - log_lambda_fit(1.0f - c, alpha));
+}
+
+float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness) {
+    if (!(wo.z > 0.0f) || !(wi.z > 0.0f)) return 0.0f;
+    const glm::vec3 h = glm::normalize(wo + wi);
+    const float visibility =
+        1.0f / ((1.0f + lambda(wo.z, roughness) + lambda(wi.z, roughness)) * 4.0f * wo.z * wi.z);
+    return distribution(h.z, roughness) * visibility * wi.z;
+}
+
+float directional_albedo(float mu, float roughness) {
+    static const SheenAlbedoTable table;  // Immutable once built; first use is thread-safe.
+    return table.e.lookup(std::sqrt(std::max(0.0f, mu)), roughness);
+}
+
+}  // namespace glint::sheen

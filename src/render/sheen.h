@@ -1,0 +1,30 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace glint {
+
+/// The sheen of KHR_materials_sheen: Estevez and Kulla's (2017) "Charlie" microfibre
+/// distribution with their fitted visibility term, as the extension's implementation notes
+/// give both. Directions are local (+Z = normal) and unit; `roughness` is sheenRoughness,
+/// which the extension uses as the distribution's alpha, clamped to [0.07, 1] (sheen.cpp).
+namespace sheen {
+
+/// D(h): sin(theta_h)^(1 / alpha) (2 + 1 / alpha) / (2 pi).
+float distribution(float cos_h, float roughness);
+
+/// The fitted Lambda(cos theta) of the Charlie distribution, for the visibility
+/// 1 / ((1 + Lambda_o + Lambda_i) 4 cos_o cos_i).
+float lambda(float cos_theta, float roughness);
+
+/// f cos(theta_i) of a white sheen (colour 1, Fresnel 1): D V |wi.z|. Symmetric in wo and wi
+/// apart from the cosine; 0 unless both are above the surface.
+float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness);
+
+/// E(mu): the directional albedo of reflectance() seen at cos(theta_o) = mu, from a table
+/// integrated once on first use. A base under a sheen of colour c is scaled by
+/// min(1 - max(c) E(mu_o), 1 - max(c) E(mu_i)), which keeps the pair reciprocal and below 1.
+float directional_albedo(float mu, float roughness);
+
+}  // namespace sheen
+}  // namespace glint

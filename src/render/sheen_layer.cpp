@@ -1,0 +1,51 @@
+#include "render/sheen_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "render/sheen.h"
+
+namespace glint {
+
+SheenLayer::SheenLayer(const glm::vec3& color, float roughness, const glm::vec3& normal,
+                       const glm::vec3& wo)
+    : frame_(normal),
+      wo_(frame_.to_local(wo)),
+      color_(glm::clamp(color, 0.0f, 1.0f)),
+      roughness_(std::clamp(roughness, 0.0f, 1.0f)),
+      strength_(std::max(color_.x, std::max(color_.y, color_.z))) {
+    if (!(strength_ > 0.0f) || !(wo_.z > 0.0f)) return;
+    const float e = sheen::directional_albedo(wo_.z, roughness_);
+    scattered_o_ = strength_ * e;
+    albedo_ = (color_.x + color_.y + color_.z) / 3.0f * e;
+    present_ = true;
+}
+
+glm::vec3 SheenLayer::eval(const glm::vec3& wi) const {
+    if (!present_) return glm::vec3(0.0f);
+    return color_ * sheen::reflectance(wo_, frame_.to_local(wi), roughness_);
+}
+
+float SheenLayer::pdf(const glm::vec3& wi) const {
+    if (!present_) return 0.0f;
+    return std::max(0.0f, glm::dot(frame_.n, wi)) / pi;
+}
+
+std::optional<BsdfSample> SheenLayer::sample(glm::vec2 u) const {
+    if (!present_) return std::nullopt;
+    const glm::vec3 wi = frame_.to_world(sample_cosine_hemisphere(u));
+    const float p = pdf(wi);
+    if (!(p > 0.0f)) return std::nullopt;
+    return BsdfSample{wi, eval(wi) / p, p, false};
+}
+
+float SheenLayer::transmittance(const glm::vec3& wi) const {
+    if (!present_) return 1.0f;
+    const float mu_i = std::abs(glm::dot(frame_.n, wi));
+    return std::min(1.0f - scattered_o_,
+                    1.0f - strength_ * sheen::directional_albedo(mu_i, roughness_));
+}
+
+}  // namespace glint
