@@ -44,7 +44,7 @@ add_library(glint_render
   render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp
   render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
   render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp
-  render/pixel_accumulator.cpp)
+  render/pixel_accumulator.cpp render/anisotropy.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)

@@ -35,7 +35,8 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
            render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp
            render/film_render_test.cpp render/pixel_accumulator_test.cpp
-           render/loaded_scene_test.cpp render/framing_test.cpp render/studio_test.cpp)
+           render/loaded_scene_test.cpp render/framing_test.cpp render/studio_test.cpp
+           render/anisotropic_ggx_test.cpp render/anisotropy_test.cpp)
 target_link_libraries(render_test PRIVATE glint_render)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/exr_parts_test.cpp)
 target_link_libraries(image_test PRIVATE glint_image)

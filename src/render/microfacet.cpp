@@ -4,48 +4,76 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "render/sampling.h"
 
 namespace glint::ggx {
 
+float distribution(const glm::vec3& h, glm::vec2 alpha) {
+    // 1 / (pi ax ay s^2) with s = (hx/ax)^2 + (hy/ay)^2 + hz^2: a sum of squares, so unlike the
+    // isotropic textbook form a2 / (pi (hz^2 (a2 - 1) + 1)^2) it does not cancel near hz = 1.
+    const float x = h.x / alpha.x, y = h.y / alpha.y;
+    const float s = x * x + y * y + h.z * h.z;
+    return 1.0f / (pi * alpha.x * alpha.y * s * s);
+}
+
 float distribution(const glm::vec3& h, float alpha) {
-    const float a2 = alpha * alpha;
-    const float c2 = h.z * h.z;
-    const float d = c2 * (a2 - 1.0f) + 1.0f;
-    return a2 / (pi * d * d);
+    return distribution(h, glm::vec2(alpha));
+}
+
+float lambda(const glm::vec3& w, glm::vec2 alpha) {
+    const float c2 = w.z * w.z;
+    if (!(c2 > 0.0f)) return std::numeric_limits<float>::infinity();
+    // alpha^2 tan^2(theta) with the width of w's azimuth: (ax^2 wx^2 + ay^2 wy^2) / wz^2.
+    const float x = alpha.x * w.x, y = alpha.y * w.y;
+    const float a2_tan2 = (x * x + y * y) / c2;
+    return 0.5f * (std::sqrt(1.0f + a2_tan2) - 1.0f);
 }
 
 float lambda(const glm::vec3& w, float alpha) {
-    const float c2 = w.z * w.z;
-    if (!(c2 > 0.0f)) return std::numeric_limits<float>::infinity();
-    const float tan2 = std::max(0.0f, 1.0f - c2) / c2;
-    return 0.5f * (std::sqrt(1.0f + alpha * alpha * tan2) - 1.0f);
+    return lambda(w, glm::vec2(alpha));
 }
 
-float masking(const glm::vec3& w, float alpha) {
+float masking(const glm::vec3& w, glm::vec2 alpha) {
     return 1.0f / (1.0f + lambda(w, alpha));
 }
 
-float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, float alpha) {
+float masking(const glm::vec3& w, float alpha) {
+    return masking(w, glm::vec2(alpha));
+}
+
+float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, glm::vec2 alpha) {
     return 1.0f / (1.0f + lambda(wo, alpha) + lambda(wi, alpha));
 }
 
-glm::vec3 sample_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 u) {
+float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, float alpha) {
+    return masking_shadowing(wo, wi, glm::vec2(alpha));
+}
+
+glm::vec3 sample_visible_normal(const glm::vec3& wo, glm::vec2 alpha, glm::vec2 u) {
     // Stretch the view direction to the hemisphere configuration (alpha = 1), sample the
     // spherical cap of directions visible from it, and unstretch the resulting normal.
-    const glm::vec3 v = glm::normalize(glm::vec3(alpha * wo.x, alpha * wo.y, wo.z));
+    const glm::vec3 v = glm::normalize(glm::vec3(alpha.x * wo.x, alpha.y * wo.y, wo.z));
     const float phi = 2.0f * pi * u.x;
     const float z = (1.0f - u.y) * (1.0f + v.z) - v.z;
     const float sin_theta = std::sqrt(std::clamp(1.0f - z * z, 0.0f, 1.0f));
     const glm::vec3 c(sin_theta * std::cos(phi), sin_theta * std::sin(phi), z);
     const glm::vec3 h = c + v;
-    return glm::normalize(glm::vec3(alpha * h.x, alpha * h.y, std::max(h.z, 0.0f)));
+    return glm::normalize(glm::vec3(alpha.x * h.x, alpha.y * h.y, std::max(h.z, 0.0f)));
+}
+
+glm::vec3 sample_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 u) {
+    return sample_visible_normal(wo, glm::vec2(alpha), u);
+}
+
+float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, glm::vec2 alpha) {
+    if (!(wo.z > 0.0f)) return 0.0f;
+    return masking(wo, alpha) * std::max(0.0f, glm::dot(wo, h)) * distribution(h, alpha) / wo.z;
 }
 
 float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha) {
-    if (!(wo.z > 0.0f)) return 0.0f;
-    return masking(wo, alpha) * std::max(0.0f, glm::dot(wo, h)) * distribution(h, alpha) / wo.z;
+    return pdf_visible_normal(wo, h, glm::vec2(alpha));
 }
 
 namespace {

@@ -5,28 +5,36 @@
 
 namespace glint {
 
-/// The isotropic GGX (Trowbridge-Reitz) microfacet distribution with height-correlated Smith
-/// masking-shadowing, as glTF's Appendix B specifies. Directions are in the local shading frame
-/// (+Z = normal) and unit length. `alpha` is the GGX width: glTF's roughness squared.
+/// The GGX (Trowbridge-Reitz) microfacet distribution with height-correlated Smith
+/// masking-shadowing, as glTF's Appendix B and KHR_materials_anisotropy specify. Directions are
+/// in the local shading frame (+Z = normal, +X = the anisotropy direction) and unit length.
+/// `alpha` is the GGX width: glTF's roughness squared. The anisotropic overloads take the widths
+/// along +X and +Y as a glm::vec2 (both > 0); the isotropic ones are those with x == y.
 namespace ggx {
 
 /// D(h): the density of microfacet normals h, per steradian of projected area.
+float distribution(const glm::vec3& h, glm::vec2 alpha);
 float distribution(const glm::vec3& h, float alpha);
 
 /// Smith's Lambda(w), from which G1 = 1 / (1 + Lambda) and G2 = 1 / (1 + Lambda_o + Lambda_i).
+float lambda(const glm::vec3& w, glm::vec2 alpha);
 float lambda(const glm::vec3& w, float alpha);
 
 /// G1(w): the fraction of microfacets visible from w.
+float masking(const glm::vec3& w, glm::vec2 alpha);
 float masking(const glm::vec3& w, float alpha);
 
 /// G2(wo, wi), height-correlated: the fraction visible from both directions.
+float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, glm::vec2 alpha);
 float masking_shadowing(const glm::vec3& wo, const glm::vec3& wi, float alpha);
 
 /// A microfacet normal drawn from the distribution of normals visible from wo (wo.z > 0), by
 /// Dupuy and Benyoub's spherical-cap method (2023). Its density is pdf_visible_normal().
+glm::vec3 sample_visible_normal(const glm::vec3& wo, glm::vec2 alpha, glm::vec2 u);
 glm::vec3 sample_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 u);
 
 /// Density of sample_visible_normal()'s h: G1(wo) max(0, wo.h) D(h) / wo.z.
+float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, glm::vec2 alpha);
 float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha);
 
 /// E(mu, alpha): the directional albedo of the single-scattering GGX reflector with a perfect

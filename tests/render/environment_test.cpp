@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <vector>
 
+#include "render/chi_square.h"
 #include "render/equirect.h"
 #include "render/rng.h"
 #include "render/sampling.h"
@@ -160,29 +161,13 @@ void check_sampling(const Environment& env, const char* name, glm::ivec2 texels,
         const int j = std::clamp(int(uv.x * n_phi), 0, n_phi - 1);
         observed[i * n_phi + j] += 1.0;
     }
-    // Pool bins expected to get fewer than 5 samples, as the test requires.
-    double chi2 = 0, pooled_e = 0, pooled_o = 0;
-    int dof = -1;
-    for (std::size_t b = 0; b < expected.size(); ++b) {
-        if (expected[b] < 5.0) {
-            pooled_e += expected[b];
-            pooled_o += observed[b];
-            continue;
-        }
-        chi2 += (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
-        ++dof;
+    const ChiSquare c = chi_square(expected, observed);
+    if (c.pooled_expected < 5.0) {
+        EXPECT_LE(c.pooled_observed, 20.0)
+            << "samples where the pdf says there should be almost none";
     }
-    if (pooled_e >= 5.0) {
-        chi2 += (pooled_o - pooled_e) * (pooled_o - pooled_e) / pooled_e;
-        ++dof;
-    } else {
-        EXPECT_LE(pooled_o, 20.0) << "samples where the pdf says there should be almost none";
-    }
-    if (dof == 0) return;  // All samples belong in one bin: the pooled check above covers it.
-    // Wilson-Hilferty: the cube root of chi2 / dof is about normal; z > 5 is p < 3e-7.
-    const double k = dof;
-    const double z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
-    EXPECT_LT(z, 5.0) << "chi2 " << chi2 << " with " << dof << " degrees of freedom";
+    if (c.dof == 0) return;  // All samples belong in one bin: the pooled check above covers it.
+    EXPECT_LT(c.z(), 5.0) << "chi2 " << c.statistic << " with " << c.dof << " degrees of freedom";
 }
 
 TEST(Environment, BlackHasNothingToSample) {
