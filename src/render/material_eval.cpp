@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "render/anisotropy.h"
 #include "scene/texture.h"
 
 namespace glint {
@@ -103,6 +104,17 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float fo
         // Without its own map the coat is smooth: the base's normal map does not apply to it.
         p.clearcoat_normal = mapped_normal(scene, m.clearcoat_normal_texture,
                                            m.clearcoat_normal_scale, s, footprint);
+    }
+    if (m.anisotropy_strength > 0.0f) {
+        const glm::vec3 texel =
+            m.anisotropy_texture.texture < 0
+                ? default_anisotropy_texel
+                : glm::vec3(lookup(scene, m.anisotropy_texture, s, one, footprint));
+        const Anisotropy a = anisotropy(m.anisotropy_strength, m.anisotropy_rotation, texel);
+        const glm::vec3 t = glm::vec3(s.tangent);
+        const glm::vec3 b = glm::cross(s.shading_normal, t) * s.tangent.w;
+        p.anisotropy = a.strength;
+        p.anisotropy_direction = anisotropy_direction(a.direction, t, b, p.normal);
     }
     if (m.sheen_color_factor != glm::vec3(0.0f)) {
         // Colour in RGB, roughness in A (KHR_materials_sheen).

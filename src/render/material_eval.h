@@ -34,6 +34,10 @@ struct ShadingParams {
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
     glm::vec3 clearcoat_normal{0.0f, 0.0f, 1.0f};
+    // KHR_materials_anisotropy: strength in [0, 1] (0 = isotropic) and the unit world-space
+    // direction along which the GGX lobes widen, in the tangent plane.
+    float anisotropy = 0.0f;
+    glm::vec3 anisotropy_direction{1.0f, 0.0f, 0.0f};
     // KHR_materials_sheen (black = no sheen).
     glm::vec3 sheen_color{0.0f};
     float sheen_roughness = 0.0f;

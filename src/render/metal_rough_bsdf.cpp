@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "render/anisotropy.h"
 #include "render/fresnel.h"
 #include "render/microfacet.h"
 
@@ -31,17 +32,35 @@ glm::vec3 mirror_through_surface(const glm::vec3& w) {
     return {w.x, w.y, -w.z};
 }
 
+/// The shading frame: +X along the anisotropy direction where KHR_materials_anisotropy
+/// gives one (made orthogonal to this normal, which may be the flipped or geometric one).
+Frame shading_frame(const ShadingParams& p, const glm::vec3& normal) {
+    if (!(p.anisotropy > 0.0f)) return Frame(normal);
+    const glm::vec3 along =
+        p.anisotropy_direction - normal * glm::dot(normal, p.anisotropy_direction);
+    const float len = glm::length(along);
+    return len > 1e-6f ? anisotropic_frame(normal, along / len) : Frame(normal);
+}
+
+/// The GGX widths (along +X, along +Y) from the perceptual roughness and the anisotropy.
+glm::vec2 ggx_widths(const ShadingParams& p) {
+    const float r = std::clamp(p.roughness, 0.0f, 1.0f);
+    const AnisotropicRoughness a =
+        anisotropic_roughness(r * r, std::clamp(p.anisotropy, 0.0f, 1.0f));
+    return {a.along, a.across};
+}
+
 }  // namespace
 
 MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, const glm::vec3& wo)
-    : frame_(normal),
+    : frame_(shading_frame(p, normal)),
       wo_(frame_.to_local(wo)),
       base_color_(glm::clamp(p.base_color, 0.0f, 1.0f)),
       metallic_(std::clamp(p.metallic, 0.0f, 1.0f)),
       transmission_(std::clamp(p.transmission, 0.0f, 1.0f)),
       specular_weight_(std::clamp(p.specular, 0.0f, 1.0f)),
-      alpha_(std::clamp(p.roughness, 0.0f, 1.0f) * std::clamp(p.roughness, 0.0f, 1.0f)),
-      delta_(alpha_ < delta_alpha) {
+      alpha_(ggx_widths(p)),
+      delta_(std::max(alpha_.x, alpha_.y) < delta_alpha) {
     dielectric_f0_ = glm::min(dielectric_f0(p.ior) * glm::max(p.specular_color, 0.0f), 1.0f);
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
 
@@ -52,7 +71,7 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
         multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
                                                       schlick_average(dielectric_f0_), e_avg);
         multiple_metal_ = ggx::multiple_scattering_fresnel(schlick_average(base_color_), e_avg);
-        single = ggx::directional_albedo(c, alpha_);
+        single = ggx::directional_albedo(c, ggx::projected_width(wo_, alpha_));
     }
     // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
     // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
@@ -115,7 +134,7 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     const float ggx = delta_ ? 0.0f
                              : ggx::distribution(h, alpha_) *
                                    ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
-    const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_.z, wr.z, alpha_);
+    const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_, wr, alpha_);
     const float under = under_weight(c, ms);
     if (!reflected) return under * transmission_ * base_color_ * ggx;
     const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);

@@ -23,7 +23,8 @@ namespace glint {
 /// The dielectric's multiple-scattering lobe is part of its specular layer: the base beneath
 /// receives, per pair of directions, what the layer's single and multiple scattering leave, so
 /// a white dielectric reflects no more than a white single-scattering one does.
-/// Roughness near 0 becomes a delta (mirror) lobe.
+/// Roughness near 0 becomes a delta (mirror) lobe. KHR_materials_anisotropy stretches the GGX
+/// lobes along its direction (the frame's +X), widening alpha there to mix(alpha, 1, s^2).
 /// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
 /// other side without bending, spread by the GGX lobe mirrored through the surface.
 class MetalRoughBsdf {
@@ -65,8 +66,8 @@ class MetalRoughBsdf {
     glm::vec3 base_color_;
     float metallic_, transmission_, specular_weight_;
     glm::vec3 dielectric_f0_;
-    float alpha_;
-    bool delta_;  ///< The GGX lobes are mirrors.
+    glm::vec2 alpha_;  ///< GGX widths along the frame's +X and +Y (equal unless anisotropic).
+    bool delta_;       ///< The GGX lobes are mirrors.
     /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the
     /// specular weight.
     glm::vec3 multiple_dielectric_{0.0f}, multiple_metal_{0.0f};

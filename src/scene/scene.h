@@ -94,6 +94,11 @@ struct Material {
     float sheen_roughness_factor = 0.0f;
     TextureRef sheen_roughness_texture;  ///< Linear; A = sheen roughness.
 
+    // KHR_materials_anisotropy: GGX lobes widened along a direction in the tangent plane.
+    float anisotropy_strength = 0.0f;  ///< 0 = isotropic.
+    float anisotropy_rotation = 0.0f;  ///< Radians, counter-clockwise from the tangent.
+    TextureRef anisotropy_texture;     ///< Linear; RG = direction, B = strength.
+
     /// The KHR_* extensions this material uses that glint reads, for `glint info`.
     std::vector<std::string> extensions;
 };

@@ -1,0 +1,107 @@
+// KHR_materials_anisotropy in the metallic-roughness BSDF: strength 0 is isotropic GGX, and the
+// stretched lobes sample, evaluate and conserve energy as the isotropic ones do.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/bsdf.h"
+#include "render/bsdf_test_helpers.h"
+#include "render/rng.h"
+
+namespace glint {
+namespace {
+
+const glm::vec3 up(0, 0, 1);
+
+ShadingParams anisotropic(float metallic, float roughness, float strength,
+                          glm::vec3 along = glm::vec3(1, 0, 0)) {
+    ShadingParams p;
+    p.base_color = glm::vec3(0.9f, 0.7f, 0.4f);
+    p.metallic = metallic;
+    p.roughness = roughness;
+    p.anisotropy = strength;
+    p.anisotropy_direction = along;
+    return p;
+}
+
+TEST(AnisotropicBsdf, StrengthZeroIsIsotropicBitForBit) {
+    ShadingParams iso = anisotropic(0.5f, 0.4f, 0.0f);
+    ShadingParams turned = anisotropic(0.5f, 0.4f, 0.0f, glm::normalize(glm::vec3(1, 1, 0)));
+    const glm::vec3 wo = direction(0.6f, 1.0f);
+    const Bsdf a(iso, up, wo), b(turned, up, wo);
+    Rng rng(3, 5, 7, 9);
+    for (int i = 0; i < 500; ++i) {
+        const glm::vec3 wi = sample_uniform_sphere({rng.next_float(), rng.next_float()});
+        ASSERT_EQ(a.eval(wi), b.eval(wi));
+        ASSERT_EQ(a.pdf(wi), b.pdf(wi));
+    }
+}
+
+TEST(AnisotropicBsdf, SamplingEvaluationAndDensityAgree) {
+    const glm::vec3 diagonal = glm::normalize(glm::vec3(1, 2, 0));
+    for (float metallic : {0.0f, 1.0f})
+        for (float strength : {0.5f, 1.0f})
+            for (float roughness : {0.2f, 0.6f})
+                for (float c : {0.3f, 0.9f}) {
+                    SCOPED_TRACE(testing::Message()
+                                 << "metallic " << metallic << " strength " << strength
+                                 << " roughness " << roughness << " cos " << c);
+                    const Bsdf bsdf(anisotropic(metallic, roughness, strength, diagonal), up,
+                                    direction(c));
+                    const Albedo a = albedo(bsdf);
+                    EXPECT_NEAR(a.pdf_integral, a.accepted, 0.04);
+                    for (int k = 0; k < 3; ++k) {
+                        EXPECT_NEAR(a.sampled[k], a.uniform[k], 0.03f * a.uniform[k] + 2e-3f);
+                        EXPECT_LE(a.sampled[k], 1.01f);
+                    }
+                }
+}
+
+TEST(AnisotropicBsdf, IsReciprocal) {
+    Rng rng(8, 6, 4, 2);
+    const glm::vec3 along = glm::normalize(glm::vec3(2, -1, 0));
+    for (float strength : {0.4f, 1.0f})
+        for (int i = 0; i < 100; ++i) {
+            const ShadingParams p = anisotropic(0.5f, 0.3f, strength, along);
+            const glm::vec3 a =
+                direction(0.05f + 0.95f * rng.next_float(), 6.3f * rng.next_float());
+            const glm::vec3 b =
+                direction(0.05f + 0.95f * rng.next_float(), 6.3f * rng.next_float());
+            const glm::vec3 fab = Bsdf(p, up, a).eval(b) / b.z;
+            const glm::vec3 fba = Bsdf(p, up, b).eval(a) / a.z;
+            for (int k = 0; k < 3; ++k) ASSERT_NEAR(fab[k], fba[k], 1e-4f * fab[k] + 1e-6f);
+        }
+}
+
+TEST(AnisotropicBsdf, WhiteMetalKeepsItsEnergy) {
+    // Strength 1 widens the lobe to alpha 1 along the direction while it stays 0.09 across;
+    // the multiple-scattering lobe, read per direction at the width of equal Lambda, must
+    // bring the white metal close to 1. Its known excess at full strength is pinned here, so
+    // that a better table shows as a change of this test.
+    for (float strength : {0.5f, 1.0f})
+        for (float c : {0.2f, 0.6f, 1.0f}) {
+            SCOPED_TRACE(testing::Message() << "strength " << strength << " cos " << c);
+            ShadingParams p = anisotropic(1.0f, 0.3f, strength);
+            p.base_color = glm::vec3(1.0f);
+            const Albedo a = albedo(Bsdf(p, up, direction(c, 0.7f)), 200000);
+            if (strength < 1.0f) {
+                EXPECT_NEAR(a.sampled.x, 1.0f, 0.03f);
+            } else {
+                EXPECT_GT(a.sampled.x, 0.98f);
+                EXPECT_LT(a.sampled.x, 1.07f);
+            }
+        }
+}
+
+TEST(AnisotropicBsdf, TheHighlightStretchesAcrossTheDirection) {
+    // Reflected light spreads in the plane of the direction: for a view along +Z, a light tilted
+    // along the anisotropy direction keeps more of the highlight than one tilted across it.
+    const Bsdf bsdf(anisotropic(1.0f, 0.2f, 1.0f), up, up);
+    const float along = bsdf.eval(glm::normalize(glm::vec3(0.5f, 0, 1))).x;
+    const float across = bsdf.eval(glm::normalize(glm::vec3(0, 0.5f, 1))).x;
+    EXPECT_GT(along, 5.0f * across);
+}
+
+}  // namespace
+}  // namespace glint
