@@ -33,7 +33,7 @@ add_library(glint_scene
   scene/gltf_draco.cpp scene/gltf_meshopt.cpp scene/gltf_extensions.cpp
   scene/gltf_attribute_types.cpp scene/gltf_instancing.cpp scene/gltf_nodes.cpp
   scene/gltf_morph_targets.cpp scene/gltf_skins.cpp scene/keyframes.cpp scene/gltf_animation.cpp
-  scene/tangents.cpp)
+  scene/tangents.cpp scene/gltf_variants.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image
                       PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer
                               nlohmann_json::nlohmann_json)
@@ -44,7 +44,7 @@ add_library(glint_render
   render/debug_integrator.cpp render/bsdf.cpp render/microfacet.cpp render/parallel.cpp
   render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
   render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp
-  render/pixel_accumulator.cpp)
+  render/pixel_accumulator.cpp render/specular_glossiness.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)

@@ -35,7 +35,8 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
            render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp
            render/film_render_test.cpp render/pixel_accumulator_test.cpp
-           render/loaded_scene_test.cpp render/framing_test.cpp render/studio_test.cpp)
+           render/loaded_scene_test.cpp render/framing_test.cpp render/studio_test.cpp
+           render/specular_glossiness_test.cpp)
 target_link_libraries(render_test PRIVATE glint_render)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/exr_parts_test.cpp)
 target_link_libraries(image_test PRIVATE glint_image)
@@ -51,7 +52,7 @@ glint_test(scene_test scene/gltf_file_test.cpp scene/gltf_accessors_test.cpp
            scene/gltf_draco_test.cpp scene/gltf_meshopt_test.cpp scene/gltf_textures_test.cpp
            scene/gltf_quantization_test.cpp scene/gltf_skin_test.cpp scene/gltf_morph_test.cpp
            scene/gltf_animation_test.cpp scene/keyframes_test.cpp
-           scene/texture_test.cpp scene/tangents_test.cpp)
+           scene/texture_test.cpp scene/tangents_test.cpp scene/gltf_variants_test.cpp)
 target_link_libraries(scene_test PRIVATE glint_scene meshoptimizer::meshoptimizer
                       nlohmann_json::nlohmann_json)
 # Golden images: one CTest per case of tests/golden/manifest.json, each `glint check --case`;

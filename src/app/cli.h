@@ -67,6 +67,7 @@ struct RenderArgs {
     int turntable = 0;                  ///< --turntable N: N views orbiting the model; 0 = off.
     std::optional<double> anim_time;    ///< --anim-time: seconds into the animation; unset = off.
     std::string animation;              ///< --animation: index, name or "all"; empty = 0.
+    std::string variant;                ///< --variant: KHR_materials_variants name or index.
 };
 
 /// The --spp cap when --noise or --time is given without --spp.

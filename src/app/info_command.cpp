@@ -37,7 +37,7 @@ const char* alpha_mode(AlphaMode m) {
 /// "base colour tex, normal map (scale 1), ior 1.45, transmission 1 (thin-walled), double-sided".
 std::string material_features(const Material& m) {
     std::vector<std::string> f;
-    char buf[96];
+    char buf[160];
     auto add = [&](const char* fmt, auto... args) {
         std::snprintf(buf, sizeof buf, fmt, args...);
         f.emplace_back(buf);
@@ -61,6 +61,20 @@ std::string material_features(const Material& m) {
             m.transmission_texture.texture >= 0 ? " tex" : "",
             m.thin_walled() ? "thin-walled" : "volume");
     if (!m.thin_walled()) add("thickness %g", m.thickness_factor);
+    if (m.clearcoat_factor > 0.0f)
+        add("clearcoat %g%s, coat roughness %g%s%s", m.clearcoat_factor,
+            m.clearcoat_texture.texture >= 0 ? " tex" : "", m.clearcoat_roughness_factor,
+            m.clearcoat_roughness_texture.texture >= 0 ? " tex" : "",
+            m.clearcoat_normal_texture.texture >= 0 ? ", coat normal map" : "");
+    if (m.sheen_color_factor != glm::vec3(0.0f))
+        add("sheen (%g, %g, %g)%s, sheen roughness %g%s", m.sheen_color_factor.r,
+            m.sheen_color_factor.g, m.sheen_color_factor.b,
+            m.sheen_color_texture.texture >= 0 ? " tex" : "", m.sheen_roughness_factor,
+            m.sheen_roughness_texture.texture >= 0 ? " tex" : "");
+    if (const auto& sg = m.specular_glossiness)
+        add("specular-glossiness: specular (%g, %g, %g), glossiness %g%s", sg->specular_factor.r,
+            sg->specular_factor.g, sg->specular_factor.b, sg->glossiness_factor,
+            sg->specular_glossiness_texture.texture >= 0 ? " tex" : "");
     if (m.alpha_mode != AlphaMode::opaque) add("%s", alpha_mode(m.alpha_mode));
     if (m.double_sided) add("double-sided");
     if (m.unlit) add("unlit");
@@ -123,9 +137,11 @@ void add_info_options(CLI::App& info, InfoArgs& i) {
 int run_info(const InfoArgs& args) {
     Scene scene;
     try {
-        scene = load_gltf(
-            args.scene,
-            {.scene = args.scene_index, .anim_time = {}, .animation = {}, .memory_budget = 0});
+        scene = load_gltf(args.scene, {.scene = args.scene_index,
+                                       .anim_time = {},
+                                       .animation = {},
+                                       .variant = {},
+                                       .memory_budget = 0});
     } catch (const Error&) {
         if (describe_unloadable(args.scene)) return 0;
         throw;
@@ -181,6 +197,9 @@ int run_info(const InfoArgs& args) {
             std::printf("    %zu: '%s' cannot be played: %s\n", i, a.name.c_str(),
                         a.problem.c_str());
     }
+    std::printf("  variants    %zu\n", scene.variants.size());
+    for (std::size_t i = 0; i < scene.variants.size(); ++i)
+        std::printf("    %zu: '%s'\n", i, scene.variants[i].c_str());
     if (scene.bounds.empty()) {
         std::printf("  bounds      (empty)\n");
     } else {

@@ -136,8 +136,11 @@ std::optional<glm::vec3> background_radiance(const RenderArgs& args) {
 int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     StageTimes stages;
     stages.start("load");
-    const Scene scene =
-        load_gltf(args.scene, {args.scene_index, args.anim_time, args.animation, 0});
+    const Scene scene = load_gltf(args.scene, {.scene = args.scene_index,
+                                               .anim_time = args.anim_time,
+                                               .animation = args.animation,
+                                               .variant = args.variant,
+                                               .memory_budget = 0});
     for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
 
     const CameraSpec* scene_camera =

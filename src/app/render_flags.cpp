@@ -299,6 +299,14 @@ constexpr RenderFlag table[] = {
                         "Which animation --anim-time plays: index, name, or all (default 0)")
              ->needs(cli.get_option("--anim-time"));
      }},
+    {"variant", Type::string_or_integer, "glint:variant",
+     [](const RenderArgs& r, glm::ivec2) { return r.variant.empty() ? "none" : r.variant; },
+     "beach", "",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--variant", r.variant,
+                        "Which KHR_materials_variants variant to render: name or index (default: "
+                        "none, each primitive's own material)");
+     }},
     {"format", Type::none, "", nullptr, "exr", "-o batch/",
      [](CLI::App& cli, RenderArgs& r) {
          cli.add_option("--format", r.format,

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "scene/gltf_accessors.h"
+#include "scene/gltf_choice.h"
 
 namespace glint::gltf {
 namespace {
@@ -17,8 +19,7 @@ struct Invalid {
 
 /// "animation 2 'Walk'", as messages name an animation.
 std::string animation_name(const tinygltf::Model& model, int a) {
-    const std::string& name = model.animations[std::size_t(a)].name;
-    return "animation " + std::to_string(a) + (name.empty() ? "" : " '" + name + "'");
+    return item_name("animation", std::size_t(a), model.animations[std::size_t(a)].name);
 }
 
 /// Values per key of each path (weights: the target mesh's morph target count).
@@ -141,17 +142,11 @@ std::vector<std::size_t> chosen(const Context& ctx, const std::vector<Animation>
         return out;
     }
     const std::string wanted = choice.empty() ? "0" : choice;
-    const bool is_index =
-        std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; });
-    for (std::size_t a = 0; a < animations.size() && out.empty(); ++a)
-        if (is_index ? wanted == std::to_string(a) : animations[a].name == wanted) out.push_back(a);
-    if (out.empty()) {
-        std::string known;
-        for (std::size_t a = 0; a < animations.size(); ++a)
-            known += (a ? ", " : "") + animation_name(ctx.model, int(a));
-        ctx.fail("animation '" + wanted + "' does not exist (" +
-                 (known.empty() ? "the file has no animations" : "the file has " + known) + ")");
-    }
+    std::vector<std::string> names;
+    for (const Animation& a : animations) names.push_back(a.name);
+    const std::optional<std::size_t> a = pick(names, wanted);
+    if (!a) ctx.fail(no_such_item("animation", wanted, names));
+    out.push_back(*a);
     return out;
 }
 

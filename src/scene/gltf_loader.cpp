@@ -19,6 +19,7 @@
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
 #include "scene/gltf_nodes.h"
+#include "scene/gltf_variants.h"
 #include "scene/gltf_vertex_transform.h"
 
 namespace glint {
@@ -419,6 +420,8 @@ Scene load_gltf(const fs::path& file, const LoadOptions& options) {
     scene.animations = gltf::describe_animations(animations);
     if (options.anim_time)
         gltf::pose_nodes(ctx, animations, options.animation, *options.anim_time, model);
+    scene.variants = gltf::variant_names(ctx);
+    gltf::apply_variant(ctx, scene.variants, options.variant, model);
     gltf::check_attribute_types(ctx);
     gltf::load_materials(ctx, scene);
     walk_nodes(ctx, scene_roots(ctx, options.scene), options.memory_budget, scene);

@@ -17,12 +17,16 @@ struct LoadOptions {
     std::optional<double> anim_time;
     /// With anim_time, which animation plays: an index, a name, or "all"; empty = 0.
     std::string animation;
+    /// KHR_materials_variants: the variant to render, by name or index; empty = none (each
+    /// primitive's own material).
+    std::string variant;
     /// Bytes the flattened scene may take; 0 = the memory the system has available.
     std::size_t memory_budget = 0;
 };
 
 /// Loads a .gltf or .glb file (told apart by content, not extension) and flattens the chosen
-/// scene into world space. Throws Error naming the file and the problem; recoverable oddities
+/// scene into world space. Throws Error naming the file and the problem (UsageError for a
+/// variant the file does not have); recoverable oddities
 /// (skipped primitives, unreadable optional textures) are recorded in Scene::warnings.
 Scene load_gltf(const std::filesystem::path& file, const LoadOptions& options = {});
 

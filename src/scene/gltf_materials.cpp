@@ -1,5 +1,6 @@
 #include "scene/gltf_materials.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/gltf_json.h"
@@ -66,12 +67,113 @@ float checked_factor(const Context& ctx, const tinygltf::Value& ext, const char*
     return fallback;
 }
 
-/// The material extensions glint reads (see supported_extensions in gltf_loader.cpp); each one
+/// Factors a layer extension bounds to [0, 1]: out of range is clamped (the clamped ones are
+/// named in one warning per material), anything but a finite number is an error.
+class UnitFactors {
+  public:
+    UnitFactors(const Context& ctx, const std::string& who) : ctx_(ctx), who_(who) {}
+
+    /// ext[key] in [0, 1], or `fallback` when the key is absent.
+    float get(const tinygltf::Value& ext, const char* key, float fallback) {
+        const tinygltf::Value& v = member(ext, key);
+        return v.Type() == tinygltf::NULL_TYPE ? fallback : checked(v, key);
+    }
+
+    /// ext[key], N numbers each in [0, 1], or `fallback` when the key is absent.
+    template <int N>
+    glm::vec<N, float> get(const tinygltf::Value& ext, const char* key,
+                           glm::vec<N, float> fallback) {
+        const tinygltf::Value& v = member(ext, key);
+        if (v.Type() == tinygltf::NULL_TYPE) return fallback;
+        if (!v.IsArray() || v.ArrayLen() != N)
+            ctx_.fail(who_ + ": " + key + " must be an array of " + std::to_string(N) + " numbers");
+        glm::vec<N, float> out;
+        for (int i = 0; i < N; ++i)
+            out[i] = checked(v.Get(i), std::string(key) + "[" + std::to_string(i) + "]");
+        return out;
+    }
+
+    /// The one warning naming every factor clamped so far, if any.
+    void warn() const {
+        if (!clamped_.empty()) ctx_.warn(who_ + ": " + clamped_ + " (the range is [0, 1])");
+    }
+
+  private:
+    float checked(const tinygltf::Value& v, const std::string& key) {
+        const double d = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+        if (!std::isfinite(d)) ctx_.fail(who_ + ": " + key + " must be a finite number");
+        const float f = std::clamp(float(d), 0.0f, 1.0f);
+        if (f != float(d))
+            clamped_ +=
+                (clamped_.empty() ? "" : ", ") + key + " " + number(d) + " clamped to " + number(f);
+        return f;
+    }
+
+    const Context& ctx_;
+    const std::string& who_;
+    std::string clamped_;
+};
+
+/// KHR_materials_clearcoat: weight (R), roughness (G) and the coat's own normal map.
+void read_clearcoat(TextureTable& textures, const tinygltf::Value& ext, const std::string& who,
+                    UnitFactors& factors, Material& out) {
+    out.clearcoat_factor = factors.get(ext, "clearcoatFactor", 0.0f);
+    out.clearcoat_texture = texture_ref(textures, ext, "clearcoatTexture", false, who);
+    out.clearcoat_roughness_factor = factors.get(ext, "clearcoatRoughnessFactor", 0.0f);
+    out.clearcoat_roughness_texture =
+        texture_ref(textures, ext, "clearcoatRoughnessTexture", false, who);
+    out.clearcoat_normal_texture = texture_ref(textures, ext, "clearcoatNormalTexture", false, who);
+    out.clearcoat_normal_scale =
+        number_or(member(member(ext, "clearcoatNormalTexture"), "scale"), 1.0f);
+}
+
+/// KHR_materials_sheen: colour (RGB, sRGB) and roughness (A).
+void read_sheen(TextureTable& textures, const tinygltf::Value& ext, const std::string& who,
+                UnitFactors& factors, Material& out) {
+    out.sheen_color_factor = factors.get(ext, "sheenColorFactor", glm::vec3(0.0f));
+    out.sheen_color_texture = texture_ref(textures, ext, "sheenColorTexture", true, who);
+    out.sheen_roughness_factor = factors.get(ext, "sheenRoughnessFactor", 0.0f);
+    out.sheen_roughness_texture = texture_ref(textures, ext, "sheenRoughnessTexture", false, who);
+}
+
+/// KHR_materials_pbrSpecularGlossiness, which replaces the metallic-roughness model: its
+/// diffuse becomes the base colour,
+/// whose alpha it also is; specular and glossiness stay per texel (SpecularGlossiness).
+void read_specular_glossiness(TextureTable& textures, const tinygltf::Value& ext,
+                              const std::string& who, UnitFactors& factors, Material& out) {
+    SpecularGlossiness sg;
+    out.base_color_factor = factors.get(ext, "diffuseFactor", glm::vec4(1.0f));
+    out.base_color_texture = texture_ref(textures, ext, "diffuseTexture", true, who);
+    sg.specular_factor = factors.get(ext, "specularFactor", glm::vec3(1.0f));
+    sg.glossiness_factor = factors.get(ext, "glossinessFactor", 1.0f);
+    sg.specular_glossiness_texture =
+        texture_ref(textures, ext, "specularGlossinessTexture", true, who);
+    // What `glint info` shows; shading converts per point (render/specular_glossiness.h).
+    out.metallic_factor = 0.0f;
+    out.roughness_factor = 1.0f - sg.glossiness_factor;
+    out.specular_glossiness = sg;
+}
+
+/// The material extensions glint reads (see the supported list in gltf_extensions.cpp); each one
 /// present is recorded in out.extensions.
 void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf::Material& m,
                      const std::string& who, Material& out) {
+    UnitFactors factors(ctx, who);
+    const auto sg = m.extensions.find("KHR_materials_pbrSpecularGlossiness");
+    const bool spec_gloss = sg != m.extensions.end();
     for (const auto& [name, ext] : m.extensions) {
-        if (name == "KHR_materials_emissive_strength") {
+        if (spec_gloss && (name == "KHR_materials_ior" || name == "KHR_materials_specular")) {
+            // Its own F0 is the specular colour: these would change it.
+            ctx.warn(who + ": " + name + " is ignored beside KHR_materials_pbrSpecularGlossiness");
+            continue;
+        }
+        if (name == "KHR_materials_pbrSpecularGlossiness") {
+            read_specular_glossiness(textures, ext, who, factors, out);
+        } else if (name == "KHR_materials_clearcoat") {
+            read_clearcoat(textures, ext, who, factors, out);
+        } else if (name == "KHR_materials_sheen") {
+            read_sheen(textures, ext, who, factors, out);
+        } else if (name == "KHR_materials_emissive_strength") {
             out.emissive_strength = checked_factor(ctx, ext, "emissiveStrength", 1.0f, who);
         } else if (name == "KHR_materials_unlit") {
             out.unlit = true;
@@ -113,6 +215,7 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
         }
         out.extensions.push_back(name);
     }
+    factors.warn();
 }
 
 }  // namespace
@@ -126,14 +229,17 @@ void load_materials(const Context& ctx, Scene& scene) {
         const auto& pbr = m.pbrMetallicRoughness;
         Material out;
         out.name = m.name;
-        if (pbr.baseColorFactor.size() == 4)
-            out.base_color_factor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1],
-                                     pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
-        out.base_color_texture = texture_ref(textures, pbr.baseColorTexture, true, who);
-        out.metallic_factor = float(pbr.metallicFactor);
-        out.roughness_factor = float(pbr.roughnessFactor);
-        out.metallic_roughness_texture =
-            texture_ref(textures, pbr.metallicRoughnessTexture, false, who);
+        // Specular-glossiness replaces this model; its textures are not even decoded then.
+        if (!m.extensions.count("KHR_materials_pbrSpecularGlossiness")) {
+            if (pbr.baseColorFactor.size() == 4)
+                out.base_color_factor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1],
+                                         pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
+            out.base_color_texture = texture_ref(textures, pbr.baseColorTexture, true, who);
+            out.metallic_factor = float(pbr.metallicFactor);
+            out.roughness_factor = float(pbr.roughnessFactor);
+            out.metallic_roughness_texture =
+                texture_ref(textures, pbr.metallicRoughnessTexture, false, who);
+        }
         const auto& normal = m.normalTexture;
         out.normal_texture =
             texture_ref(textures, normal.index, normal.texCoord, normal.extensions, false, who);
@@ -151,10 +257,15 @@ void load_materials(const Context& ctx, Scene& scene) {
         out.alpha_cutoff = float(m.alphaCutoff);
         out.double_sided = m.doubleSided;
         read_extensions(ctx, textures, m, who, out);
-        for (const TextureRef* t :
-             {&out.base_color_texture, &out.emissive_texture, &out.metallic_roughness_texture,
-              &out.normal_texture, &out.occlusion_texture, &out.specular_texture,
-              &out.specular_color_texture, &out.transmission_texture})
+        const TextureRef none;
+        const TextureRef& specular_glossiness =
+            out.specular_glossiness ? out.specular_glossiness->specular_glossiness_texture : none;
+        for (const TextureRef* t : std::initializer_list<const TextureRef*>{
+                 &out.base_color_texture, &out.emissive_texture, &out.metallic_roughness_texture,
+                 &out.normal_texture, &out.occlusion_texture, &out.specular_texture,
+                 &out.specular_color_texture, &out.transmission_texture, &out.clearcoat_texture,
+                 &out.clearcoat_roughness_texture, &out.clearcoat_normal_texture,
+                 &out.sheen_color_texture, &out.sheen_roughness_texture, &specular_glossiness})
             if (t->texture >= 0 && (t->texcoord < 0 || t->texcoord > 1))
                 ctx.warn(who + ": TEXCOORD_" + std::to_string(t->texcoord) +
                          " is not supported; TEXCOORD_0 used");

@@ -56,11 +56,15 @@ void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t v
     if (!attr.empty()) check_vertex_count(ctx, attr.size(), vertices, who, name);
 }
 
-/// The normal map of glTF material `material`, or none (also for the default material).
+/// The normal map of glTF material `material` (else its clearcoat's), or none (also for the
+/// default material). A primitive has one tangent frame: with both maps, the base map's UVs
+/// define it.
 const TextureRef* normal_map(const std::vector<Material>& materials, int material) {
     if (material < 0 || std::size_t(material) + 1 >= materials.size()) return nullptr;
-    const TextureRef& ref = materials[material].normal_texture;
-    return ref.texture >= 0 ? &ref : nullptr;
+    const Material& m = materials[material];
+    for (const TextureRef* ref : {&m.normal_texture, &m.clearcoat_normal_texture})
+        if (ref->texture >= 0) return ref;
+    return nullptr;
 }
 
 /// Per-vertex tangents for the normal map's UVs as the lookup sees them, after

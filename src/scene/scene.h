@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,16 @@ struct TextureRef {
 };
 
 enum class AlphaMode { opaque, mask, blend };
+
+/// KHR_materials_pbrSpecularGlossiness's specular and glossiness (its diffuse is the material's
+/// base colour). Textures multiply factors per texel, so the conversion to metallic-roughness
+/// happens per shading point (render/specular_glossiness.h).
+struct SpecularGlossiness {
+    glm::vec3 specular_factor{1.0f};  ///< Linear F0.
+    float glossiness_factor = 1.0f;   ///< 1 = mirror; roughness = 1 - glossiness.
+    /// Decoded as sRGB, which leaves alpha linear: RGB = specular (now linear), A = glossiness.
+    TextureRef specular_glossiness_texture;
+};
 
 /// A glTF metallic-roughness material; factors are linear, textures already decoded to linear.
 struct Material {
@@ -93,6 +104,11 @@ struct Material {
     TextureRef sheen_color_texture;  ///< sRGB, decoded to linear; RGB = sheen colour.
     float sheen_roughness_factor = 0.0f;
     TextureRef sheen_roughness_texture;  ///< Linear; A = sheen roughness.
+
+    /// KHR_materials_pbrSpecularGlossiness (archived): set when the material uses it. The loader
+    /// then puts its diffuse into base_color_factor and base_color_texture, metallic 0, and
+    /// ignores pbrMetallicRoughness, KHR_materials_ior and KHR_materials_specular.
+    std::optional<SpecularGlossiness> specular_glossiness;
 
     /// The KHR_* extensions this material uses that glint reads, for `glint info`.
     std::vector<std::string> extensions;
@@ -200,7 +216,9 @@ struct Scene {
     Aabb bounds;
     SceneStats stats;
     std::vector<AnimationInfo> animations;  ///< The file's, whether or not one was played.
-    std::vector<std::string> warnings;      ///< Everything skipped, one line each.
+    /// KHR_materials_variants' names, in order ("" for an unnamed one), whichever was chosen.
+    std::vector<std::string> variants;
+    std::vector<std::string> warnings;  ///< Everything skipped, one line each.
 
     /// The corners of triangle i.
     Triangle triangle(std::size_t i) const {

@@ -98,7 +98,7 @@ expect 0 '^  extensions  5 \(1 required, 1 not supported\)$' -- info "$data/mate
 expect 0 '^    KHR_materials_transmission  required  supported$' -- info "$data/material_extensions.gltf"
 expect 0 '^    EXT_glint_unknown           used      not supported$' -- info "$data/material_extensions.gltf"
 # A file that requires an extension glint does not read is described, not refused.
-expect 0 '^  cannot render: required extension KHR_materials_pbrSpecularGlossiness is not supported$' -- info "$data/bad/required_extension.gltf"
+expect 0 '^  cannot render: required extension KHR_techniques_webgl is not supported$' -- info "$data/bad/required_extension.gltf"
 expect 0 "^    0: 'everything' metallic 0.5, roughness 0.8, metallic-roughness tex, normal map \(scale 0.5\), occlusion \(strength 0.25\), ior 1.33, specular 0.5 tex, colour \(1, 0.5, 0.25\) tex, transmission 0.75 tex \(volume\), thickness 0.2$" -- info "$data/material_extensions.gltf"
 expect 0 "^    1: 'thin_glass' .*transmission 1 \(thin-walled\)$" -- info "$data/material_extensions.gltf"
 expect 0 '^  extensions  \(none\)$' -- info "$data/triangle_datauri.gltf"
@@ -133,7 +133,7 @@ fatal bad/index_count_huge.gltf 'accessor 2: needs bytes 0 to 1073741820 of buff
 fatal bad/missing_bin.gltf 'File not found : missing_bin.bin'
 fatal bad/two_parents.gltf 'node 3 has two parents, nodes 1 and 2'
 fatal bad/camera_xmag_zero.gltf 'camera 0: orthographic xmag 0 must be finite and non-zero'
-fatal bad/required_extension.gltf 'required extension KHR_materials_pbrSpecularGlossiness is not supported'
+fatal bad/required_extension.gltf 'required extension KHR_techniques_webgl is not supported'
 
 # A recoverable case warns (once), renders the good triangles and drops no NaN samples.
 recoverable() { # recoverable NAME TRIANGLES [WARNING]
@@ -184,5 +184,16 @@ has "^  animations  4$"
 "$glint" render "$anim" -o t1.exr --res 48x32 --spp 2 -q --anim-time 1.5 --animation all &&
   ! idiff -a -fail 0 -warn 0 still.exr t1.exr >/dev/null 2>&1 && pass ||
   fail "--anim-time 1.5 did not change the image"
+
+# Material variants (tests/data/gltf/variants.gltf): info lists them, an unknown one is a usage
+# error naming the file and listing them, and choosing one changes the materials.
+var=$data/variants.gltf
+expect 2 "variants.gltf: variant 'green' does not exist \(the file has variant 0 'red', variant 1 'blue', variant 2\)" -- render "$var" -o v.png --variant green
+[ -e v.png ] && fail "a render of an unknown variant left v.png behind" || pass
+expect 0 "^  variants    3$" -- info "$var"
+has "^    1: 'blue'$"
+expect 1 "variant_index_missing.gltf: mesh 0 primitive 0: KHR_materials_variants mapping 0: variant 3 does not exist" -- render "$data/bad/variant_index_missing.gltf" -o v.png
+"$glint" render "$var" -o v.png --res 8x8 --spp 1 -q --variant blue && [ -s v.png ] && pass ||
+  fail "--variant blue did not render"
 
 finish

@@ -566,6 +566,121 @@ def material_extensions():
     g.write_datauri("material_extensions.gltf")
 
 
+def layered_materials():
+    # KHR_materials_clearcoat and KHR_materials_sheen on material_ext_2x2.png: every slot reads
+    # it as data but sheenColorTexture (sRGB).
+    g = Gltf()
+    g.doc["extensionsUsed"] = ["KHR_materials_clearcoat", "KHR_materials_sheen"]
+    g.doc["images"] = [{"uri": "material_ext_2x2.png"}]
+    g.doc["textures"] = [{"source": 0}]
+    tex = {"index": 0}
+    g.doc["materials"] = [
+        {"name": "coated_velvet",
+         "extensions": {
+             "KHR_materials_clearcoat": {
+                 "clearcoatFactor": 0.75, "clearcoatTexture": tex,
+                 "clearcoatRoughnessFactor": 0.25, "clearcoatRoughnessTexture": tex,
+                 "clearcoatNormalTexture": {"index": 0, "scale": 0.5}},
+             "KHR_materials_sheen": {
+                 "sheenColorFactor": [0.5, 0.25, 1], "sheenColorTexture": tex,
+                 "sheenRoughnessFactor": 0.5, "sheenRoughnessTexture": tex}}},
+        {"name": "out_of_range",
+         "extensions": {
+             "KHR_materials_clearcoat": {"clearcoatFactor": 2, "clearcoatRoughnessFactor": -0.5},
+             "KHR_materials_sheen": {"sheenColorFactor": [1.5, 0.5, -1],
+                                     "sheenRoughnessFactor": 3}}},
+        {"name": "coat_normal_only",
+         "extensions": {"KHR_materials_clearcoat": {"clearcoatFactor": 1,
+                                                    "clearcoatNormalTexture": tex}}}]
+    uv = g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])
+    prims = []
+    for m in range(3):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows),
+                                     "NORMAL": g.data(FLOAT, "VEC3", UP), "TEXCOORD_0": uv},
+                      "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("layered_materials.gltf")
+
+    # A factor that is not a number, and a colour of two channels: errors.
+    for name, ext in [("clearcoat_factor_string.gltf",
+                       {"KHR_materials_clearcoat": {"clearcoatFactor": "0.5"}}),
+                      ("sheen_color_length.gltf",
+                       {"KHR_materials_sheen": {"sheenColorFactor": [1, 1]}})]:
+        g = quad_document()
+        g.doc["materials"] = [{"name": "layer", "extensions": ext}]
+        g.doc["meshes"][0]["primitives"][0]["material"] = 0
+        g.write_datauri(bad(name))
+
+
+def specular_glossiness():
+    # KHR_materials_pbrSpecularGlossiness on material_ext_2x2.png, read as sRGB by both slots.
+    g = Gltf()
+    g.doc["extensionsUsed"] = ["KHR_materials_pbrSpecularGlossiness", "KHR_materials_ior"]
+    g.doc["images"] = [{"uri": "material_ext_2x2.png"}]
+    g.doc["textures"] = [{"source": 0}]
+    sg = "KHR_materials_pbrSpecularGlossiness"
+    g.doc["materials"] = [
+        # Its metallic-roughness fallback and KHR_materials_ior give way to the extension.
+        {"name": "spec_gloss",
+         "pbrMetallicRoughness": {"baseColorFactor": [0, 1, 0, 1], "metallicFactor": 1,
+                                  "metallicRoughnessTexture": {"index": 0}},
+         "extensions": {
+             sg: {"diffuseFactor": [0.5, 0.25, 1, 0.75], "diffuseTexture": {"index": 0},
+                  "specularFactor": [1, 0.5, 0.25], "glossinessFactor": 0.75,
+                  "specularGlossinessTexture": {"index": 0}},
+             "KHR_materials_ior": {"ior": 2}}},
+        {"name": "defaults", "extensions": {sg: {}}},
+        {"name": "out_of_range",
+         "extensions": {sg: {"diffuseFactor": [1, 1, 1, 2], "glossinessFactor": -1}}}]
+    uv = g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])
+    prims = []
+    for m in range(3):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows), "TEXCOORD_0": uv},
+                      "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("specular_glossiness.gltf")
+
+
+def variants_document():
+    """Variants 'red', 'blue' and an unnamed one over materials 0 'own', 1 'red', 2 'blue'.
+    Primitive 0 (material 0): red -> 1, blue and variant 2 -> 2. Primitive 1 (no material): blue
+    -> 2 by its first mapping that lists blue, not 1 by its second."""
+    g = Gltf()
+    g.doc["extensionsUsed"] = ["KHR_materials_variants"]
+    g.doc["extensions"] = {"KHR_materials_variants": {
+        # The third has no name (which the extension requires), but a member: tinygltf drops
+        # empty objects from arrays.
+        "variants": [{"name": "red"}, {"name": "blue"}, {"extras": {"unnamed": True}}]}}
+    g.doc["materials"] = [{"name": "own"}, {"name": "red"}, {"name": "blue"}]
+    ext = "KHR_materials_variants"
+    p0 = {"attributes": {"POSITION": g.positions(TRI)}, "material": 0,
+          "extensions": {ext: {"mappings": [{"material": 1, "variants": [0]},
+                                            {"material": 2, "variants": [1, 2]}]}}}
+    p1 = {"attributes": {"POSITION": g.positions([[2, 0, 0], [3, 0, 0], [2, 1, 0]])},
+          "extensions": {ext: {"mappings": [{"material": 2, "variants": [1]},
+                                            {"material": 1, "variants": [1]}]}}}
+    g.mesh([p0, p1])
+    g.scene([g.node(mesh=0)])
+    return g
+
+
+def variants():
+    variants_document().write_datauri("variants.gltf")
+    # A mapping to a material, and one to a variant, that do not exist.
+    g = variants_document()
+    g.doc["meshes"][0]["primitives"][1]["extensions"]["KHR_materials_variants"]["mappings"][1][
+        "material"] = 5
+    g.write_datauri(bad("variant_material_missing.gltf"))
+    g = variants_document()
+    g.doc["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"][0][
+        "variants"] = [0, 3]
+    g.write_datauri(bad("variant_index_missing.gltf"))
+
+
 # Tangent-space normal map texels: tilted towards +X and +Y, and one that points below the
 # surface (Z < 0), both 8-bit so that tests can decode them exactly.
 NORMAL_TILTED = (204, 166, 230, 255)
@@ -735,8 +850,8 @@ def errors():
     g = Gltf()
     g.mesh([unit_triangle(g)])
     g.scene([g.node(mesh=0)])
-    g.doc["extensionsUsed"] = ["KHR_materials_pbrSpecularGlossiness"]
-    g.doc["extensionsRequired"] = ["KHR_materials_pbrSpecularGlossiness"]
+    g.doc["extensionsUsed"] = ["KHR_techniques_webgl"]
+    g.doc["extensionsRequired"] = ["KHR_techniques_webgl"]
     g.write_datauri(bad("required_extension.gltf"))
 
     # A perspective camera with a zero field of view.
@@ -1246,6 +1361,9 @@ def main():
     lights()
     materials()
     material_extensions()
+    layered_materials()
+    specular_glossiness()
+    variants()
     normal_map()
     checker()
     scene_select()

@@ -302,7 +302,7 @@ TEST(GltfBadInput, OrthographicCameraWithZeroXmagOrYmag) {
 
 TEST(GltfBadInput, UnknownRequiredExtension) {
     expect_load_error("bad/required_extension.gltf",
-                      "required extension KHR_materials_pbrSpecularGlossiness is not supported");
+                      "required extension KHR_techniques_webgl is not supported");
 }
 
 // --- Fuzzing regressions (tests/fuzz; run the sanitizer build to see the original failures) ---

@@ -191,6 +191,112 @@ TEST(GltfLoader, MaterialExtensionsAndCoreTextures) {
     EXPECT_NEAR(s.mip_levels[0][0].pixels[0].r, mean_r, 1e-5f);
 }
 
+/// A fixture whose every extension glint reads, loaded and checked for consistency.
+Scene load_supported(const std::string& name) {
+    const Scene s = load(name);
+    expect_consistent(s);
+    for (const ExtensionUse& e : s.stats.extensions) EXPECT_TRUE(e.supported) << e.name;
+    return s;
+}
+
+TEST(GltfLoader, ClearcoatAndSheen) {
+    const Scene s = load_supported("layered_materials.gltf");
+    ASSERT_EQ(s.materials.size(), 4u);
+
+    const Material& m = s.materials[0];
+    EXPECT_FLOAT_EQ(m.clearcoat_factor, 0.75f);
+    EXPECT_FLOAT_EQ(m.clearcoat_roughness_factor, 0.25f);
+    EXPECT_FLOAT_EQ(m.clearcoat_normal_scale, 0.5f);
+    EXPECT_TRUE(near(m.sheen_color_factor, glm::vec3(0.5f, 0.25f, 1.0f)));
+    EXPECT_FLOAT_EQ(m.sheen_roughness_factor, 0.5f);
+    // The data slots share the linear decoding (texture 0); the sheen colour is sRGB.
+    for (const TextureRef* t : {&m.clearcoat_texture, &m.clearcoat_roughness_texture,
+                                &m.clearcoat_normal_texture, &m.sheen_roughness_texture})
+        EXPECT_EQ(t->texture, 0);
+    EXPECT_EQ(m.sheen_color_texture.texture, 1);
+    EXPECT_EQ(m.extensions,
+              (std::vector<std::string>{"KHR_materials_clearcoat", "KHR_materials_sheen"}));
+
+    // Out of [0, 1]: clamped, all named in one warning.
+    const Material& clamped = s.materials[1];
+    EXPECT_FLOAT_EQ(clamped.clearcoat_factor, 1.0f);
+    EXPECT_FLOAT_EQ(clamped.clearcoat_roughness_factor, 0.0f);
+    EXPECT_TRUE(near(clamped.sheen_color_factor, glm::vec3(1.0f, 0.5f, 0.0f)));
+    EXPECT_FLOAT_EQ(clamped.sheen_roughness_factor, 1.0f);
+    EXPECT_EQ(clamped.clearcoat_texture.texture, -1);
+    const std::string file = fixture("layered_materials.gltf").string();
+    EXPECT_EQ(s.warnings,
+              (std::vector<std::string>{
+                  file + ": material 1 'out_of_range': clearcoatFactor 2 clamped to 1, "
+                         "clearcoatRoughnessFactor -0.5 clamped to 0, sheenColorFactor[0] 1.5 "
+                         "clamped to 1, sheenColorFactor[2] -1 clamped to 0, "
+                         "sheenRoughnessFactor 3 clamped to 1 (the range is [0, 1])"}));
+
+    // The defaults: no coat, black sheen.
+    const Material& coat_only = s.materials[2];
+    EXPECT_FLOAT_EQ(coat_only.clearcoat_factor, 1.0f);
+    EXPECT_FLOAT_EQ(coat_only.clearcoat_roughness_factor, 0.0f);
+    EXPECT_FLOAT_EQ(coat_only.clearcoat_normal_scale, 1.0f);
+    EXPECT_TRUE(near(coat_only.sheen_color_factor, glm::vec3(0.0f)));
+    EXPECT_EQ(coat_only.normal_texture.texture, -1);
+    // A coat normal map alone still gets tangents (of triangle 2's UVs: +X).
+    for (uint32_t v : {s.triangles[2].x, s.triangles[2].y, s.triangles[2].z})
+        EXPECT_TRUE(near(glm::vec3(s.tangents[v]), glm::vec3(1, 0, 0), 1e-5f)) << v;
+}
+
+TEST(GltfBadInput, LayerFactorsThatAreNoNumbersAreErrors) {
+    expect_load_error("bad/clearcoat_factor_string.gltf",
+                      "material 0 'layer': clearcoatFactor must be a finite number");
+    expect_load_error("bad/sheen_color_length.gltf",
+                      "material 0 'layer': sheenColorFactor must be an array of 3 numbers");
+}
+
+TEST(GltfLoader, SpecularGlossiness) {
+    const Scene s = load_supported("specular_glossiness.gltf");
+    ASSERT_EQ(s.materials.size(), 4u);
+
+    // The diffuse is the base colour; specular and glossiness wait for the shading point.
+    const Material& m = s.materials[0];
+    ASSERT_TRUE(m.specular_glossiness);
+    EXPECT_TRUE(near(m.base_color_factor, glm::vec4(0.5f, 0.25f, 1.0f, 0.75f)));
+    EXPECT_EQ(m.base_color_texture.texture, 0);
+    EXPECT_EQ(m.specular_glossiness->specular_glossiness_texture.texture, 0);  // sRGB too.
+    EXPECT_TRUE(near(m.specular_glossiness->specular_factor, glm::vec3(1.0f, 0.5f, 0.25f)));
+    EXPECT_FLOAT_EQ(m.specular_glossiness->glossiness_factor, 0.75f);
+    // pbrMetallicRoughness and KHR_materials_ior give way.
+    EXPECT_EQ(m.metallic_factor, 0.0f);
+    EXPECT_FLOAT_EQ(m.roughness_factor, 0.25f);
+    EXPECT_EQ(m.metallic_roughness_texture.texture, -1);
+    EXPECT_EQ(m.ior, 1.5f);
+    ASSERT_EQ(s.textures.size(), 1u);
+    ASSERT_EQ(s.images.size(), 1u);
+    // Decoded as sRGB: the colour channels are linearized, alpha (glossiness) is not.
+    EXPECT_TRUE(near(s.images[0].at(0, 0),
+                     glm::vec4(srgb_to_linear(51), srgb_to_linear(102), srgb_to_linear(153), 0.8f),
+                     1e-5f));
+    EXPECT_EQ(m.extensions, (std::vector<std::string>{"KHR_materials_pbrSpecularGlossiness"}));
+
+    const Material& d = s.materials[1];
+    ASSERT_TRUE(d.specular_glossiness);
+    EXPECT_TRUE(near(d.base_color_factor, glm::vec4(1.0f)));
+    EXPECT_TRUE(near(d.specular_glossiness->specular_factor, glm::vec3(1.0f)));
+    EXPECT_EQ(d.specular_glossiness->glossiness_factor, 1.0f);
+    EXPECT_EQ(d.specular_glossiness->specular_glossiness_texture.texture, -1);
+    EXPECT_EQ(d.roughness_factor, 0.0f);
+
+    const Material& c = s.materials[2];
+    EXPECT_TRUE(near(c.base_color_factor, glm::vec4(1.0f)));
+    EXPECT_EQ(c.specular_glossiness->glossiness_factor, 0.0f);
+    EXPECT_FALSE(s.materials[3].specular_glossiness);  // The default material.
+    const std::string file = fixture("specular_glossiness.gltf").string();
+    EXPECT_EQ(s.warnings, (std::vector<std::string>{
+                              file + ": material 0 'spec_gloss': KHR_materials_ior is ignored "
+                                     "beside KHR_materials_pbrSpecularGlossiness",
+                              file + ": material 2 'out_of_range': diffuseFactor[3] 2 clamped "
+                                     "to 1, glossinessFactor -1 clamped to 0 (the range is [0, "
+                                     "1])"}));
+}
+
 // --- Unreadable images: the texture is dropped, the geometry kept ---
 
 TEST(GltfBadInput, MissingImageFileWarns) {
