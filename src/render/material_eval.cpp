@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include "render/anisotropy.h"
+#include "render/specular_glossiness.h"
 #include "scene/texture.h"
 
 namespace glint {
@@ -94,6 +95,13 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float fo
     p.transmission =
         m.transmission_factor * lookup(scene, m.transmission_texture, s, one, footprint).r;
     p.thin_walled = m.thin_walled();
+    if (m.specular_glossiness) {
+        // RGB = specular (decoded from sRGB), A = glossiness (linear), times the factors.
+        const SpecularGlossiness& sg = *m.specular_glossiness;
+        const glm::vec4 t = lookup(scene, sg.specular_glossiness_texture, s, one, footprint);
+        p = from_specular_glossiness(p, sg.specular_factor * glm::vec3(t),
+                                     sg.glossiness_factor * t.a);
+    }
     p.normal = mapped_normal(scene, m.normal_texture, m.normal_scale, s, footprint);
     p.unlit = m.unlit;
     if (m.clearcoat_factor > 0.0f) {

@@ -1,6 +1,7 @@
 #include "scene/gltf_meshes.h"
 
 #include <cmath>
+#include <optional>
 
 #include "geometry/finite.h"
 #include "scene/gltf_accessors.h"
@@ -56,11 +57,18 @@ void check_count(const Context& ctx, const std::vector<Vec>& attr, std::size_t v
     if (!attr.empty()) check_vertex_count(ctx, attr.size(), vertices, who, name);
 }
 
-/// The normal map of glTF material `material`, or none (also for the default material).
-const TextureRef* normal_map(const std::vector<Material>& materials, int material) {
-    if (material < 0 || std::size_t(material) + 1 >= materials.size()) return nullptr;
-    const TextureRef& ref = materials[material].normal_texture;
-    return ref.texture >= 0 ? &ref : nullptr;
+/// The texture whose UVs define glTF material `material`'s tangent frame: its normal map, else
+/// its clearcoat's, else its anisotropy texture, else (for an anisotropic material without one)
+/// UV set 0; none for other materials and the default one. A primitive has one tangent frame:
+/// with several maps, the first of these defines it.
+std::optional<TextureRef> tangent_frame_map(const std::vector<Material>& materials, int material) {
+    if (material < 0 || std::size_t(material) + 1 >= materials.size()) return std::nullopt;
+    const Material& m = materials[material];
+    for (const TextureRef* ref :
+         {&m.normal_texture, &m.clearcoat_normal_texture, &m.anisotropy_texture})
+        if (ref->texture >= 0) return *ref;
+    if (m.anisotropy_strength > 0.0f) return TextureRef{};
+    return std::nullopt;
 }
 
 /// Per-vertex tangents for the normal map's UVs as the lookup sees them, after
@@ -198,9 +206,9 @@ std::vector<PrimitiveData> decode_mesh(const Context& ctx, int index,
             ctx.warn(who + ": " + std::to_string(dropped) +
                      " triangles with NaN or infinite positions skipped");
         if (!p.has_normals) unweld(p);
-        // Tangents from the normal map's UVs, in mesh space like the file's own would be;
-        // after unwelding, so that flat-shaded triangles get their face's tangent.
-        if (const TextureRef* map = normal_map(materials, p.material); map && p.tangents.empty())
+        // Tangents from the normal (or anisotropy) map's UVs, in mesh space like the file's own
+        // would be; after unwelding, so that flat-shaded triangles get their face's tangent.
+        if (const auto map = tangent_frame_map(materials, p.material); map && p.tangents.empty())
             p.tangents = tangents_for(p, *map);
         if (!p.triangles.empty()) out.push_back(std::move(p));
     }
