@@ -45,7 +45,8 @@ add_library(glint_render
   render/sheen_layer.cpp render/sheen.cpp render/microfacet.cpp render/parallel.cpp
   render/renderer.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
   render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp
-  render/pixel_accumulator.cpp render/anisotropy.cpp render/specular_glossiness.cpp)
+  render/pixel_accumulator.cpp render/anisotropy.cpp render/specular_glossiness.cpp
+  render/thin_film.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)
