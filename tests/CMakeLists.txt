@@ -32,7 +32,7 @@ if(OBJDUMP_EXECUTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/parallel_test.cpp
            render/surface_test.cpp render/cbox_test.cpp render/bsdf_test.cpp render/layered_bsdf_test.cpp
-           render/anisotropic_bsdf_test.cpp
+           render/anisotropic_bsdf_test.cpp render/iridescent_bsdf_test.cpp
            render/furnace_test.cpp
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
            render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp

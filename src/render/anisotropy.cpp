@@ -35,7 +35,8 @@ glm::vec3 anisotropy_direction(glm::vec2 direction, const glm::vec3& t, const gl
 }
 
 Frame anisotropic_frame(const glm::vec3& n, const glm::vec3& along) {
-    Frame frame(n);
+    Frame frame;
+    frame.n = n;
     frame.t = along;
     frame.b = glm::cross(n, along);
     return frame;

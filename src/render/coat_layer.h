@@ -39,7 +39,7 @@ class CoatLayer {
     float transmittance(const glm::vec3& wi) const;
 
   private:
-    Frame frame_{glm::vec3(0.0f, 0.0f, 1.0f)};
+    Frame frame_;
     glm::vec3 wo_{0.0f, 0.0f, 1.0f};  ///< Local.
     float weight_ = 0.0f, alpha_ = 0.0f;
     bool delta_ = false;

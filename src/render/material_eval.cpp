@@ -5,6 +5,7 @@
 
 #include "render/anisotropy.h"
 #include "render/specular_glossiness.h"
+#include "render/thin_film.h"
 #include "scene/texture.h"
 
 namespace glint {
@@ -123,6 +124,15 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float fo
         const glm::vec3 b = glm::cross(s.shading_normal, t) * s.tangent.w;
         p.anisotropy = a.strength;
         p.anisotropy_direction = anisotropy_direction(a.direction, t, b, p.normal);
+    }
+    if (m.iridescence_factor > 0.0f) {
+        // Weight in R of its texture, thickness between the bounds by G of its own.
+        p.iridescence =
+            m.iridescence_factor * lookup(scene, m.iridescence_texture, s, one, footprint).r;
+        p.iridescence_ior = m.iridescence_ior;
+        p.iridescence_thickness = iridescence_thickness(
+            m.iridescence_thickness_min, m.iridescence_thickness_max,
+            lookup(scene, m.iridescence_thickness_texture, s, one, footprint).g);
     }
     if (m.sheen_color_factor != glm::vec3(0.0f)) {
         // Colour in RGB, roughness in A (KHR_materials_sheen).

@@ -38,6 +38,10 @@ struct ShadingParams {
     // direction along which the GGX lobes widen, in the tangent plane.
     float anisotropy = 0.0f;
     glm::vec3 anisotropy_direction{1.0f, 0.0f, 0.0f};
+    // KHR_materials_iridescence: the film's weight (0 = none), index and thickness in nm.
+    float iridescence = 0.0f;
+    float iridescence_ior = 1.3f;
+    float iridescence_thickness = 400.0f;
     // KHR_materials_sheen (black = no sheen).
     glm::vec3 sheen_color{0.0f};
     float sheen_roughness = 0.0f;

@@ -7,6 +7,7 @@
 #include "render/anisotropy.h"
 #include "render/fresnel.h"
 #include "render/microfacet.h"
+#include "render/thin_film.h"
 
 namespace glint {
 namespace {
@@ -60,7 +61,10 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
       transmission_(std::clamp(p.transmission, 0.0f, 1.0f)),
       specular_weight_(std::clamp(p.specular, 0.0f, 1.0f)),
       alpha_(ggx_widths(p)),
-      delta_(std::max(alpha_.x, alpha_.y) < delta_alpha) {
+      delta_(std::max(alpha_.x, alpha_.y) < delta_alpha),
+      iridescence_(std::clamp(p.iridescence, 0.0f, 1.0f)),
+      film_ior_(p.iridescence_ior),
+      film_thickness_(p.iridescence_thickness) {
     dielectric_f0_ = glm::min(dielectric_f0(p.ior) * glm::max(p.specular_color, 0.0f), 1.0f);
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
 
@@ -97,12 +101,17 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     p_transmission_ = transmitted / total;
 }
 
+glm::vec3 MetalRoughBsdf::iridescent_fresnel(const glm::vec3& f0, float c) const {
+    return iridescence_fresnel_mix(
+        schlick_fresnel(f0, c), thin_film_fresnel(c, film_ior_, film_thickness_, f0), iridescence_);
+}
+
 glm::vec3 MetalRoughBsdf::dielectric_fresnel(float c) const {
-    return dielectric_f0_ + (1.0f - dielectric_f0_) * schlick_weight(c);
+    return fresnel(dielectric_f0_, c);
 }
 
 glm::vec3 MetalRoughBsdf::metal_fresnel(float c) const {
-    return base_color_ + (1.0f - base_color_) * schlick_weight(c);
+    return fresnel(base_color_, c);
 }
 
 float MetalRoughBsdf::under_weight(float c, float ms) const {
@@ -134,7 +143,9 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     const float ggx = delta_ ? 0.0f
                              : ggx::distribution(h, alpha_) *
                                    ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
-    const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_, wr, alpha_);
+    const float ms = delta_                 ? 0.0f
+                     : alpha_.x == alpha_.y ? ggx::multiple_scattering(wo_.z, wr.z, alpha_.x)
+                                            : ggx::multiple_scattering(wo_, wr, alpha_);
     const float under = under_weight(c, ms);
     if (!reflected) return under * transmission_ * base_color_ * ggx;
     const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "render/bsdf_sample.h"
+#include "render/fresnel.h"
 #include "render/material_eval.h"
 #include "render/sampling.h"
 
@@ -23,6 +24,8 @@ namespace glint {
 /// The dielectric's multiple-scattering lobe is part of its specular layer: the base beneath
 /// receives, per pair of directions, what the layer's single and multiple scattering leave, so
 /// a white dielectric reflects no more than a white single-scattering one does.
+/// KHR_materials_iridescence replaces both Schlick terms by mix(Schlick, thin-film Fresnel,
+/// iridescence) (thin_film.h); the multiple-scattering lobes keep Schlick's average.
 /// Roughness near 0 becomes a delta (mirror) lobe. KHR_materials_anisotropy stretches the GGX
 /// lobes along its direction (the frame's +X), widening alpha there to mix(alpha, 1, s^2).
 /// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
@@ -51,6 +54,12 @@ class MetalRoughBsdf {
     float albedo_estimate() const { return albedo_estimate_; }
 
   private:
+    /// Schlick's Fresnel of reflectance f0 at cos(theta) = c, under the iridescent film where
+    /// KHR_materials_iridescence puts one.
+    glm::vec3 fresnel(const glm::vec3& f0, float c) const {
+        return iridescence_ > 0.0f ? iridescent_fresnel(f0, c) : schlick_fresnel(f0, c);
+    }
+    glm::vec3 iridescent_fresnel(const glm::vec3& f0, float c) const;
     /// Dielectric Fresnel reflectance (RGB) and metal reflectance at cos(theta) = c.
     glm::vec3 dielectric_fresnel(float c) const;
     glm::vec3 metal_fresnel(float c) const;
@@ -68,6 +77,8 @@ class MetalRoughBsdf {
     glm::vec3 dielectric_f0_;
     glm::vec2 alpha_;  ///< GGX widths along the frame's +X and +Y (equal unless anisotropic).
     bool delta_;       ///< The GGX lobes are mirrors.
+    /// KHR_materials_iridescence: the film's weight (0 = none), index and thickness in nm.
+    float iridescence_, film_ior_, film_thickness_;
     /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the
     /// specular weight.
     glm::vec3 multiple_dielectric_{0.0f}, multiple_metal_{0.0f};

@@ -156,6 +156,7 @@ float multiple_scattering(float mu_o, float mu_i, float alpha) {
 }
 
 float projected_width(const glm::vec3& w, glm::vec2 alpha) {
+    if (alpha.x == alpha.y) return alpha.x;
     const float s2 = w.x * w.x + w.y * w.y;
     if (!(s2 > 1e-12f)) return std::sqrt(0.5f * (alpha.x * alpha.x + alpha.y * alpha.y));
     return std::sqrt((alpha.x * alpha.x * w.x * w.x + alpha.y * alpha.y * w.y * w.y) / s2);

@@ -21,8 +21,10 @@ inline glm::vec2 pixel_sample_offset(uint32_t i) {
 
 /// An orthonormal basis with n as its third axis (Duff et al. 2017, branchless).
 struct Frame {
-    glm::vec3 t, b, n;
+    glm::vec3 t{1.0f, 0.0f, 0.0f}, b{0.0f, 1.0f, 0.0f}, n{0.0f, 0.0f, 1.0f};
 
+    /// The world frame itself.
+    Frame() = default;
     explicit Frame(const glm::vec3& normal) : n(normal) {
         const float sign = std::copysign(1.0f, n.z);
         const float a = -1.0f / (sign + n.z);

@@ -32,7 +32,7 @@ class SheenLayer {
     float transmittance(const glm::vec3& wi) const;
 
   private:
-    Frame frame_{glm::vec3(0.0f, 0.0f, 1.0f)};
+    Frame frame_;
     glm::vec3 wo_{0.0f, 0.0f, 1.0f};  ///< Local.
     glm::vec3 color_{0.0f};
     float roughness_ = 0.0f;

@@ -150,6 +150,31 @@ void read_anisotropy(const Context& ctx, TextureTable& textures, const tinygltf:
     out.anisotropy_texture = texture_ref(textures, ext, "anisotropyTexture", false, who);
 }
 
+/// KHR_materials_iridescence: weight in [0, 1] (R of its texture), the film's index (>= 1; the
+/// extension's default 1.3 with a warning otherwise) and its thickness bounds in nm (>= 0),
+/// between which G of the thickness texture chooses.
+void read_iridescence(const Context& ctx, TextureTable& textures, const tinygltf::Value& ext,
+                      const std::string& who, UnitFactors& factors, Material& out) {
+    out.iridescence_factor = factors.get(ext, "iridescenceFactor", 0.0f);
+    out.iridescence_texture = texture_ref(textures, ext, "iridescenceTexture", false, who);
+    const auto finite = [&](const char* key, float fallback) {
+        const tinygltf::Value& v = member(ext, key);
+        if (v.Type() == tinygltf::NULL_TYPE) return fallback;
+        const double d = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+        if (!std::isfinite(d)) ctx.fail(who + ": " + key + " must be a finite number");
+        return float(d);
+    };
+    out.iridescence_ior = finite("iridescenceIor", 1.3f);
+    if (out.iridescence_ior < 1.0f) {
+        ctx.warn(who + ": iridescenceIor " + number(out.iridescence_ior) + " is below 1; 1.3 used");
+        out.iridescence_ior = 1.3f;
+    }
+    out.iridescence_thickness_min = std::max(0.0f, finite("iridescenceThicknessMinimum", 100.0f));
+    out.iridescence_thickness_max = std::max(0.0f, finite("iridescenceThicknessMaximum", 400.0f));
+    out.iridescence_thickness_texture =
+        texture_ref(textures, ext, "iridescenceThicknessTexture", false, who);
+}
+
 /// KHR_materials_pbrSpecularGlossiness, which replaces the metallic-roughness model: its
 /// diffuse becomes the base colour,
 /// whose alpha it also is; specular and glossiness stay per texel (SpecularGlossiness).
@@ -187,6 +212,8 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
             read_clearcoat(textures, ext, who, factors, out);
         } else if (name == "KHR_materials_sheen") {
             read_sheen(textures, ext, who, factors, out);
+        } else if (name == "KHR_materials_iridescence") {
+            read_iridescence(ctx, textures, ext, who, factors, out);
         } else if (name == "KHR_materials_anisotropy") {
             read_anisotropy(ctx, textures, ext, who, factors, out);
         } else if (name == "KHR_materials_emissive_strength") {

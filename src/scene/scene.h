@@ -105,6 +105,14 @@ struct Material {
     float sheen_roughness_factor = 0.0f;
     TextureRef sheen_roughness_texture;  ///< Linear; A = sheen roughness.
 
+    // KHR_materials_iridescence: a thin film (soap bubbles, oil, anodised metal).
+    float iridescence_factor = 0.0f;           ///< 0 = no film.
+    TextureRef iridescence_texture;            ///< Linear; R = film weight.
+    float iridescence_ior = 1.3f;              ///< The film's index of refraction (>= 1).
+    float iridescence_thickness_min = 100.0f;  ///< nm, at thickness texture G = 0.
+    float iridescence_thickness_max = 400.0f;  ///< nm, at G = 1 and without a texture.
+    TextureRef iridescence_thickness_texture;  ///< Linear; G = thickness between the bounds.
+
     // KHR_materials_anisotropy: GGX lobes widened along a direction in the tangent plane.
     float anisotropy_strength = 0.0f;  ///< 0 = isotropic.
     float anisotropy_rotation = 0.0f;  ///< Radians, counter-clockwise from the tangent.

@@ -566,6 +566,29 @@ def material_extensions():
     g.write_datauri("material_extensions.gltf")
 
 
+def textured_material_document(extension):
+    """A document using `extension`, with material_ext_2x2.png as texture 0."""
+    g = Gltf()
+    g.doc["extensionsUsed"] = [extension]
+    g.doc["images"] = [{"uri": "material_ext_2x2.png"}]
+    g.doc["textures"] = [{"source": 0}]
+    return g
+
+
+def write_material_strip(g, path):
+    """One triangle per material of g, side by side, with normals and UVs, written to path."""
+    prims = []
+    for m in range(len(g.doc["materials"])):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows),
+                                     "NORMAL": g.data(FLOAT, "VEC3", UP),
+                                     "TEXCOORD_0": g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])},
+                      "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(path)
+
+
 def layered_materials():
     # KHR_materials_clearcoat and KHR_materials_sheen on material_ext_2x2.png: every slot reads
     # it as data but sheenColorTexture (sRGB).
@@ -605,30 +628,33 @@ def layered_materials():
 
     # KHR_materials_anisotropy: with a (linear) texture, and a clamped strength without one;
     # neither primitive has TANGENT, so both need generated tangents.
-    g = Gltf()
-    g.doc["extensionsUsed"] = ["KHR_materials_anisotropy"]
-    g.doc["images"] = [{"uri": "material_ext_2x2.png"}]
-    g.doc["textures"] = [{"source": 0}]
+    g = textured_material_document("KHR_materials_anisotropy")
     g.doc["materials"] = [
         {"name": "brushed", "extensions": {"KHR_materials_anisotropy": {
             "anisotropyStrength": 0.6, "anisotropyRotation": 1.25,
             "anisotropyTexture": {"index": 0}}}},
         {"name": "too_strong", "extensions": {"KHR_materials_anisotropy": {
             "anisotropyStrength": 2}}}]
-    prims = []
-    for m in range(2):
-        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
-        prims.append({"attributes": {"POSITION": g.positions(rows),
-                                     "NORMAL": g.data(FLOAT, "VEC3", UP),
-                                     "TEXCOORD_0": g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])},
-                      "material": m})
-    g.mesh(prims)
-    g.scene([g.node(mesh=0)])
-    g.write_datauri("anisotropy.gltf")
+    write_material_strip(g, "anisotropy.gltf")
+
+    # KHR_materials_iridescence: every field with (linear) textures, and the defaults with an
+    # index below 1, which is replaced by the default with a warning.
+    g = textured_material_document("KHR_materials_iridescence")
+    g.doc["materials"] = [
+        {"name": "oil", "extensions": {"KHR_materials_iridescence": {
+            "iridescenceFactor": 0.8, "iridescenceTexture": {"index": 0},
+            "iridescenceIor": 1.45, "iridescenceThicknessMinimum": 150,
+            "iridescenceThicknessMaximum": 650,
+            "iridescenceThicknessTexture": {"index": 0}}}},
+        {"name": "thin_air", "extensions": {"KHR_materials_iridescence": {
+            "iridescenceFactor": 1, "iridescenceIor": 0.5}}}]
+    write_material_strip(g, "iridescence.gltf")
 
     # A factor that is not a number, and a colour of two channels: errors.
     for name, ext in [("anisotropy_rotation_string.gltf",
                        {"KHR_materials_anisotropy": {"anisotropyRotation": "x"}}),
+                      ("iridescence_thickness_string.gltf",
+                       {"KHR_materials_iridescence": {"iridescenceThicknessMaximum": "thick"}}),
                       ("clearcoat_factor_string.gltf",
                        {"KHR_materials_clearcoat": {"clearcoatFactor": "0.5"}}),
                       ("sheen_color_length.gltf",

@@ -251,6 +251,28 @@ TEST(GltfBadInput, LayerFactorsThatAreNoNumbersAreErrors) {
                       "material 0 'layer': sheenColorFactor must be an array of 3 numbers");
     expect_load_error("bad/anisotropy_rotation_string.gltf",
                       "material 0 'layer': anisotropyRotation must be a finite number");
+    expect_load_error("bad/iridescence_thickness_string.gltf",
+                      "material 0 'layer': iridescenceThicknessMaximum must be a finite number");
+}
+
+TEST(GltfLoader, Iridescence) {
+    const Scene s = load_supported("iridescence.gltf");
+    ASSERT_EQ(s.materials.size(), 3u);
+    const Material& oil = s.materials[0];
+    EXPECT_FLOAT_EQ(oil.iridescence_factor, 0.8f);
+    EXPECT_FLOAT_EQ(oil.iridescence_ior, 1.45f);
+    EXPECT_FLOAT_EQ(oil.iridescence_thickness_min, 150.0f);
+    EXPECT_FLOAT_EQ(oil.iridescence_thickness_max, 650.0f);
+    EXPECT_EQ(oil.iridescence_texture.texture, 0);  // Both linear: one decoding.
+    EXPECT_EQ(oil.iridescence_thickness_texture.texture, 0);
+    EXPECT_EQ(oil.extensions, std::vector<std::string>{"KHR_materials_iridescence"});
+    const Material& thin = s.materials[1];
+    EXPECT_FLOAT_EQ(thin.iridescence_ior, 1.3f);
+    EXPECT_FLOAT_EQ(thin.iridescence_thickness_min, 100.0f);
+    EXPECT_FLOAT_EQ(thin.iridescence_thickness_max, 400.0f);
+    EXPECT_EQ(thin.iridescence_texture.texture, -1);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("iridescenceIor 0.5 is below 1; 1.3 used"), std::string::npos);
 }
 
 TEST(GltfLoader, Anisotropy) {
