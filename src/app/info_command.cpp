@@ -66,6 +66,14 @@ std::string material_features(const Material& m) {
             m.clearcoat_texture.texture >= 0 ? " tex" : "", m.clearcoat_roughness_factor,
             m.clearcoat_roughness_texture.texture >= 0 ? " tex" : "",
             m.clearcoat_normal_texture.texture >= 0 ? ", coat normal map" : "");
+    if (m.anisotropy_strength > 0.0f)
+        add("anisotropy %g%s, rotation %g rad", m.anisotropy_strength,
+            m.anisotropy_texture.texture >= 0 ? " tex" : "", m.anisotropy_rotation);
+    if (m.iridescence_factor > 0.0f)
+        add("iridescence %g%s, film ior %g, thickness %g-%g nm%s", m.iridescence_factor,
+            m.iridescence_texture.texture >= 0 ? " tex" : "", m.iridescence_ior,
+            m.iridescence_thickness_min, m.iridescence_thickness_max,
+            m.iridescence_thickness_texture.texture >= 0 ? " tex" : "");
     if (m.sheen_color_factor != glm::vec3(0.0f))
         add("sheen (%g, %g, %g)%s, sheen roughness %g%s", m.sheen_color_factor.r,
             m.sheen_color_factor.g, m.sheen_color_factor.b,

@@ -102,6 +102,8 @@ expect 0 '^  cannot render: required extension KHR_techniques_webgl is not suppo
 expect 0 "^    0: 'everything' metallic 0.5, roughness 0.8, metallic-roughness tex, normal map \(scale 0.5\), occlusion \(strength 0.25\), ior 1.33, specular 0.5 tex, colour \(1, 0.5, 0.25\) tex, transmission 0.75 tex \(volume\), thickness 0.2$" -- info "$data/material_extensions.gltf"
 expect 0 "^    1: 'thin_glass' .*transmission 1 \(thin-walled\)$" -- info "$data/material_extensions.gltf"
 expect 0 '^  extensions  \(none\)$' -- info "$data/triangle_datauri.gltf"
+expect 0 "^    0: 'oil' .*iridescence 0.8 tex, film ior 1.45, thickness 150-650 nm tex$" -- info "$data/iridescence.gltf"
+expect 0 "^    0: 'brushed' .*anisotropy 0.6 tex, rotation 1.25 rad$" -- info "$data/anisotropy.gltf"
 
 # The bad-input corpus (tests/data/gltf/bad/), a representative subset; the GoogleTest suite
 # GltfBadInput covers every file. A fatal case exits 1 with exactly one line, "glint: error:
