@@ -27,24 +27,21 @@ Bsdf::Bsdf(const ShadingParams& p, const glm::vec3& normal, const glm::vec3& coa
     p_base_ = below_sheen * base / total;
 }
 
-glm::vec3 Bsdf::eval(const glm::vec3& wi) const {
+glm::vec3 Bsdf::layered_eval(const glm::vec3& wi) const {
     if (is_black()) return glm::vec3(0.0f);
-    if (!layered()) return base_.eval(wi);
     const glm::vec3 base = p_base_ > 0.0f ? base_.eval(wi) : glm::vec3(0.0f);
     return coat_.eval(wi) +
            coat_.transmittance(wi) * (sheen_.eval(wi) + sheen_.transmittance(wi) * base);
 }
 
-float Bsdf::pdf(const glm::vec3& wi) const {
+float Bsdf::layered_pdf(const glm::vec3& wi) const {
     if (is_black()) return 0.0f;
-    if (!layered()) return base_.pdf(wi);
     return p_coat_ * coat_.pdf(wi) + p_sheen_ * sheen_.pdf(wi) +
            (p_base_ > 0.0f ? p_base_ * base_.pdf(wi) : 0.0f);
 }
 
-std::optional<BsdfSample> Bsdf::sample(float u_lobe, glm::vec2 u) const {
+std::optional<BsdfSample> Bsdf::layered_sample(float u_lobe, glm::vec2 u) const {
     if (is_black()) return std::nullopt;
-    if (!layered()) return base_.sample(u_lobe, u);
     std::optional<BsdfSample> bs;
     if (u_lobe < p_coat_) {
         bs = coat_.sample(u);

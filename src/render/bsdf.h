@@ -34,11 +34,15 @@ class Bsdf {
         : Bsdf(params, normal, normal, wo) {}
 
     /// f(wo, wi) |cos theta_i| over the non-delta lobes.
-    glm::vec3 eval(const glm::vec3& wi) const;
+    glm::vec3 eval(const glm::vec3& wi) const {
+        return layered() ? layered_eval(wi) : base_.eval(wi);
+    }
     /// The solid-angle density with which sample() draws wi (non-delta lobes only).
-    float pdf(const glm::vec3& wi) const;
+    float pdf(const glm::vec3& wi) const { return layered() ? layered_pdf(wi) : base_.pdf(wi); }
     /// Draws a direction: u_lobe picks the lobe, u the direction within it.
-    std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const;
+    std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const {
+        return layered() ? layered_sample(u_lobe, u) : base_.sample(u_lobe, u);
+    }
 
     /// Whether every lobe is a delta, so that light sampling cannot contribute.
     bool only_delta_lobes() const {
@@ -49,7 +53,12 @@ class Bsdf {
     bool is_black() const { return p_coat_ + p_sheen_ + p_base_ == 0.0f; }
 
   private:
+    /// Without layers every call goes straight to the base, inline: the common case costs what
+    /// MetalRoughBsdf alone does.
     bool layered() const { return coat_.present() || sheen_.present(); }
+    glm::vec3 layered_eval(const glm::vec3& wi) const;
+    float layered_pdf(const glm::vec3& wi) const;
+    std::optional<BsdfSample> layered_sample(float u_lobe, glm::vec2 u) const;
     /// What reaches the base through the layers above it, for the pair (wo, wi).
     float base_transmittance(const glm::vec3& wi) const {
         return coat_.transmittance(wi) * sheen_.transmittance(wi);

@@ -46,6 +46,7 @@ Frame shading_frame(const ShadingParams& p, const glm::vec3& normal) {
 /// The GGX widths (along +X, along +Y) from the perceptual roughness and the anisotropy.
 glm::vec2 ggx_widths(const ShadingParams& p) {
     const float r = std::clamp(p.roughness, 0.0f, 1.0f);
+    if (!(p.anisotropy > 0.0f)) return glm::vec2(r * r);
     const AnisotropicRoughness a =
         anisotropic_roughness(r * r, std::clamp(p.anisotropy, 0.0f, 1.0f));
     return {a.along, a.across};
@@ -71,7 +72,8 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     const float c = wo_.z;
     float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
     if (!delta_) {
-        const float e_avg = ggx::average_albedo(alpha_);
+        const float e_avg =
+            (alpha_.x == alpha_.y ? ggx::average_albedo(alpha_.x) : ggx::average_albedo(alpha_));
         multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
                                                       schlick_average(dielectric_f0_), e_avg);
         multiple_metal_ = ggx::multiple_scattering_fresnel(schlick_average(base_color_), e_avg);
@@ -120,16 +122,6 @@ float MetalRoughBsdf::under_weight(float c, float ms) const {
     const float layer = specular_weight_ * max_component(dielectric_fresnel(c)) +
                         max_component(multiple_dielectric_) * ms;
     return (1.0f - metallic_) * std::max(0.0f, 1.0f - layer);
-}
-
-glm::vec3 MetalRoughBsdf::eval(const glm::vec3& wi) const {
-    if (is_black()) return glm::vec3(0.0f);
-    return eval_local(frame_.to_local(wi));
-}
-
-float MetalRoughBsdf::pdf(const glm::vec3& wi) const {
-    if (is_black()) return 0.0f;
-    return pdf_local(frame_.to_local(wi));
 }
 
 glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {

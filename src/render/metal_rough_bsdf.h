@@ -37,9 +37,13 @@ class MetalRoughBsdf {
     MetalRoughBsdf(const ShadingParams& params, const glm::vec3& normal, const glm::vec3& wo);
 
     /// f(wo, wi) |cos theta_i| over the non-delta lobes.
-    glm::vec3 eval(const glm::vec3& wi) const;
+    glm::vec3 eval(const glm::vec3& wi) const {
+        return is_black() ? glm::vec3(0.0f) : eval_local(frame_.to_local(wi));
+    }
     /// The solid-angle density with which sample() draws wi (non-delta lobes only).
-    float pdf(const glm::vec3& wi) const;
+    float pdf(const glm::vec3& wi) const {
+        return is_black() ? 0.0f : pdf_local(frame_.to_local(wi));
+    }
     /// Draws a direction: u_lobe picks the lobe, u the direction within it.
     std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const;
 
