@@ -1,6 +1,7 @@
 #include "render/sheen.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -32,6 +33,14 @@ float log_lambda_fit(float x, float alpha) {
     return a / (1.0f + b * std::pow(x, c)) + d * x + e;
 }
 
+/// reflectance() with both Lambdas given; wo and wi above the surface.
+float reflectance(const glm::vec3& wo, float lambda_o, const glm::vec3& wi, float lambda_i,
+                  float roughness) {
+    const glm::vec3 h = glm::normalize(wo + wi);
+    const float visibility = 1.0f / ((1.0f + lambda_o + lambda_i) * 4.0f * wo.z * wi.z);
+    return distribution(h.z, roughness) * visibility * wi.z;
+}
+
 constexpr int table_size = 32;
 
 /// E(mu, roughness) = the integral of reflectance over the hemisphere of wi, by the midpoint
@@ -44,21 +53,34 @@ struct SheenAlbedoTable {
 
     SheenAlbedoTable() {
         constexpr int steps_mu = 96, steps_phi = 48;  // phi over [0, pi]: wo is in the xz plane.
-        for (int j = 0; j < table_size; ++j)
+        // The wi grid, and Lambda along it once per roughness: the integrand then costs one
+        // pow (the distribution's), which keeps the first sheen render from waiting on exp.
+        std::array<glm::vec3, steps_mu * steps_phi> wi;
+        for (int a = 0; a < steps_mu; ++a)
+            for (int b = 0; b < steps_phi; ++b) {
+                const float cos_i = (float(a) + 0.5f) / steps_mu;
+                const float phi = pi * (float(b) + 0.5f) / steps_phi;
+                const float sin_i = std::sqrt(1.0f - cos_i * cos_i);
+                wi[std::size_t(a * steps_phi + b)] = {sin_i * std::cos(phi), sin_i * std::sin(phi),
+                                                      cos_i};
+            }
+        std::array<float, steps_mu> lambda_i;
+        for (int j = 0; j < table_size; ++j) {
+            const float roughness = e.coordinate(j);
+            for (int a = 0; a < steps_mu; ++a)
+                lambda_i[std::size_t(a)] = lambda(wi[std::size_t(a * steps_phi)].z, roughness);
             for (int i = 0; i < table_size; ++i) {
                 const float mu = std::max(1e-4f, e.coordinate(i) * e.coordinate(i));
                 const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+                const float lambda_o = lambda(mu, roughness);
                 double sum = 0.0;
                 for (int a = 0; a < steps_mu; ++a)
-                    for (int b = 0; b < steps_phi; ++b) {
-                        const float cos_i = (float(a) + 0.5f) / steps_mu;
-                        const float phi = pi * (float(b) + 0.5f) / steps_phi;
-                        const float sin_i = std::sqrt(1.0f - cos_i * cos_i);
-                        const glm::vec3 wi(sin_i * std::cos(phi), sin_i * std::sin(phi), cos_i);
-                        sum += reflectance(wo, wi, e.coordinate(j));
-                    }
+                    for (int b = 0; b < steps_phi; ++b)
+                        sum += reflectance(wo, lambda_o, wi[std::size_t(a * steps_phi + b)],
+                                           lambda_i[std::size_t(a)], roughness);
                 e(i, j) = float(sum * 2.0 * double(pi) / (double(steps_mu) * steps_phi));
             }
+        }
     }
 };
 
@@ -79,12 +101,13 @@ float lambda(float cos_theta, float roughness) {
                : std::exp(2.0f * log_lambda_fit(0.5f, alpha) - log_lambda_fit(1.0f - c, alpha));
 }
 
-float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness) {
+float reflectance(const glm::vec3& wo, float lambda_o, const glm::vec3& wi, float roughness) {
     if (!(wo.z > 0.0f) || !(wi.z > 0.0f)) return 0.0f;
-    const glm::vec3 h = glm::normalize(wo + wi);
-    const float visibility =
-        1.0f / ((1.0f + lambda(wo.z, roughness) + lambda(wi.z, roughness)) * 4.0f * wo.z * wi.z);
-    return distribution(h.z, roughness) * visibility * wi.z;
+    return reflectance(wo, lambda_o, wi, lambda(wi.z, roughness), roughness);
+}
+
+float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness) {
+    return reflectance(wo, lambda(wo.z, roughness), wi, roughness);
 }
 
 float directional_albedo(float mu, float roughness) {

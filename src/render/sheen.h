@@ -20,6 +20,8 @@ float lambda(float cos_theta, float roughness);
 /// f cos(theta_i) of a white sheen (colour 1, Fresnel 1): D V |wi.z|. Symmetric in wo and wi
 /// apart from the cosine; 0 unless both are above the surface.
 float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness);
+/// The same with Lambda(wo.z) given, for a caller that evaluates many wi from one wo.
+float reflectance(const glm::vec3& wo, float lambda_o, const glm::vec3& wi, float roughness);
 
 /// E(mu): the directional albedo of reflectance() seen at cos(theta_o) = mu, from a table
 /// integrated once on first use. A base under a sheen of colour c is scaled by

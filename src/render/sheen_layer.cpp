@@ -20,12 +20,13 @@ SheenLayer::SheenLayer(const glm::vec3& color, float roughness, const glm::vec3&
     const float e = sheen::directional_albedo(wo_.z, roughness_);
     scattered_o_ = strength_ * e;
     albedo_ = (color_.x + color_.y + color_.z) / 3.0f * e;
+    lambda_o_ = sheen::lambda(wo_.z, roughness_);
     present_ = true;
 }
 
 glm::vec3 SheenLayer::eval(const glm::vec3& wi) const {
     if (!present_) return glm::vec3(0.0f);
-    return color_ * sheen::reflectance(wo_, frame_.to_local(wi), roughness_);
+    return color_ * sheen::reflectance(wo_, lambda_o_, frame_.to_local(wi), roughness_);
 }
 
 float SheenLayer::pdf(const glm::vec3& wi) const {

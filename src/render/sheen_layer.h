@@ -39,6 +39,7 @@ class SheenLayer {
     float strength_ = 0.0f;     ///< max(color).
     float scattered_o_ = 0.0f;  ///< max(color) E(mu_o).
     float albedo_ = 0.0f;
+    float lambda_o_ = 0.0f;  ///< The visibility's Lambda(wo), the same for every wi.
     bool present_ = false;
 };
 
