@@ -47,14 +47,10 @@ TEST(AnisotropicBsdf, SamplingEvaluationAndDensityAgree) {
                     SCOPED_TRACE(testing::Message()
                                  << "metallic " << metallic << " strength " << strength
                                  << " roughness " << roughness << " cos " << c);
-                    const Bsdf bsdf(anisotropic(metallic, roughness, strength, diagonal), up,
-                                    direction(c));
-                    const Albedo a = albedo(bsdf);
-                    EXPECT_NEAR(a.pdf_integral, a.accepted, 0.04);
-                    for (int k = 0; k < 3; ++k) {
-                        EXPECT_NEAR(a.sampled[k], a.uniform[k], 0.03f * a.uniform[k] + 2e-3f);
-                        EXPECT_LE(a.sampled[k], 1.01f);
-                    }
+                    expect_sampling_agrees(
+                        Bsdf(anisotropic(metallic, roughness, strength, diagonal), up,
+                             direction(c)),
+                        1.01f);
                 }
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <glm/vec3.hpp>
 
@@ -41,6 +43,17 @@ inline Albedo albedo(const Bsdf& bsdf, int n = 400000) {
     a.sampled = glm::vec3(s / double(n));
     a.uniform = glm::vec3(u / double(n));
     return a;
+}
+
+/// Asserts that sample(), pdf() and eval() agree (albedo() both ways, pdf() integrating to what
+/// sample() accepts) and that no channel's sampled albedo exceeds `max_albedo`.
+inline void expect_sampling_agrees(const Bsdf& bsdf, float max_albedo) {
+    const Albedo a = albedo(bsdf);
+    EXPECT_NEAR(a.pdf_integral, a.accepted, 0.04);  // MC error of peaked lobes.
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(a.sampled[k], a.uniform[k], 0.03f * a.uniform[k] + 2e-3f);
+        EXPECT_LE(a.sampled[k], max_albedo);
+    }
 }
 
 }  // namespace glint

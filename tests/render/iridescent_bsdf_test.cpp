@@ -74,12 +74,8 @@ TEST(IridescentBsdf, SamplingEvaluationAndDensityAgree) {
             for (float c : {0.3f, 0.9f}) {
                 SCOPED_TRACE(testing::Message() << "metallic " << metallic << " thickness "
                                                 << thickness << " cos " << c);
-                const Albedo a = albedo(Bsdf(filmed(metallic, 1.0f, thickness), up, direction(c)));
-                EXPECT_NEAR(a.pdf_integral, a.accepted, 0.04);
-                for (int k = 0; k < 3; ++k) {
-                    EXPECT_NEAR(a.sampled[k], a.uniform[k], 0.03f * a.uniform[k] + 2e-3f);
-                    EXPECT_LE(a.sampled[k], 1.01f);
-                }
+                expect_sampling_agrees(Bsdf(filmed(metallic, 1.0f, thickness), up, direction(c)),
+                                       1.01f);
             }
 }
 

@@ -48,13 +48,7 @@ ShadingParams white_lambert() {
 
 void expect_consistent(const ShadingParams& p, float cos_o, const char* what) {
     SCOPED_TRACE(testing::Message() << what << " cos " << cos_o);
-    const Bsdf bsdf(p, up, direction(cos_o));
-    const Albedo a = albedo(bsdf);
-    EXPECT_NEAR(a.pdf_integral, a.accepted, 0.04);
-    for (int k = 0; k < 3; ++k) {
-        EXPECT_NEAR(a.sampled[k], a.uniform[k], 0.03f * a.uniform[k] + 2e-3f);
-        EXPECT_LE(a.sampled[k], 1.005f);
-    }
+    expect_sampling_agrees(Bsdf(p, up, direction(cos_o)), 1.005f);
 }
 
 TEST(LayeredBsdf, SamplingEvaluationAndDensityAgree) {
