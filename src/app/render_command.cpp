@@ -185,6 +185,7 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
             follows_camera && k > 0 ? make_environment(args.environment, camera_yaw_degrees(spec))
                                     : first_environment;
         FrameInfo frame{window.x0, window.y0, size.x, size.y, settings};
+        for (auto& attribute : camera_attributes(spec)) frame.attributes.push_back(attribute);
         if (args.turntable)
             frame.attributes.emplace_back("glint:turntable_frame", std::to_string(k));
         stages.start("render");

@@ -36,4 +36,22 @@ ImageAttributes render_settings(const RenderArgs& args, int width, int height) {
     return out;
 }
 
+ImageAttributes camera_attributes(const CameraSpec& view) {
+    // %.9g round-trips a float exactly.
+    auto number = [](float v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.9g", double(v));
+        return std::string(text);
+    };
+    std::string matrix;
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row)
+            matrix += (matrix.empty() ? "" : " ") + number(view.to_world[column][row]);
+    const std::string projection =
+        view.projection == Projection::perspective
+            ? "perspective yfov " + number(view.yfov)
+            : "orthographic xmag " + number(view.xmag) + " ymag " + number(view.ymag);
+    return {{"glint:camera_to_world", matrix}, {"glint:camera_projection", projection}};
+}
+
 }  // namespace glint

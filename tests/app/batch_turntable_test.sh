@@ -42,6 +42,12 @@ expect 0 "" -- render "$b" -o turn.exr "${small[@]}" --turntable 3 -q
 [ -f turn_000.exr ] && [ -f turn_002.exr ] && [ ! -e turn.exr ] && pass || fail "turn_###: $(ls turn*)"
 iinfo -v turn_002.exr | grep -q 'glint:turntable_frame: "2"' && pass ||
   fail "no glint:turntable_frame in turn_002.exr"
+# Each frame records its own view: the orbit moves the camera, the lens stays the automatic 40 deg.
+view() { iinfo -v "$1" | grep "glint:camera_$2: "; }
+[ "$(view turn_000.exr to_world)" != "$(view turn_002.exr to_world)" ] && pass ||
+  fail "turntable frames record the same camera: $(view turn_000.exr to_world)"
+view turn_002.exr projection | grep -q '"perspective yfov 0.69813168"' && pass ||
+  fail "turn_002.exr's projection: $(view turn_002.exr projection)"
 # The same frames with 1 and 2 threads.
 expect 0 "" -- render "$b" -o t1_#.exr "${small[@]}" --turntable 2 --threads 1 -q
 expect 0 "" -- render "$b" -o t2_#.exr "${small[@]}" --turntable 2 --threads 2 -q

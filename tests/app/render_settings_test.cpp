@@ -68,5 +68,22 @@ TEST(RenderSettings, RecordsWhatChangesPixelsButNotThreads) {
     EXPECT_NE(render_settings(a, 64, 37), s);
 }
 
+TEST(RenderSettings, CameraAttributesGiveTheViewExactly) {
+    CameraSpec view;
+    view.yfov = 0.1f;  // Not a short decimal in binary: it must still round-trip.
+    view.to_world[3] = glm::vec4(1.5f, -2.0f, 1e-8f, 1.0f);
+    const ImageAttributes a = camera_attributes(view);
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].first, "glint:camera_to_world");
+    EXPECT_EQ(a[0].second, "1 0 0 0 0 1 0 0 0 0 1 0 1.5 -2 9.99999994e-09 1");
+    EXPECT_EQ(a[1], (std::pair<std::string, std::string>{"glint:camera_projection",
+                                                         "perspective yfov 0.100000001"}));
+    EXPECT_EQ(std::stof(a[1].second.substr(17)), 0.1f);
+    view.projection = Projection::orthographic;
+    view.xmag = 2.0f;
+    view.ymag = 0.75f;
+    EXPECT_EQ(camera_attributes(view)[1].second, "orthographic xmag 2 ymag 0.75");
+}
+
 }  // namespace
 }  // namespace glint

@@ -1,0 +1,272 @@
+#!/usr/bin/env python3
+"""Renders glTF files with glint and with Blender's Cycles from the same camera and compares them.
+
+A benchmark of appearance, not a test: it needs Blender's `bpy` and NVIDIA's `flip-evaluator`
+from PyPI (`python3 -m venv /tmp/cyc && /tmp/cyc/bin/pip install bpy==5.0.1 flip-evaluator`) and
+never runs in CI. Run it with that Python:
+
+    /tmp/cyc/bin/python scripts/compare-cycles.py MODEL.gltf... [--spp 512] [--res 192]
+
+Both renderers see a uniform white environment (glint `--env 1,1,1`, a white Cycles world),
+8 bounces, a one-pixel box filter, no clamping, no denoising. glint renders first, to EXR; the
+camera it used (its `glint:camera_to_world` and `glint:camera_projection` attributes) is put into
+Blender, so an automatically framed model is seen from the same place. Blender imports the file
+with its own glTF importer (lights in its "compatibility" units, W/sr for candela, as glint reads
+them). For each model the script prints each channel's mean in both images, their relative
+difference and the mean LDR FLIP error of the display images (sRGB of the linear values clipped
+to [0, 1]), and writes OUT/NAME.png: glint | Cycles | FLIP map.
+"""
+
+import argparse
+import json
+import struct
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import bpy
+import flip_evaluator
+import numpy as np
+
+# glTF is +Y up; Blender's importer turns it to +Z up: (x, y, z) -> (x, -z, y).
+Y_UP_TO_Z_UP = np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]], dtype=float)
+
+
+def exr_attributes(path):
+    """The glint:* header attributes of an EXR, as text."""
+    out = subprocess.run(["iinfo", "-v", str(path)], capture_output=True, text=True, check=True)
+    attributes = {}
+    for line in out.stdout.splitlines():
+        name, sep, value = line.strip().partition(": ")
+        if sep and name.startswith("glint:"):
+            attributes[name] = value.strip('"')
+    return attributes
+
+
+def read_exr_rgb(path):
+    """An EXR's R, G, B as a float array, top row first. Blender cannot read glint's AOV
+    channels, so oiiotool first copies R, G, B out."""
+    rgb_path = path.with_suffix(".rgb.exr")
+    subprocess.run(["oiiotool", str(path), "--ch", "R,G,B", "-o", str(rgb_path)], check=True)
+    image = bpy.data.images.load(str(rgb_path), check_existing=False)
+    flat = np.array(image.pixels[:], dtype=np.float32)  # Loads the file; size is 0 until then.
+    width, height = image.size
+    pixels = flat.reshape(height, width, 4)
+    bpy.data.images.remove(image)
+    return pixels[::-1, :, :3].copy()
+
+
+def render_glint(glint, model, out, args):
+    command = [glint, "render", str(model), "-o", str(out), "--res", f"{args.res}x{args.res}",
+               "--spp", str(args.spp), "--env", "1,1,1", "--max-depth", "8", "--threads",
+               str(args.threads), "--quiet"]
+    if args.variant:
+        command += ["--variant", args.variant]
+    start = time.perf_counter()
+    subprocess.run(command, check=True)
+    return time.perf_counter() - start
+
+
+def place_camera(attributes):
+    """A Blender camera with glint's view: same placement, field of view or magnification."""
+    to_world = np.array([float(v) for v in attributes["glint:camera_to_world"].split()])
+    to_world = to_world.reshape(4, 4).T  # Column-major in the file.
+    lens = attributes["glint:camera_projection"].split()
+    data = bpy.data.cameras.new("glint_view")
+    data.sensor_fit = "VERTICAL"
+    if lens[0] == "perspective":
+        data.type = "PERSP"
+        data.angle_y = float(lens[2])
+    else:
+        data.type = "ORTHO"
+        data.ortho_scale = 2.0 * max(float(lens[2]), float(lens[4]))
+    data.clip_start = 1e-3
+    data.clip_end = 1e6
+    camera = bpy.data.objects.new("glint_view", data)
+    bpy.context.scene.collection.objects.link(camera)
+    from mathutils import Matrix
+    camera.matrix_world = Matrix((Y_UP_TO_Z_UP @ to_world).tolist())
+    bpy.context.scene.camera = camera
+
+
+def render_cycles(model, out, attributes, args):
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.import_scene.gltf(filepath=str(model), export_import_convert_lighting_mode="COMPAT")
+    for obj in [o for o in bpy.context.scene.objects if o.type == "CAMERA"]:
+        bpy.data.objects.remove(obj)
+    add_thin_film(model)
+    if args.variant:
+        set_variant(args.variant)
+    place_camera(attributes)
+
+    scene = bpy.context.scene
+    world = bpy.data.worlds.new("white")
+    world.use_nodes = True  # Still needed by Blender 5.0 to make the node tree.
+    background = world.node_tree.nodes["Background"]
+    background.inputs["Color"].default_value = (1, 1, 1, 1)
+    background.inputs["Strength"].default_value = 1.0
+    scene.world = world
+
+    scene.render.engine = "CYCLES"
+    cycles = scene.cycles
+    cycles.device = "CPU"
+    cycles.samples = args.spp
+    cycles.use_adaptive_sampling = False
+    cycles.use_denoising = False
+    cycles.max_bounces = 8
+    for kind in ("diffuse", "glossy", "transmission", "volume"):
+        setattr(cycles, f"{kind}_bounces", 8)
+    cycles.transparent_max_bounces = 64
+    cycles.sample_clamp_direct = 0.0
+    cycles.sample_clamp_indirect = 0.0
+    cycles.blur_glossy = 0.0
+    cycles.caustics_reflective = True
+    cycles.caustics_refractive = True
+    cycles.pixel_filter_type = "BOX"
+    cycles.filter_width = 1.0
+    cycles.seed = 0
+    scene.render.resolution_x = args.res
+    scene.render.resolution_y = args.res
+    scene.render.resolution_percentage = 100
+    scene.render.threads_mode = "FIXED"
+    scene.render.threads = args.threads
+    scene.render.film_transparent = False
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
+    scene.render.filepath = str(out)
+    start = time.perf_counter()
+    bpy.ops.render.render(write_still=True)
+    return time.perf_counter() - start
+
+
+def gltf_json(model):
+    """The JSON of a .gltf or .glb file."""
+    data = model.read_bytes()
+    if data[:4] != b"glTF":
+        return json.loads(data)
+    length, kind = struct.unpack_from("<II", data, 12)
+    assert kind == 0x4E4F534A, f"{model}: the first GLB chunk is not JSON"
+    return json.loads(data[20:20 + length])
+
+
+def add_thin_film(model):
+    """KHR_materials_iridescence into Cycles' Principled thin film, which Blender's importer
+    leaves out: the film's IOR, and its thickness (the thickness texture's G between the
+    minimum and maximum, when the texture is an external file on TEXCOORD_0, else the maximum).
+    Cycles has no film weight, so iridescenceFactor and iridescenceTexture are taken as 1."""
+    document = gltf_json(model)
+    for index, material in enumerate(document.get("materials", [])):
+        film = material.get("extensions", {}).get("KHR_materials_iridescence")
+        if not film or film.get("iridescenceFactor", 0.0) == 0.0:
+            continue
+        blender = bpy.data.materials.get(material.get("name", f"Material_{index}"))
+        if blender is None:
+            print(f"compare-cycles: {model.name}: no Blender material for material {index}")
+            continue
+        if film.get("iridescenceFactor", 0.0) != 1.0 or "iridescenceTexture" in film:
+            print(f"compare-cycles: {model.name}: material {index}'s iridescence weight is "
+                  "taken as 1 in Cycles")
+        nodes, links = blender.node_tree.nodes, blender.node_tree.links
+        principled = next(n for n in nodes if n.type == "BSDF_PRINCIPLED")
+        principled.inputs["Thin Film IOR"].default_value = film.get("iridescenceIor", 1.3)
+        low = film.get("iridescenceThicknessMinimum", 100.0)
+        high = film.get("iridescenceThicknessMaximum", 400.0)
+        principled.inputs["Thin Film Thickness"].default_value = high
+        texture = film.get("iridescenceThicknessTexture")
+        if texture is None:
+            continue
+        image = document["images"][document["textures"][texture["index"]]["source"]]
+        if "uri" not in image or image["uri"].startswith("data:") or texture.get("texCoord", 0):
+            print(f"compare-cycles: {model.name}: material {index}'s thickness texture is "
+                  "not read; the maximum thickness is used")
+            continue
+        node = nodes.new("ShaderNodeTexImage")
+        node.image = bpy.data.images.load(str(model.parent / image["uri"]))
+        node.image.colorspace_settings.name = "Non-Color"
+        separate = nodes.new("ShaderNodeSeparateColor")
+        to_thickness = nodes.new("ShaderNodeMapRange")
+        to_thickness.inputs["To Min"].default_value = low
+        to_thickness.inputs["To Max"].default_value = high
+        links.new(node.outputs["Color"], separate.inputs["Color"])
+        links.new(separate.outputs["Green"], to_thickness.inputs["Value"])
+        links.new(to_thickness.outputs["Result"], principled.inputs["Thin Film Thickness"])
+
+
+def set_variant(name):
+    """Switches the imported materials to a KHR_materials_variants variant, by name."""
+    scene = bpy.context.scene
+    variants = [v.name for v in scene.gltf2_KHR_materials_variants_variants]
+    if name not in variants:
+        sys.exit(f"compare-cycles: no variant '{name}' in Blender's import ({variants})")
+    scene.gltf2_active_variant = variants.index(name)
+    bpy.ops.scene.gltf2_display_variant()
+
+
+def srgb(linear):
+    clipped = np.clip(linear, 0.0, 1.0)
+    return np.where(clipped <= 0.0031308, 12.92 * clipped,
+                    1.055 * np.power(clipped, 1 / 2.4) - 0.055).astype(np.float32)
+
+
+def write_side_by_side(path, glint_rgb, cycles_rgb, flip_map):
+    """glint | Cycles | FLIP, as one sRGB PNG, through Blender's image writer."""
+    strip = np.concatenate([srgb(glint_rgb), srgb(cycles_rgb), flip_map.astype(np.float32)], 1)
+    height, width = strip.shape[:2]
+    rgba = np.ones((height, width, 4), dtype=np.float32)
+    rgba[:, :, :3] = strip[::-1]
+    image = bpy.data.images.new("side_by_side", width, height)
+    image.colorspace_settings.name = "Non-Color"  # The values are display values already.
+    image.pixels[:] = rgba.ravel()
+    image.filepath_raw = str(path)
+    image.file_format = "PNG"
+    image.save()
+    bpy.data.images.remove(image)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("models", nargs="+", type=Path)
+    parser.add_argument("--spp", type=int, default=512)
+    parser.add_argument("--res", type=int, default=192)
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--variant", help="a KHR_materials_variants name, for both renderers")
+    parser.add_argument("--glint", default=str(Path(__file__).parent.parent / "build" / "glint"))
+    parser.add_argument("--out", type=Path, default=Path("build/compare-cycles"))
+    args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    print(f"# glint vs Cycles {bpy.app.version_string}: {args.res}x{args.res}, {args.spp} spp, "
+          f"--env 1,1,1, 8 bounces, {args.threads} threads")
+    print("| model | glint mean R G B | Cycles mean R G B | worst channel | FLIP | "
+          "glint s | Cycles s |")
+    print("|---|---|---|---|---|---|---|")
+    worst = []
+    for model in args.models:
+        name = model.stem + (f"-{args.variant}" if args.variant else "")
+        glint_exr = args.out / f"{name}.glint.exr"
+        cycles_exr = args.out / f"{name}.cycles.exr"
+        glint_seconds = render_glint(args.glint, model, glint_exr, args)
+        cycles_seconds = render_cycles(model, cycles_exr, exr_attributes(glint_exr), args)
+        glint_rgb = read_exr_rgb(glint_exr)
+        cycles_rgb = read_exr_rgb(cycles_exr)
+        glint_mean = glint_rgb.reshape(-1, 3).mean(0)
+        cycles_mean = cycles_rgb.reshape(-1, 3).mean(0)
+        relative = np.abs(glint_mean - cycles_mean) / np.maximum(cycles_mean, 1e-6)
+        flip_map, flip_mean, _ = flip_evaluator.evaluate(srgb(cycles_rgb), srgb(glint_rgb), "LDR")
+        write_side_by_side(args.out / f"{name}.png", glint_rgb, cycles_rgb, flip_map)
+        worst.append((name, float(relative.max()), float(flip_mean)))
+
+        def triple(v):
+            return " ".join(f"{x:.4f}" for x in v)
+
+        print(f"| {name} | {triple(glint_mean)} | {triple(cycles_mean)} | "
+              f"{100 * relative.max():.2f} % | {flip_mean:.4f} | {glint_seconds:.1f} | "
+              f"{cycles_seconds:.1f} |", flush=True)
+    failing = [w for w in worst if w[1] > 0.03 or w[2] > 0.08]
+    print(f"\n{len(worst) - len(failing)} of {len(worst)} within 3 % per channel and FLIP 0.08"
+          + ("" if not failing else ": outside are " + ", ".join(w[0] for w in failing)))
+
+
+if __name__ == "__main__":
+    main()
