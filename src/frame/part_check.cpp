@@ -3,6 +3,7 @@
 #include <charconv>
 #include <map>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "base/error.h"
@@ -17,18 +18,28 @@ std::string joined(const std::vector<std::string>& names) {
     return out;
 }
 
-/// The first setting (by name) whose value differs between a and b, or that one of them lacks.
+/// The order in which differences are reported: what the part is (glint's version, the scene)
+/// first, then the settings by name, and last the resolved view, which follows from the rest.
+int report_rank(const std::string& name) {
+    if (name == "glint:version") return 0;
+    if (name == "glint:scene") return 1;
+    if (name == "glint:camera_to_world" || name == "glint:camera_projection") return 3;
+    return 2;
+}
+
+/// The first setting, in report_rank order, whose value differs between a and b, or that one of
+/// them lacks.
 void check_same_settings(const PartHeader& first, const PartHeader& part) {
     const std::map<std::string, std::string> a(first.settings.begin(), first.settings.end());
     const std::map<std::string, std::string> b(part.settings.begin(), part.settings.end());
-    std::set<std::string> names;
-    for (const auto& [name, value] : a) names.insert(name);
-    for (const auto& [name, value] : b) names.insert(name);
+    std::set<std::pair<int, std::string>> names;
+    for (const auto& [name, value] : a) names.emplace(report_rank(name), name);
+    for (const auto& [name, value] : b) names.emplace(report_rank(name), name);
     auto shown = [](const std::map<std::string, std::string>& m, const std::string& name) {
         const auto it = m.find(name);
         return it == m.end() ? std::string("missing") : "'" + it->second + "'";
     };
-    for (const std::string& name : names)
+    for (const auto& [rank, name] : names)
         if (shown(a, name) != shown(b, name))
             throw Error(part.path.string() + ": " + name + " is " + shown(b, name) + " but " +
                         first.path.string() + " has " + shown(a, name) +

@@ -94,6 +94,9 @@ expect 1 'tile0.exr and tile0.exr overlap' -- merge tile0.exr tile0.exr tile1.ex
 expect 1 "spp3.exr: glint:spp is '3' but tile0.exr has '2'" -- merge tile0.exr tile1.exr tile2.exr spp3.exr -o bad.exr
 "$glint" render "$src/scenes/default.gltf" -o other_scene.exr "${settings[@]}" --tile 3/4
 expect 1 "other_scene.exr: glint:scene is 'default.gltf, " -- merge tile0.exr tile1.exr tile2.exr other_scene.exr -o bad.exr
+# Parts whose recorded view differs (as from a glint whose automatic framing changed) do not merge.
+oiiotool tile3.exr --attrib glint:camera_projection "perspective yfov 1" -o moved.exr
+expect 1 "moved.exr: glint:camera_projection is 'perspective yfov 1' but tile0.exr has 'perspective yfov " -- merge tile0.exr tile1.exr tile2.exr moved.exr -o bad.exr
 "$glint" render "$scene" -o wide.exr --res 66x36 --spp 2 --integrator path --max-depth 3 --seed 5 -q --tile 3/4
 expect 1 'wide.exr: display window 0,0,66,36 differs' -- merge tile0.exr tile1.exr tile2.exr wide.exr -o bad.exr
 expect 1 'region.png: not an EXR file' -- merge region.png -o bad.exr
