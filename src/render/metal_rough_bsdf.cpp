@@ -77,7 +77,8 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
         multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
                                                       schlick_average(dielectric_f0_), e_avg);
         multiple_metal_ = ggx::multiple_scattering_fresnel(schlick_average(base_color_), e_avg);
-        single = ggx::directional_albedo(c, ggx::projected_width(wo_, alpha_));
+        single = alpha_.x == alpha_.y ? ggx::directional_albedo(c, alpha_.x)
+                                      : ggx::directional_albedo(wo_, alpha_);
     }
     // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
     // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.

@@ -155,37 +155,6 @@ float multiple_scattering(float mu_o, float mu_i, float alpha) {
     return lost_o * lost_i / lost_avg;
 }
 
-float projected_width(const glm::vec3& w, glm::vec2 alpha) {
-    if (alpha.x == alpha.y) return alpha.x;
-    const float s2 = w.x * w.x + w.y * w.y;
-    if (!(s2 > 1e-12f)) return std::sqrt(0.5f * (alpha.x * alpha.x + alpha.y * alpha.y));
-    return std::sqrt((alpha.x * alpha.x * w.x * w.x + alpha.y * alpha.y * w.y * w.y) / s2);
-}
-
-float average_albedo(glm::vec2 alpha) {
-    if (alpha.x == alpha.y) return average_albedo(alpha.x);
-    // The mean over azimuths of E_avg at each azimuth's projected width (midpoint rule over a
-    // quarter turn, by symmetry), as multiple_scattering() reads E.
-    constexpr int steps = 16;
-    float sum = 0.0f;
-    for (int k = 0; k < steps; ++k) {
-        const float phi = 0.5f * pi * (float(k) + 0.5f) / steps;
-        sum += average_albedo(projected_width({std::cos(phi), std::sin(phi), 0.0f}, alpha));
-    }
-    return sum / steps;
-}
-
-float multiple_scattering(const glm::vec3& wo, const glm::vec3& wi, glm::vec2 alpha) {
-    if (alpha.x == alpha.y) return multiple_scattering(wo.z, wi.z, alpha.x);
-    const float lost_avg = 1.0f - average_albedo(alpha);
-    if (!(lost_avg > 1e-4f)) return 0.0f;
-    const float lost_o =
-        std::max(0.0f, 1.0f - directional_albedo(wo.z, projected_width(wo, alpha)));
-    const float lost_i =
-        std::max(0.0f, 1.0f - directional_albedo(wi.z, projected_width(wi, alpha)));
-    return lost_o * lost_i / lost_avg;
-}
-
 glm::vec3 multiple_scattering_fresnel(const glm::vec3& f_avg, float e_avg) {
     return f_avg * f_avg * e_avg / (1.0f - f_avg * (1.0f - e_avg));
 }

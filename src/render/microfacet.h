@@ -55,22 +55,21 @@ float average_albedo(float alpha);
 /// mu_o and mu_i and whose directional albedo is exactly the 1 - E(mu_o) single scattering loses.
 float multiple_scattering(float mu_o, float mu_i, float alpha);
 
-/// The width of the isotropic GGX whose Lambda(w) equals the anisotropic one's:
-/// sqrt(ax^2 cos^2 phi + ay^2 sin^2 phi), phi the azimuth of w; along the normal, where
-/// Lambda is 0 for every width, the root mean square of the two.
-float projected_width(const glm::vec3& w, glm::vec2 alpha);
+/// E(wo, alpha) of the anisotropic GGX reflector with F = 1: its directional albedo seen from
+/// wo (local frame, wo.z > 0), which depends on wo's azimuth as well as its angle. Read from a
+/// table over cos(theta), azimuth and both widths, integrated once on first use; for
+/// alpha.x == alpha.y it is directional_albedo(wo.z, alpha.x).
+float directional_albedo(const glm::vec3& wo, glm::vec2 alpha);
 
-/// E_avg of an anisotropic surface as multiple_scattering() reads it: the mean over azimuths
-/// of E_avg at the projected width.
+/// E_avg of an anisotropic surface: the cosine-weighted mean of directional_albedo() over the
+/// hemisphere, as multiple_scattering() reads it.
 float average_albedo(glm::vec2 alpha);
 
-/// The multiple-scattering lobe of an anisotropic GGX surface, an approximation: each
-/// direction's loss read from the isotropic tables at its projected width, normalised by
-/// 1 - average_albedo(alpha) so that its albedo is the loss read at wo. Symmetric in wo and
-/// wi; for alpha.x == alpha.y it is the isotropic lobe. The isotropic GGX of equal Lambda
-/// loses a little more than the anisotropic one does, so at full KHR_materials_anisotropy
-/// strength a white metal reflects up to about 6 % too much (anisotropic_bsdf_test); a table
-/// of the anisotropic albedo per azimuth would remove that.
+/// Kulla and Conty's multiple-scattering lobe for an anisotropic GGX surface, times pi:
+/// (1 - E(wo)) (1 - E(wi)) / (1 - E_avg), with the anisotropic E. Symmetric in wo and wi; its
+/// albedo from wo is 1 - E(wo) up to the table's accuracy (the lobe itself is isotropic: the
+/// light multiple bounces scatter is spread over all directions, as in the isotropic lobe).
+/// For alpha.x == alpha.y it is the isotropic lobe.
 float multiple_scattering(const glm::vec3& wo, const glm::vec3& wi, glm::vec2 alpha);
 
 /// The Fresnel factor of the multiple-scattering lobe, per channel: F_avg^2 E_avg /

@@ -7,6 +7,7 @@
 
 #include "render/bsdf.h"
 #include "render/bsdf_test_helpers.h"
+#include "render/microfacet.h"
 #include "render/rng.h"
 
 namespace glint {
@@ -70,24 +71,59 @@ TEST(AnisotropicBsdf, IsReciprocal) {
         }
 }
 
-TEST(AnisotropicBsdf, WhiteMetalKeepsItsEnergy) {
-    // Strength 1 widens the lobe to alpha 1 along the direction while it stays 0.09 across;
-    // the multiple-scattering lobe, read per direction at the width of equal Lambda, must
-    // bring the white metal close to 1. Its known excess at full strength is pinned here, so
-    // that a better table shows as a change of this test.
+TEST(AnisotropicBsdf, WhiteMetalKeepsItsEnergyFromEveryAzimuth) {
+    // Strength 1 widens the lobe to alpha 1 along the direction while it stays alpha across;
+    // the multiple-scattering lobe, read from the anisotropic albedo table, must bring the white
+    // metal to 1 from every side: along the direction (phi 0), across it and between. An
+    // isotropic width of equal Lambda gave 1.22 along and 0.53 across here.
     for (float strength : {0.5f, 1.0f})
-        for (float c : {0.2f, 0.6f, 1.0f}) {
-            SCOPED_TRACE(testing::Message() << "strength " << strength << " cos " << c);
-            ShadingParams p = anisotropic(1.0f, 0.3f, strength);
-            p.base_color = glm::vec3(1.0f);
-            const Albedo a = albedo(Bsdf(p, up, direction(c, 0.7f)), 200000);
-            if (strength < 1.0f) {
-                EXPECT_NEAR(a.sampled.x, 1.0f, 0.03f);
-            } else {
-                EXPECT_GT(a.sampled.x, 0.98f);
-                EXPECT_LT(a.sampled.x, 1.07f);
+        for (float roughness : {0.2f, 0.5f})
+            for (float c : {0.999f, 0.5f, 0.2f})
+                for (float phi : {0.0f, 0.25f * pi, 0.5f * pi}) {
+                    SCOPED_TRACE(testing::Message() << "strength " << strength << " roughness "
+                                                    << roughness << " cos " << c << " phi " << phi);
+                    ShadingParams p = anisotropic(1.0f, roughness, strength);
+                    p.base_color = glm::vec3(1.0f);
+                    const Albedo a = albedo(Bsdf(p, up, direction(c, phi)), 100000);
+                    EXPECT_NEAR(a.sampled.x, 1.0f, 0.015f);
+                }
+}
+
+/// E(wo) of the single-scattering anisotropic lobe with F = 1 by visible-normal sampling.
+double single_scattering_albedo(const glm::vec3& wo, glm::vec2 alpha) {
+    Rng rng(1, 2, 3, 4);
+    constexpr int n = 100000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const glm::vec3 h =
+            ggx::sample_visible_normal(wo, alpha, {rng.next_float(), rng.next_float()});
+        const glm::vec3 wi = -glm::reflect(wo, h);
+        if (wi.z > 0.0f) sum += ggx::masking_shadowing(wo, wi, alpha) / ggx::masking(wo, alpha);
+    }
+    return sum / n;
+}
+
+TEST(AnisotropicAlbedo, TableMatchesTheIntegralAndIgnoresAzimuthAtNormalIncidence) {
+    // Off the grid (widths 0.9 and 0.07, azimuths between its nodes): within 0.01 of the Monte
+    // Carlo integral (whose own error is about 0.002); 0.008 at worst, near grazing.
+    for (const glm::vec2 alpha :
+         {glm::vec2(0.9f, 0.07f), glm::vec2(0.07f, 0.9f), glm::vec2(0.45f, 0.3f)})
+        for (float c : {0.95f, 0.55f, 0.25f})
+            for (float phi : {0.1f, 0.7f, 1.3f, 2.5f}) {
+                const glm::vec3 wo = direction(c, phi);
+                EXPECT_NEAR(ggx::directional_albedo(wo, alpha), single_scattering_albedo(wo, alpha),
+                            0.01)
+                    << alpha.x << " " << alpha.y << " cos " << c << " phi " << phi;
             }
-        }
+    // Straight on, the azimuth cannot matter: no step between a tilt along and across.
+    const glm::vec2 alpha(1.0f, 0.04f);
+    const float along = ggx::directional_albedo(direction(0.9999f, 0.0f), alpha);
+    const float across = ggx::directional_albedo(direction(0.9999f, 0.5f * pi), alpha);
+    EXPECT_NEAR(along, across, 1e-3f);
+    // Equal widths read the isotropic table, bit for bit.
+    EXPECT_EQ(ggx::directional_albedo(direction(0.4f, 1.0f), glm::vec2(0.3f)),
+              ggx::directional_albedo(0.4f, 0.3f));
+    EXPECT_EQ(ggx::average_albedo(glm::vec2(0.3f)), ggx::average_albedo(0.3f));
 }
 
 TEST(AnisotropicBsdf, TheHighlightStretchesAcrossTheDirection) {
