@@ -128,6 +128,7 @@ class Mesh:
     indices: list
     colors: list = field(default_factory=list)
     mode: int = TRIANGLES
+    tangents: list = field(default_factory=list)  # XYZW, W the bitangent's sign (glTF 3.7.2.1).
 
 
 def merge(*meshes):
@@ -195,14 +196,18 @@ def uv_sphere(radius=1.0, segments=32, rings=16):
     down. u runs once around eastwards and v from the north pole (0) to the south pole (1), so an
     equirectangular texture appears unmirrored. The pole rows keep one vertex per segment (each
     with its own u) and get one triangle per segment, not a degenerate quad."""
-    positions, normals, uvs, indices = [], [], [], []
+    positions, normals, uvs, indices, tangents = [], [], [], [], []
     for i in range(rings + 1):
         theta = math.pi * i / rings
         for j in range(segments + 1):
-            n = ring_point(math.sin(theta), 2 * math.pi * j / segments, math.cos(theta))
+            angle = 2 * math.pi * j / segments
+            n = ring_point(math.sin(theta), angle, math.cos(theta))
             positions.append(scale(n, radius))
             normals.append(n)
             uvs.append((j / segments, i / rings))
+            # Along +u (eastwards); W = 1 makes the bitangent N x T point north, towards -v,
+            # which is up in the image, as MikkTSpace gives it for glTF's UVs.
+            tangents.append((-math.sin(angle), 0.0, -math.cos(angle), 1.0))
     for i in range(rings):
         for j in range(segments):
             a = i * (segments + 1) + j  # (i, j); b below it, c below-right, d right.
@@ -211,7 +216,7 @@ def uv_sphere(radius=1.0, segments=32, rings=16):
                 indices += [a, b, c]
             if i != 0:
                 indices += [a, c, d]
-    return Mesh(positions, normals, uvs, indices)
+    return Mesh(positions, normals, uvs, indices, tangents=tangents)
 
 
 def disc(radius=1.0, segments=32, y=0.0):
@@ -331,12 +336,15 @@ class Gltf:
 
     # Meshes and materials.
 
-    def geometry(self, mesh, textured=False):
-        """Stores a Mesh's arrays (its UVs only if `textured`); the returned primitive, without a
-        material, can be used by several meshes, which then share the same accessors."""
+    def geometry(self, mesh, textured=False, with_tangents=False):
+        """Stores a Mesh's arrays (its UVs only if `textured`, its tangents only if
+        `with_tangents`); the returned primitive, without a material, can be used by several
+        meshes, which then share the same accessors."""
         check_winding(mesh, f"the geometry at accessor {len(self.doc.get('accessors', []))}")
         attributes = {"POSITION": self._floats(mesh.positions, with_bounds=True),
                       "NORMAL": self._floats(mesh.normals)}
+        if with_tangents:
+            attributes["TANGENT"] = self._floats(mesh.tangents)
         if textured:
             attributes["TEXCOORD_0"] = self._floats(mesh.uvs)
         if mesh.colors:
@@ -379,6 +387,18 @@ class Gltf:
             out["extensions"] = extensions
             for e in extensions:
                 self.use(e)
+        return self._add("materials", out)
+
+    def layered_material(self, name, color, metallic, roughness, **extensions):
+        """A metallic-roughness material with KHR material extensions, each given as its name
+        without the KHR_materials_ prefix and its JSON object: clearcoat={...}, sheen={...}."""
+        pbr = {"baseColorFactor": [*tidy_all(color), 1.0], "metallicFactor": tidy(metallic),
+               "roughnessFactor": tidy(roughness)}
+        out = {"name": name, "pbrMetallicRoughness": pbr, "extensions": {}}
+        for short, fields in extensions.items():
+            self.use(f"KHR_materials_{short}")
+            out["extensions"][f"KHR_materials_{short}"] = {k: tidy(v) if isinstance(v, float)
+                                                           else v for k, v in fields.items()}
         return self._add("materials", out)
 
     def texture(self, uri, wrap=REPEAT, mag_filter=LINEAR, min_filter=LINEAR_MIPMAP_LINEAR):
@@ -639,8 +659,62 @@ def default():
     return g
 
 
+def layers():
+    """The KHR material layers, one row each on a grid of spheres, seen from the front:
+    clearcoat (top), sheen, anisotropy and iridescence (bottom), each over bases and with
+    parameters that make it show. No lights: the studio or `--env` lights it. The spheres carry
+    tangents, so anisotropy runs the same way in every renderer."""
+    g = Gltf("glint's material layers: clearcoat, sheen, anisotropy, iridescence")
+    sphere = g.geometry(uv_sphere(0.45, 48, 24), with_tangents=True)
+    red, blue, black, gold = (0.7, 0.04, 0.03), (0.05, 0.12, 0.5), (0.02, 0.02, 0.02), \
+        (1.0, 0.77, 0.34)
+    silver, grey = (0.92, 0.92, 0.92), (0.18, 0.18, 0.18)
+    film = lambda ior, nm: {"iridescenceFactor": 1.0, "iridescenceIor": ior,  # noqa: E731
+                            "iridescenceThicknessMinimum": nm, "iridescenceThicknessMaximum": nm}
+    rows = [
+        # Clearcoat: car paint (smooth coat, a delta lobe), rough coats, a half-weight coat.
+        [("paint", red, 1.0, 0.45, {"clearcoat": {"clearcoatFactor": 1.0}}),
+         ("coated-plastic", blue, 0.0, 0.6,
+          {"clearcoat": {"clearcoatFactor": 1.0, "clearcoatRoughnessFactor": 0.2}}),
+         ("half-coat", black, 0.0, 0.8,
+          {"clearcoat": {"clearcoatFactor": 0.5, "clearcoatRoughnessFactor": 0.05}}),
+         ("satin-gold", gold, 1.0, 0.25,
+          {"clearcoat": {"clearcoatFactor": 1.0, "clearcoatRoughnessFactor": 0.5}})],
+        # Sheen: velvets at three fibre roughnesses, and a sheen over a coat.
+        [("velvet", (0.12, 0.01, 0.02), 0.0, 1.0,
+          {"sheen": {"sheenColorFactor": [1.0, 0.3, 0.35], "sheenRoughnessFactor": 0.3}}),
+         ("satin", black, 0.0, 0.9,
+          {"sheen": {"sheenColorFactor": [0.3, 0.5, 1.0], "sheenRoughnessFactor": 0.6}}),
+         ("dust", grey, 0.0, 1.0,
+          {"sheen": {"sheenColorFactor": [1.0, 1.0, 1.0], "sheenRoughnessFactor": 1.0}}),
+         ("coated-velvet", (0.02, 0.15, 0.03), 0.0, 1.0,
+          {"sheen": {"sheenColorFactor": [0.6, 1.0, 0.4], "sheenRoughnessFactor": 0.5},
+           "clearcoat": {"clearcoatFactor": 1.0, "clearcoatRoughnessFactor": 0.1}})],
+        # Anisotropy on brushed metal: none, along the tangent, stronger, and turned 45 degrees.
+        [("brushed-0", silver, 1.0, 0.4, {"anisotropy": {"anisotropyStrength": 0.0}}),
+         ("brushed-0.5", silver, 1.0, 0.4, {"anisotropy": {"anisotropyStrength": 0.5}}),
+         ("brushed-0.9", silver, 1.0, 0.4, {"anisotropy": {"anisotropyStrength": 0.9}}),
+         ("brushed-turned", silver, 1.0, 0.4,
+          {"anisotropy": {"anisotropyStrength": 0.9, "anisotropyRotation": math.pi / 4}})],
+        # Iridescence: films on a dark dielectric, on glossy black, and on two metals.
+        [("soap", black, 0.0, 0.05, {"iridescence": film(1.33, 300.0)}),
+         ("oil", black, 0.0, 0.2, {"iridescence": film(1.5, 550.0)}),
+         ("anodized", silver, 1.0, 0.15, {"iridescence": film(1.8, 400.0)}),
+         ("tempered", gold, 1.0, 0.3, {"iridescence": film(1.4, 650.0)})],
+    ]
+    nodes = []
+    for row, spheres in enumerate(rows):
+        for column, (name, color, metallic, roughness, ext) in enumerate(spheres):
+            mesh = g.mesh(name, (sphere, g.layered_material(name, color, metallic, roughness,
+                                                            **ext)))
+            nodes.append(g.node(name, (1.05 * (column - 1.5), 1.05 * (1.5 - row), 0), mesh=mesh))
+    nodes.append(g.node("camera", (0, 0, 9), camera=g.perspective("camera", 0.5, 1.0)))
+    g.scene("Layers", nodes)
+    return g
+
+
 SCENES = {"cornell_box.gltf": cornell_box, "textured.gltf": textured,
-          "multi_camera.gltf": multi_camera, "default.gltf": default}
+          "multi_camera.gltf": multi_camera, "default.gltf": default, "layers.gltf": layers}
 
 
 def main():
