@@ -1,6 +1,7 @@
 #include "render/bsdf.h"
 
 #include <algorithm>
+#include <glm/geometric.hpp>
 
 namespace glint {
 
@@ -60,6 +61,13 @@ std::optional<BsdfSample> Bsdf::layered_sample(float u_lobe, glm::vec2 u) const 
     const float p = pdf(bs->wi);
     if (!(p > 0.0f)) return std::nullopt;
     return BsdfSample{bs->wi, eval(bs->wi) / p, p, false};
+}
+
+Bsdf bsdf_at(const SurfacePoint& s, const ShadingParams& params, const glm::vec3& normal,
+             const Ray& ray) {
+    const glm::vec3 coat_normal =
+        params.clearcoat > 0.0f ? facing_normals(s, params.clearcoat_normal, ray).shading : normal;
+    return Bsdf(params, normal, coat_normal, -glm::normalize(ray.dir));
 }
 
 }  // namespace glint

@@ -9,6 +9,7 @@
 #include "render/material_eval.h"
 #include "render/metal_rough_bsdf.h"
 #include "render/sheen_layer.h"
+#include "render/surface.h"
 
 namespace glint {
 
@@ -49,6 +50,17 @@ class Bsdf {
         return !sheen_.present() && (!coat_.present() || coat_.delta()) &&
                (base_.is_black() || base_.only_delta_lobes());
     }
+    /// The albedo AOV's and `--integrator albedo`'s colour, from wo: `base_color` as the layers
+    /// above let it through, plus what they reflect themselves (the coat white, the sheen its
+    /// colour). Each layer's reflectance is its directional albedo from wo, so a white base
+    /// under any layers stays at most 1. Without layers it is `base_color` unchanged.
+    glm::vec3 albedo(const glm::vec3& base_color) const {
+        if (!layered()) return base_color;
+        const float under_coat = 1.0f - coat_.albedo();
+        return glm::vec3(coat_.albedo()) +
+               under_coat * (sheen_.reflectance() + sheen_.transmittance_o() * base_color);
+    }
+
     /// Whether the BSDF reflects or transmits anything at all.
     bool is_black() const { return p_coat_ + p_sheen_ + p_base_ == 0.0f; }
 
@@ -70,5 +82,10 @@ class Bsdf {
     /// Lobe probabilities: the coat, the sheen and the base (which chooses among its own).
     float p_coat_ = 0.0f, p_sheen_ = 0.0f, p_base_ = 0.0f;
 };
+
+/// The BSDF of the hit `s` seen along `ray`, `normal` its shading normal turned to the viewer
+/// (facing_normals()); a coat's own normal is turned to the viewer the same way.
+Bsdf bsdf_at(const SurfacePoint& s, const ShadingParams& params, const glm::vec3& normal,
+             const Ray& ray);
 
 }  // namespace glint

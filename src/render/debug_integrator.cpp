@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/ray_offset.h"
+#include "render/bsdf.h"
 #include "render/material_eval.h"
 #include "render/sampling.h"
 #include "render/surface.h"
@@ -39,13 +40,13 @@ SampleResult DebugIntegrator::li(const Ray& ray, Rng& rng) const {
     out.depth = hit->t;
     out.position = s.position;
     out.normal = ns;
-    out.albedo = params.base_color;
+    out.albedo = bsdf_at(s, params, ns, ray).albedo(params.base_color);
     switch (view_) {
         case DebugView::normals:
             out.radiance = 0.5f + 0.5f * ns;
             break;
         case DebugView::albedo:
-            out.radiance = params.base_color;
+            out.radiance = out.albedo;
             break;
         case DebugView::depth:
             out.radiance = glm::vec3(hit->t * glm::length(ray.dir) / scene_size_);

@@ -132,7 +132,6 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         }
         const SurfacePoint s = surface_at(scene, ray, *hit);
         const ShadingParams params = shading_params(scene, s, cone.width_at(hit->t));
-        const glm::vec3 wo = -glm::normalize(ray.dir);
         const auto [ng, ns] = facing_normals(s, params.normal, ray);
         if (depth == 0) {
             out.hit = true;
@@ -164,10 +163,8 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         }
         if (depth >= options_.max_depth + 1) break;
 
-        // The coat's normal is turned to the viewer as the base's is.
-        const glm::vec3 nc =
-            params.clearcoat > 0.0f ? facing_normals(s, params.clearcoat_normal, ray).shading : ns;
-        const Bsdf bsdf(params, ns, nc, wo);
+        const Bsdf bsdf = bsdf_at(s, params, ns, ray);
+        if (depth == 0) out.albedo = bsdf.albedo(params.base_color);
         if (bsdf.is_black()) break;
         const Vertex v{s, ng, ns, bsdf};
         if (!bsdf.only_delta_lobes()) {

@@ -22,6 +22,12 @@ class SheenLayer {
     bool present() const { return present_; }
     /// The average over channels of the light from wo that the sheen reflects.
     float albedo() const { return albedo_; }
+    /// The light from wo that the sheen reflects, per channel: color E(mu_o).
+    glm::vec3 reflectance() const {
+        return present_ ? color_ * (scattered_o_ / strength_) : glm::vec3(0.0f);
+    }
+    /// 1 - max(color) E(mu_o): the base's share seen from wo alone.
+    float transmittance_o() const { return 1.0f - scattered_o_; }
 
     /// f cos(theta_i), wi in world space.
     glm::vec3 eval(const glm::vec3& wi) const;

@@ -252,5 +252,39 @@ TEST(LayeredBsdf, CoatFollowsItsOwnNormal) {
     EXPECT_GT(mirrored, 10);
 }
 
+TEST(LayeredBsdf, AlbedoAovShowsTheBaseThroughTheLayers) {
+    // Without layers, the base colour itself, bit for bit.
+    const ShadingParams plain = base(0.0f, 0.5f);
+    EXPECT_EQ(Bsdf(plain, up, direction(0.7f)).albedo(plain.base_color), plain.base_color);
+    // A mirror coat over black at normal incidence: its Fresnel, 0.04, grey.
+    ShadingParams black = base(0.0f, 0.5f);
+    black.base_color = glm::vec3(0.0f);
+    const glm::vec3 coat = Bsdf(coated(black, 1.0f, 0.0f), up, up).albedo(black.base_color);
+    EXPECT_NEAR(coat.x, 0.04f, 1e-6f);
+    EXPECT_EQ(coat.x, coat.y);
+    EXPECT_EQ(coat.x, coat.z);
+    // A red sheen over black: red only, its directional albedo.
+    const float c = 0.5f;
+    const glm::vec3 red =
+        Bsdf(sheened(black, glm::vec3(1, 0, 0), 0.5f), up, direction(c)).albedo(black.base_color);
+    EXPECT_NEAR(red.x, sheen::directional_albedo(c, 0.5f), 1e-6f);
+    EXPECT_EQ(red.y, 0.0f);
+    // A white base under a coat and a white sheen: what the layers reflect plus what they let
+    // through is all of it.
+    ShadingParams white = sheened(coated(white_lambert(), 1.0f, 0.3f), glm::vec3(1.0f), 0.6f);
+    for (float cos_o : {0.2f, 0.6f, 1.0f}) {
+        const glm::vec3 a = Bsdf(white, up, direction(cos_o)).albedo(white.base_color);
+        EXPECT_NEAR(a.x, 1.0f, 1e-5f) << cos_o;
+    }
+    // A coloured base keeps its hue under a grey sheen but is lightened towards it.
+    ShadingParams blue = sheened(base(0.0f, 0.5f), glm::vec3(0.5f), 0.5f);
+    blue.base_color = glm::vec3(0.1f, 0.2f, 0.8f);
+    const glm::vec3 b = Bsdf(blue, up, direction(0.3f)).albedo(blue.base_color);
+    EXPECT_GT(b.x, 0.1f);
+    EXPECT_LT(b.z - b.x, 0.7f);  // Less saturated than the base...
+    EXPECT_GT(b.z, b.y);         // ...with the same order of channels.
+    EXPECT_GT(b.y, b.x);
+}
+
 }  // namespace
 }  // namespace glint
