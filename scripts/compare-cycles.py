@@ -13,7 +13,8 @@ camera it used (its `glint:camera_to_world` and `glint:camera_projection` attrib
 Blender, so an automatically framed model is seen from the same place. Blender imports the file
 with its own glTF importer (lights in its "compatibility" units, W/sr for candela, as glint reads
 them). For each model the script prints each channel's mean in both images, their relative
-difference and the mean LDR FLIP error of the display images (sRGB of the linear values clipped
+difference (over the whole image, and over the pixels where glint's camera rays hit the model,
+which the white background does not dilute) and the mean LDR FLIP error of the display images (sRGB of the linear values clipped
 to [0, 1]), and writes OUT/NAME.png: glint | Cycles | FLIP map.
 """
 
@@ -57,6 +58,17 @@ def read_exr_rgb(path):
     return pixels[::-1, :, :3].copy()
 
 
+def read_exr_hits(path):
+    """Where glint's camera rays hit the scene: its Z channel is finite there."""
+    z_path = path.with_suffix(".z.exr")
+    subprocess.run(["oiiotool", str(path), "--ch", "R=Z,G=Z,B=Z", "-o", str(z_path)], check=True)
+    image = bpy.data.images.load(str(z_path), check_existing=False)
+    flat = np.array(image.pixels[:], dtype=np.float32)
+    width, height = image.size
+    bpy.data.images.remove(image)
+    return np.isfinite(flat.reshape(height, width, 4)[::-1, :, 0])
+
+
 def render_glint(glint, model, out, args):
     command = [glint, "render", str(model), "-o", str(out), "--res", f"{args.res}x{args.res}",
                "--spp", str(args.spp), "--env", "1,1,1", "--max-depth", "8", "--threads",
@@ -96,6 +108,7 @@ def render_cycles(model, out, attributes, args):
     for obj in [o for o in bpy.context.scene.objects if o.type == "CAMERA"]:
         bpy.data.objects.remove(obj)
     add_thin_film(model)
+    match_anisotropy(model)
     if args.variant:
         set_variant(args.variant)
     place_camera(attributes)
@@ -193,6 +206,39 @@ def add_thin_film(model):
         links.new(to_thickness.outputs["Result"], principled.inputs["Thin Film Thickness"])
 
 
+def match_anisotropy(model):
+    """KHR_materials_anisotropy in Cycles' terms. Blender's importer passes anisotropyStrength
+    straight to the Principled BSDF's Anisotropic input, but the two stretch the lobe
+    differently: glTF widens it to mix(alpha, 1, strength^2) along the direction and keeps alpha
+    across, Cycles divides and multiplies alpha by sqrt(1 - Anisotropic). The same two widths
+    come from Roughness (ax ay)^(1/4) and Anisotropic 1 - ay / ax. The direction follows the
+    UV tangents, as glint's does (the importer leaves Cycles' default, radial about the
+    object's Z axis, without an anisotropy texture). Only constant roughness and strength can
+    be matched; the others are left as imported, with a message."""
+    document = gltf_json(model)
+    for index, material in enumerate(document.get("materials", [])):
+        anisotropy = material.get("extensions", {}).get("KHR_materials_anisotropy")
+        if not anisotropy:
+            continue
+        blender = bpy.data.materials.get(material.get("name", f"Material_{index}"))
+        pbr = material.get("pbrMetallicRoughness", {})
+        if blender is None or "anisotropyTexture" in anisotropy or \
+                "metallicRoughnessTexture" in pbr:
+            print(f"compare-cycles: {model.name}: material {index}'s anisotropy is as Blender "
+                  "imports it")
+            continue
+        alpha = pbr.get("roughnessFactor", 1.0) ** 2
+        strength = anisotropy.get("anisotropyStrength", 0.0)
+        along = alpha + (1.0 - alpha) * strength * strength
+        principled = next(n for n in blender.node_tree.nodes if n.type == "BSDF_PRINCIPLED")
+        principled.inputs["Roughness"].default_value = (along * alpha) ** 0.25
+        principled.inputs["Anisotropic"].default_value = 1.0 - alpha / along
+        tangent = blender.node_tree.nodes.new("ShaderNodeTangent")
+        tangent.direction_type = "UV_MAP"
+        tangent.uv_map = "UVMap"
+        blender.node_tree.links.new(tangent.outputs["Tangent"], principled.inputs["Tangent"])
+
+
 def set_variant(name):
     """Switches the imported materials to a KHR_materials_variants variant, by name."""
     scene = bpy.context.scene
@@ -238,9 +284,9 @@ def main():
 
     print(f"# glint vs Cycles {bpy.app.version_string}: {args.res}x{args.res}, {args.spp} spp, "
           f"--env 1,1,1, 8 bounces, {args.threads} threads")
-    print("| model | glint mean R G B | Cycles mean R G B | worst channel | FLIP | "
-          "glint s | Cycles s |")
-    print("|---|---|---|---|---|---|---|")
+    print("| model | glint mean R G B | Cycles mean R G B | worst channel | on the model "
+          "(its share of the image) | FLIP | glint s | Cycles s |")
+    print("|---|---|---|---|---|---|---|---|")
     worst = []
     for model in args.models:
         name = model.stem + (f"-{args.variant}" if args.variant else "")
@@ -253,19 +299,28 @@ def main():
         glint_mean = glint_rgb.reshape(-1, 3).mean(0)
         cycles_mean = cycles_rgb.reshape(-1, 3).mean(0)
         relative = np.abs(glint_mean - cycles_mean) / np.maximum(cycles_mean, 1e-6)
+        hits = read_exr_hits(glint_exr)
+        glint_model = glint_rgb[hits].mean(0)
+        cycles_model = cycles_rgb[hits].mean(0)
+        model_relative = np.abs(glint_model - cycles_model) / np.maximum(cycles_model, 1e-6)
         flip_map, flip_mean, _ = flip_evaluator.evaluate(srgb(cycles_rgb), srgb(glint_rgb), "LDR")
         write_side_by_side(args.out / f"{name}.png", glint_rgb, cycles_rgb, flip_map)
-        worst.append((name, float(relative.max()), float(flip_mean)))
+        worst.append((name, float(relative.max()), float(flip_mean), float(model_relative.max())))
 
         def triple(v):
             return " ".join(f"{x:.4f}" for x in v)
 
         print(f"| {name} | {triple(glint_mean)} | {triple(cycles_mean)} | "
-              f"{100 * relative.max():.2f} % | {flip_mean:.4f} | {glint_seconds:.1f} | "
+              f"{100 * relative.max():.2f} % | {100 * model_relative.max():.2f} % "
+              f"({100 * hits.mean():.0f} %) | {flip_mean:.4f} | {glint_seconds:.1f} | "
               f"{cycles_seconds:.1f} |", flush=True)
     failing = [w for w in worst if w[1] > 0.03 or w[2] > 0.08]
     print(f"\n{len(worst) - len(failing)} of {len(worst)} within 3 % per channel and FLIP 0.08"
           + ("" if not failing else ": outside are " + ", ".join(w[0] for w in failing)))
+    on_model = [w for w in worst if w[3] > 0.03]
+    print(f"{len(worst) - len(on_model)} of {len(worst)} within 3 % per channel on the model's "
+          "pixels alone" + ("" if not on_model else ": outside are " +
+                            ", ".join(w[0] for w in on_model)))
 
 
 if __name__ == "__main__":

@@ -663,9 +663,10 @@ def layers():
     """The KHR material layers, one row each on a grid of spheres, seen from the front:
     clearcoat (top), sheen, anisotropy and iridescence (bottom), each over bases and with
     parameters that make it show. No lights: the studio or `--env` lights it. The spheres carry
-    tangents, so anisotropy runs the same way in every renderer."""
+    tangents along the latitudes and the UVs they come from (for importers that derive their
+    own tangents), so anisotropy runs the same way in every renderer."""
     g = Gltf("glint's material layers: clearcoat, sheen, anisotropy, iridescence")
-    sphere = g.geometry(uv_sphere(0.45, 48, 24), with_tangents=True)
+    sphere = g.geometry(uv_sphere(0.45, 48, 24), textured=True, with_tangents=True)
     red, blue, black, gold = (0.7, 0.04, 0.03), (0.05, 0.12, 0.5), (0.02, 0.02, 0.02), \
         (1.0, 0.77, 0.34)
     silver, grey = (0.92, 0.92, 0.92), (0.18, 0.18, 0.18)
