@@ -37,20 +37,23 @@ ImageAttributes render_settings(const RenderArgs& args, int width, int height) {
 }
 
 ImageAttributes camera_attributes(const CameraSpec& view) {
-    // %.9g round-trips a float exactly.
-    auto number = [](float v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.9g", double(v));
-        return std::string(text);
+    // "%.9g" round-trips a float exactly. Built by appending: GCC 12 at -O3 warns falsely
+    // (-Wrestrict) about a literal + std::string&& here.
+    std::string matrix, projection;
+    auto append = [](std::string& text, const char* label, float v) {
+        char number[48];
+        std::snprintf(number, sizeof number, "%s%.9g", label, double(v));
+        text += number;
     };
-    std::string matrix;
     for (int column = 0; column < 4; ++column)
         for (int row = 0; row < 4; ++row)
-            matrix += (matrix.empty() ? "" : " ") + number(view.to_world[column][row]);
-    const std::string projection =
-        view.projection == Projection::perspective
-            ? "perspective yfov " + number(view.yfov)
-            : "orthographic xmag " + number(view.xmag) + " ymag " + number(view.ymag);
+            append(matrix, matrix.empty() ? "" : " ", view.to_world[column][row]);
+    if (view.projection == Projection::perspective) {
+        append(projection, "perspective yfov ", view.yfov);
+    } else {
+        append(projection, "orthographic xmag ", view.xmag);
+        append(projection, " ymag ", view.ymag);
+    }
     return {{"glint:camera_to_world", matrix}, {"glint:camera_projection", projection}};
 }
 
