@@ -11,15 +11,14 @@
 namespace glint::sheen {
 namespace {
 
-/// Below this alpha the fitted visibility no longer bounds the distribution at grazing angles:
-/// the white sheen alone would reflect more than comes in (at alpha = 0.01, 1.6 times at
-/// cos 0.02). three.js clamps at the same value.
-constexpr float min_alpha = 0.07f;
+/// The smallest sheenRoughness used, as three.js clamps it: alpha = 0.0049.
+constexpr float min_roughness = 0.07f;
 
-/// The extension's alpha is sheenRoughness itself (its implementation notes: alphaG =
-/// sheenRoughness), unlike the GGX lobes' perceptual roughness.
+/// The extension's alpha is sheenRoughness squared (its implementation notes: alpha_g =
+/// sheenRoughness * sheenRoughness), as for the GGX lobes.
 float alpha_of(float roughness) {
-    return std::clamp(roughness, min_alpha, 1.0f);
+    const float r = std::clamp(roughness, min_roughness, 1.0f);
+    return r * r;
 }
 
 /// Estevez and Kulla's fit of log Lambda, interpolated between its alpha = 0 and alpha = 1

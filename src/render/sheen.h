@@ -7,7 +7,10 @@ namespace glint {
 /// The sheen of KHR_materials_sheen: Estevez and Kulla's (2017) "Charlie" microfibre
 /// distribution with their fitted visibility term, as the extension's implementation notes
 /// give both. Directions are local (+Z = normal) and unit; `roughness` is sheenRoughness,
-/// which the extension uses as the distribution's alpha, clamped to [0.07, 1] (sheen.cpp).
+/// clamped to [0.07, 1] (as three.js does), whose square is the distribution's alpha. Below
+/// sheenRoughness 0.27 the fitted visibility lets this lobe reflect more than comes in at
+/// grazing angles (E up to 2.7 at cos 0.005 and roughness 0.07); SheenLayer scales it down
+/// there.
 namespace sheen {
 
 /// D(h): sin(theta_h)^(1 / alpha) (2 + 1 / alpha) / (2 pi).

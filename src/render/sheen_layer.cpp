@@ -17,16 +17,24 @@ SheenLayer::SheenLayer(const glm::vec3& color, float roughness, const glm::vec3&
       roughness_(std::clamp(roughness, 0.0f, 1.0f)),
       strength_(std::max(color_.x, std::max(color_.y, color_.z))) {
     if (!(strength_ > 0.0f) || !(wo_.z > 0.0f)) return;
-    const float e = sheen::directional_albedo(wo_.z, roughness_);
-    scattered_o_ = strength_ * e;
-    albedo_ = (color_.x + color_.y + color_.z) / 3.0f * e;
+    e_o_ = sheen::directional_albedo(wo_.z, roughness_);
+    scattered_o_ = strength_ * std::min(1.0f, e_o_);
+    albedo_ = (color_.x + color_.y + color_.z) / 3.0f * std::min(1.0f, e_o_);
     lambda_o_ = sheen::lambda(wo_.z, roughness_);
     present_ = true;
 }
 
 glm::vec3 SheenLayer::eval(const glm::vec3& wi) const {
     if (!present_) return glm::vec3(0.0f);
-    return color_ * sheen::reflectance(wo_, lambda_o_, frame_.to_local(wi), roughness_);
+    const glm::vec3 local = frame_.to_local(wi);
+    const float f = sheen::reflectance(wo_, lambda_o_, local, roughness_);
+    if (!(f > 0.0f)) return glm::vec3(0.0f);
+    // Where the fitted visibility lets the lobe reflect more than comes in (grazing angles at
+    // sheenRoughness below 0.27), it is scaled down by the larger of the two albedos:
+    // reciprocal, an albedo of at most min(1, E(mu_o)), and the extension's lobe elsewhere.
+    const float excess =
+        std::max({1.0f, e_o_, sheen::directional_albedo(std::abs(local.z), roughness_)});
+    return color_ * (f / excess);
 }
 
 float SheenLayer::pdf(const glm::vec3& wi) const {
@@ -46,7 +54,7 @@ float SheenLayer::transmittance(const glm::vec3& wi) const {
     if (!present_) return 1.0f;
     const float mu_i = std::abs(glm::dot(frame_.n, wi));
     return std::min(1.0f - scattered_o_,
-                    1.0f - strength_ * sheen::directional_albedo(mu_i, roughness_));
+                    1.0f - strength_ * std::min(1.0f, sheen::directional_albedo(mu_i, roughness_)));
 }
 
 }  // namespace glint

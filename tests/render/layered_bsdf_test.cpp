@@ -153,24 +153,34 @@ TEST(LayeredBsdf, WhiteFurnaceClearcoatOverWhiteLosesWhatTheTableSays) {
 }
 
 TEST(LayeredBsdf, WhiteFurnaceSheenOverWhiteLosesWhatTheTableSays) {
-    for (float roughness : {0.0f, 0.1f, 0.3f, 0.6f, 1.0f})
+    // From sheenRoughness 0.3 up the extension's lobe reflects at most what comes in, and the
+    // sheen with the base it scales loses what the table predicts. Below 0.27 the lobe is
+    // scaled down where its albedo would pass 1 (sheen_layer.cpp), which costs a little more:
+    // never more than the prediction with E capped at 1, and at most 8 % below it.
+    for (float roughness : {0.0f, 0.1f, 0.2f, 0.3f, 0.6f, 1.0f})
         for (float c : {0.05f, 0.3f, 0.7f, 1.0f}) {
             SCOPED_TRACE(testing::Message() << "sheen roughness " << roughness << " cos " << c);
             const auto sheen_albedo = [&](float mu) {
-                return sheen::directional_albedo(mu, roughness);
+                return std::min(1.0f, sheen::directional_albedo(mu, roughness));
             };
             const float expected = predicted_albedo(c, 1.0f, sheen_albedo);
             const Albedo a = albedo(
                 Bsdf(sheened(white_lambert(), glm::vec3(1.0f), roughness), up, direction(c)));
             EXPECT_LE(expected, 1.0f);
-            EXPECT_NEAR(a.sampled.x, expected, 0.01f);
-            EXPECT_NEAR(a.uniform.x, expected, 0.015f);
+            if (roughness >= 0.3f) {
+                EXPECT_NEAR(a.sampled.x, expected, 0.01f);
+                EXPECT_NEAR(a.uniform.x, expected, 0.015f);
+            } else {
+                EXPECT_LE(a.sampled.x, expected + 0.01f);
+                EXPECT_GT(a.sampled.x, expected - 0.08f);
+                EXPECT_NEAR(a.uniform.x, a.sampled.x, 0.015f);
+            }
         }
 }
 
 TEST(Sheen, AlbedoTableMatchesADirectIntegral) {
     // Uniform hemisphere sampling, independent of the table's cosine-weighted strata.
-    for (float roughness : {0.0f, 0.2f, 0.5f, 1.0f})
+    for (float roughness : {0.0f, 0.2f, 0.3f, 0.5f, 1.0f})
         for (float mu : {0.03f, 0.2f, 0.6f, 0.95f}) {
             Rng rng(2, 4, 6, 8);
             const glm::vec3 wo = direction(mu, 0.0f);
@@ -183,7 +193,11 @@ TEST(Sheen, AlbedoTableMatchesADirectIntegral) {
             }
             EXPECT_NEAR(sheen::directional_albedo(mu, roughness), sum, 0.003 + 0.01 * sum)
                 << "roughness " << roughness << " mu " << mu;
-            EXPECT_LT(sum, 1.0);
+            // The extension's lobe itself passes 1 at grazing angles below roughness 0.27
+            // (1.6 at roughness 0.2 and mu 0.03), which SheenLayer scales away.
+            if (roughness >= 0.3f || mu >= 0.2f) {
+                EXPECT_LT(sum, 1.0);
+            }
         }
 }
 
