@@ -80,10 +80,32 @@ SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit) {
     return s;
 }
 
+glm::vec3 valid_reflection_normal(const glm::vec3& ng, const glm::vec3& ns, const glm::vec3& wo) {
+    // With N = cos(phi) ng + sin(phi) x, x the unit part of ns across ng, the mirror direction's
+    // height is 2 (wo.N)(N.ng) - wo.ng = a cos(2 phi) + b sin(2 phi), a = wo.ng, b = wo.x: a
+    // cosine of 2 phi - atan2(b, a) with amplitude sqrt(a^2 + b^2). At phi = 0 (N = ng) it is
+    // a, so where ns gives less than the threshold the crossing is the root past the peak.
+    const float a = glm::dot(wo, ng);
+    const float threshold = std::min(0.9f * a, 0.01f);
+    const float ns_up = glm::dot(ns, ng);
+    if (2.0f * glm::dot(wo, ns) * ns_up - a >= threshold) return ns;
+    glm::vec3 x = ns - ns_up * ng;
+    const float across = glm::length(x);
+    if (!(across > 1e-6f)) return ng;
+    x /= across;
+    const float b = glm::dot(wo, x);
+    const float amplitude = std::sqrt(a * a + b * b);
+    const float phi =
+        0.5f * (std::atan2(b, a) + std::acos(std::clamp(threshold / amplitude, -1.0f, 1.0f)));
+    const float phi_ns = std::atan2(across, ns_up);
+    const float p = std::clamp(phi, 0.0f, phi_ns);
+    return glm::normalize(std::cos(p) * ng + std::sin(p) * x);
+}
+
 FacingNormals facing_normals(const SurfacePoint& s, const glm::vec3& shading, const Ray& ray) {
     const glm::vec3 ng = s.front_face ? s.geometric_normal : -s.geometric_normal;
     const glm::vec3 ns = s.front_face ? shading : -shading;
-    return {ng, glm::dot(ns, ray.dir) < 0.0f ? ns : ng};
+    return {ng, valid_reflection_normal(ng, ns, -glm::normalize(ray.dir))};
 }
 
 }  // namespace glint

@@ -30,9 +30,17 @@ struct SurfacePoint {
     bool front_face;  ///< The ray arrived from the geometric normal's side.
 };
 
+/// The shading normal ns (unit, on ng's side) turned towards ng just enough that the mirror
+/// direction of wo about it stays above the geometric surface (ng . r at least
+/// min(0.9 ng . wo, 0.01)), keeping its azimuth; ns itself where it already does. A normal map
+/// or interpolated normal tilted away from a grazing viewer would otherwise send the centre of
+/// every glossy lobe below the surface, where no light can leave (a dark rim, a dark groove).
+/// wo is unit and on ng's side.
+glm::vec3 valid_reflection_normal(const glm::vec3& ng, const glm::vec3& ns, const glm::vec3& wo);
+
 /// The normals to shade a hit with, both turned to the side the ray came from: the geometric
-/// one, and `shading` (interpolated or normal-mapped, given on the geometric normal's side), or
-/// the geometric one where `shading` faces away from the viewer, rather than shade black there.
+/// one, and `shading` (interpolated or normal-mapped, given on the geometric normal's side)
+/// made valid for the viewer by valid_reflection_normal().
 struct FacingNormals {
     glm::vec3 geometric, shading;
 };

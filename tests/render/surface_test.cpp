@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <vector>
 
@@ -87,6 +88,48 @@ TEST(Surface, MissingOrDegenerateTangentsFallBackToAnOrthonormalOne) {
         EXPECT_NEAR(glm::length(glm::vec3(p.tangent)), 1.0f, 1e-6f);
         EXPECT_NEAR(glm::dot(glm::vec3(p.tangent), p.shading_normal), 0.0f, 1e-6f);
         EXPECT_EQ(p.tangent.w, 1.0f);
+    }
+}
+
+/// The mirror direction's height above the surface, for wo about n.
+float mirror_height(const glm::vec3& ng, const glm::vec3& n, const glm::vec3& wo) {
+    return glm::dot(2.0f * glm::dot(wo, n) * n - wo, ng);
+}
+
+TEST(Surface, ShadingNormalsAreTurnedOnlyAsFarAsTheMirrorDirectionNeeds) {
+    const glm::vec3 ng(0, 0, 1);
+    // A normal whose mirror direction is well above the surface is kept, bit for bit.
+    const glm::vec3 tilted = glm::normalize(glm::vec3(0.3f, 0.1f, 1.0f));
+    const glm::vec3 overhead = glm::normalize(glm::vec3(-0.2f, 0.1f, 1.0f));
+    EXPECT_EQ(valid_reflection_normal(ng, tilted, overhead), tilted);
+    // Tilted away from a grazing viewer: the mirror direction would point into the surface.
+    const glm::vec3 steep = glm::normalize(glm::vec3(0.8f, 0.0f, 0.6f));
+    const glm::vec3 grazing = glm::normalize(glm::vec3(-0.95f, 0.2f, 0.25f));
+    ASSERT_LT(mirror_height(ng, steep, grazing), 0.0f);
+    const glm::vec3 n = valid_reflection_normal(ng, steep, grazing);
+    EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+    EXPECT_NEAR(mirror_height(ng, n, grazing), 0.01f, 1e-4f);  // Just reaches the threshold...
+    EXPECT_NEAR(n.y, 0.0f, 1e-6f);                             // ...keeping the azimuth...
+    EXPECT_GT(n.x, 0.0f);
+    EXPECT_LT(n.z, 1.0f - 1e-3f);  // ...and not all the way to the geometric normal.
+    // Any normal and viewer above the surface: the result's mirror direction is above it, and
+    // the result is never further from ng than ns was.
+    uint32_t state = 12345u;
+    auto uniform = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return float(state >> 8) / float(1u << 24);
+    };
+    for (int i = 0; i < 20000; ++i) {
+        auto upper = [&](float min_z) {
+            const float z = min_z + (1.0f - min_z) * uniform(), phi = 6.2831853f * uniform();
+            const float r = std::sqrt(1.0f - z * z);
+            return glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
+        };
+        const glm::vec3 ns = upper(0.01f), wo = upper(0.001f);
+        const glm::vec3 m = valid_reflection_normal(ng, ns, wo);
+        const float threshold = std::min(0.9f * wo.z, 0.01f);
+        ASSERT_GE(mirror_height(ng, m, wo), threshold - 2e-4f) << i;
+        ASSERT_GE(m.z, ns.z - 1e-5f) << i;
     }
 }
 
