@@ -29,6 +29,7 @@ from pathlib import Path
 import bpy
 import flip_evaluator
 import numpy as np
+from mathutils import Matrix  # Blender's, importable once bpy is.
 
 # glTF is +Y up; Blender's importer turns it to +Z up: (x, y, z) -> (x, -z, y).
 Y_UP_TO_Z_UP = np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]], dtype=float)
@@ -97,7 +98,6 @@ def place_camera(attributes):
     data.clip_end = 1e6
     camera = bpy.data.objects.new("glint_view", data)
     bpy.context.scene.collection.objects.link(camera)
-    from mathutils import Matrix
     camera.matrix_world = Matrix((Y_UP_TO_Z_UP @ to_world).tolist())
     bpy.context.scene.camera = camera
 
