@@ -46,28 +46,25 @@ def exr_attributes(path):
     return attributes
 
 
-def read_exr_rgb(path):
-    """An EXR's R, G, B as a float array, top row first. Blender cannot read glint's AOV
-    channels, so oiiotool first copies R, G, B out."""
-    rgb_path = path.with_suffix(".rgb.exr")
-    subprocess.run(["oiiotool", str(path), "--ch", "R,G,B", "-o", str(rgb_path)], check=True)
-    image = bpy.data.images.load(str(rgb_path), check_existing=False)
+def read_exr(path, channels, suffix):
+    """Three channels of an EXR as a float array, top row first: oiiotool copies them out as R,
+    G, B (`channels` in its --ch syntax), since Blender cannot read glint's AOV channels."""
+    copy = path.with_suffix(suffix)
+    subprocess.run(["oiiotool", str(path), "--ch", channels, "-o", str(copy)], check=True)
+    image = bpy.data.images.load(str(copy), check_existing=False)
     flat = np.array(image.pixels[:], dtype=np.float32)  # Loads the file; size is 0 until then.
     width, height = image.size
-    pixels = flat.reshape(height, width, 4)
     bpy.data.images.remove(image)
-    return pixels[::-1, :, :3].copy()
+    return flat.reshape(height, width, 4)[::-1, :, :3].copy()
+
+
+def read_exr_rgb(path):
+    return read_exr(path, "R,G,B", ".rgb.exr")
 
 
 def read_exr_hits(path):
     """Where glint's camera rays hit the scene: its Z channel is finite there."""
-    z_path = path.with_suffix(".z.exr")
-    subprocess.run(["oiiotool", str(path), "--ch", "R=Z,G=Z,B=Z", "-o", str(z_path)], check=True)
-    image = bpy.data.images.load(str(z_path), check_existing=False)
-    flat = np.array(image.pixels[:], dtype=np.float32)
-    width, height = image.size
-    bpy.data.images.remove(image)
-    return np.isfinite(flat.reshape(height, width, 4)[::-1, :, 0])
+    return np.isfinite(read_exr(path, "R=Z,G=Z,B=Z", ".z.exr")[:, :, 0])
 
 
 def render_glint(glint, model, out, args):

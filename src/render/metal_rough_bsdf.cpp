@@ -72,13 +72,11 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     const float c = wo_.z;
     float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
     if (!delta_) {
-        const float e_avg =
-            (alpha_.x == alpha_.y ? ggx::average_albedo(alpha_.x) : ggx::average_albedo(alpha_));
+        const float e_avg = ggx::average_albedo(alpha_);
         multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
                                                       schlick_average(dielectric_f0_), e_avg);
         multiple_metal_ = ggx::multiple_scattering_fresnel(schlick_average(base_color_), e_avg);
-        single = alpha_.x == alpha_.y ? ggx::directional_albedo(c, alpha_.x)
-                                      : ggx::directional_albedo(wo_, alpha_);
+        single = ggx::directional_albedo(wo_, alpha_);
     }
     // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
     // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
@@ -136,9 +134,7 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     const float ggx = delta_ ? 0.0f
                              : ggx::distribution(h, alpha_) *
                                    ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
-    const float ms = delta_                 ? 0.0f
-                     : alpha_.x == alpha_.y ? ggx::multiple_scattering(wo_.z, wr.z, alpha_.x)
-                                            : ggx::multiple_scattering(wo_, wr, alpha_);
+    const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_, wr, alpha_);
     const float under = under_weight(c, ms);
     if (!reflected) return under * transmission_ * base_color_ * ggx;
     const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);
