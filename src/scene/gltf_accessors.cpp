@@ -5,6 +5,43 @@
 #include <limits>
 
 namespace glint::gltf {
+
+const unsigned char* view_bytes(const Context& ctx, int index, uint64_t offset, uint64_t length,
+                                const std::string& who) {
+    const auto& model = ctx.model;
+    if (index < 0 || std::size_t(index) >= model.bufferViews.size())
+        ctx.fail(who + ": bufferView " + std::to_string(index) + " does not exist");
+    const tinygltf::BufferView& view = model.bufferViews[index];
+    if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
+        ctx.fail(who + ": bufferView " + std::to_string(index) + " names buffer " +
+                 std::to_string(view.buffer) + ", which does not exist");
+    const tinygltf::Buffer& buffer = model.buffers[view.buffer];
+    // Bounds are tested as "a > n || b > n - a", not "a + b > n": JSON allows offsets near
+    // 2^64, and the sum would wrap around to a small number.
+    const uint64_t size = buffer.data.size();
+    if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+        ctx.fail(who + ": bufferView " + std::to_string(index) + " (bytes " +
+                 std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                 ") runs past the end of buffer " + std::to_string(view.buffer) + " (" +
+                 std::to_string(buffer.data.size()) + " bytes)");
+    if (offset > view.byteLength || length > view.byteLength - offset) {
+        const std::string end = offset + length >= offset
+                                    ? std::to_string(offset + length)
+                                    : std::to_string(offset) + " + " + std::to_string(length);
+        ctx.fail(who + ": needs bytes " + std::to_string(offset) + " to " + end +
+                 " of bufferView " + std::to_string(index) + ", which has " +
+                 std::to_string(view.byteLength));
+    }
+    return buffer.data.data() + view.byteOffset + offset;
+}
+
+std::span<const unsigned char> whole_view(const Context& ctx, int index, const std::string& who) {
+    if (index < 0 || std::size_t(index) >= ctx.model.bufferViews.size())
+        ctx.fail(who + ": bufferView " + std::to_string(index) + " does not exist");
+    const uint64_t length = ctx.model.bufferViews[index].byteLength;
+    return {view_bytes(ctx, index, 0, length, who), std::size_t(length)};
+}
+
 namespace {
 
 // Element counts above this are refused before allocating: 2^28 vertices is far beyond any
@@ -37,36 +74,6 @@ std::string type_name(int components) {
         default:
             return "an unknown type";
     }
-}
-
-/// The bytes [offset, offset + length) of buffer view `index`, all checked to lie in its buffer.
-const unsigned char* view_bytes(const Context& ctx, int index, uint64_t offset, uint64_t length,
-                                const std::string& who) {
-    const auto& model = ctx.model;
-    if (index < 0 || std::size_t(index) >= model.bufferViews.size())
-        ctx.fail(who + ": bufferView " + std::to_string(index) + " does not exist");
-    const tinygltf::BufferView& view = model.bufferViews[index];
-    if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
-        ctx.fail(who + ": bufferView " + std::to_string(index) + " names buffer " +
-                 std::to_string(view.buffer) + ", which does not exist");
-    const tinygltf::Buffer& buffer = model.buffers[view.buffer];
-    // Bounds are tested as "a > n || b > n - a", not "a + b > n": JSON allows offsets near
-    // 2^64, and the sum would wrap around to a small number.
-    const uint64_t size = buffer.data.size();
-    if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
-        ctx.fail(who + ": bufferView " + std::to_string(index) + " (bytes " +
-                 std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
-                 ") runs past the end of buffer " + std::to_string(view.buffer) + " (" +
-                 std::to_string(buffer.data.size()) + " bytes)");
-    if (offset > view.byteLength || length > view.byteLength - offset) {
-        const std::string end = offset + length >= offset
-                                    ? std::to_string(offset + length)
-                                    : std::to_string(offset) + " + " + std::to_string(length);
-        ctx.fail(who + ": needs bytes " + std::to_string(offset) + " to " + end +
-                 " of bufferView " + std::to_string(index) + ", which has " +
-                 std::to_string(view.byteLength));
-    }
-    return buffer.data.data() + view.byteOffset + offset;
 }
 
 /// Packs accessor `index` into count x element_size contiguous bytes, resolving stride and

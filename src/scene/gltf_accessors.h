@@ -3,6 +3,7 @@
 // Internal to the glTF loader: typed, bounds-checked reads of accessors.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,14 @@ inline void check_vertex_count(const Context& ctx, std::size_t count, std::size_
         ctx.fail(who + ": " + name + " has " + std::to_string(count) + " values but POSITION has " +
                  std::to_string(vertices));
 }
+
+/// The bytes [offset, offset + length) of buffer view `index`, all checked to lie in its buffer
+/// (an error naming `who` otherwise).
+const unsigned char* view_bytes(const Context& ctx, int index, uint64_t offset, uint64_t length,
+                                const std::string& who);
+
+/// All of buffer view `index`'s bytes, checked as view_bytes() checks them.
+std::span<const unsigned char> whole_view(const Context& ctx, int index, const std::string& who);
 
 /// Reads an index accessor (unsigned byte, short or int scalars).
 std::vector<uint32_t> read_indices(const Context& ctx, int index);

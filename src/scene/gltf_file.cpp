@@ -26,9 +26,11 @@ constexpr uint32_t bin_chunk = 0x004E4942;   // "BIN\0".
 
 /// tinygltf image callback: keep the encoded bytes, so that decoding happens in image_io with
 /// OpenImageIO (one library for every image) and only for images a material really uses.
+/// An image stored in a bufferView is left empty and read from it when used, with its bounds
+/// checked: tinygltf 2.8 passes the bufferView's offset and length unchecked against its buffer.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                         const unsigned char* bytes, int size, void*) {
-    image->image.assign(bytes, bytes + size);
+    if (image->bufferView < 0) image->image.assign(bytes, bytes + size);
     image->as_is = true;
     return true;
 }

@@ -5,6 +5,7 @@
 
 #include "image/image_io.h"
 #include "image/mipmap.h"
+#include "scene/gltf_accessors.h"
 #include "scene/gltf_json.h"
 
 namespace glint::gltf {
@@ -147,7 +148,10 @@ const TextureTable::Decoded& TextureTable::decode(int source, bool srgb, const s
         "image " + std::to_string(source) +
         (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? std::string() : " '" + img.uri + "'");
     Decoded result;
-    if (img.image.empty()) {
+    const std::span<const unsigned char> bytes =
+        img.bufferView >= 0 ? whole_view(ctx_, img.bufferView, who + ": " + name)
+                            : std::span<const unsigned char>(img.image);
+    if (bytes.empty()) {
         // tinygltf leaves the bytes empty when it cannot read an external file.
         std::error_code ec;
         const bool missing =
@@ -155,7 +159,7 @@ const TextureTable::Decoded& TextureTable::decode(int source, bool srgb, const s
         result.problem = name + (missing ? ": file not found" : ": could not be read");
     } else {
         try {
-            RgbaImage decoded = decode_image(img.image, srgb);
+            RgbaImage decoded = decode_image(bytes, srgb);
             // Built once here, so that filtered lookups never allocate.
             scene_.mip_levels.push_back(mip_levels(decoded));
             scene_.images.push_back(std::move(decoded));

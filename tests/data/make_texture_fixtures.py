@@ -102,6 +102,14 @@ def main():
     g = textured_quad([], only_avif, [avif_ext], [avif_ext])
     g.doc["images"] = [{"bufferView": g.view(avif), "mimeType": "image/avif"}]
     g.write_glb("tex_avif.glb")
+    # The same GLB with the image's bufferView starting past its buffer's end (found by the
+    # fuzzer: tinygltf 2.8 hands image bytes to the loader without checking this).
+    g = textured_quad([], only_avif, [avif_ext], [avif_ext])
+    view = g.view(avif)
+    g.doc["images"] = [{"bufferView": view, "mimeType": "image/avif"}]
+    js, bn = g.glb_chunks()
+    g.doc["bufferViews"][view]["byteOffset"] = len(bn) - 16
+    mf.write_bytes(mf.bad("image_view_past_buffer.glb"), mf.glb(*g.glb_chunks()))
     # The same AVIF as a data URI, in a .gltf.
     g = textured_quad([{"uri": "data:image/avif;base64," + base64.b64encode(avif).decode()}],
                       only_avif, [avif_ext])

@@ -125,6 +125,11 @@ TEST(GltfTextures, BasisuUsesTheFallbackWithOneLine) {
     EXPECT_EQ(s.images.size(), 1u);
 }
 
+TEST(GltfBadInput, ImageBufferViewPastItsBufferIsAnError) {
+    expect_bad_input("image_view_past_buffer.glb",
+                     "bufferView 4 (bytes 1100 + 973) runs past the end of buffer 0 (1116 bytes)");
+}
+
 TEST(GltfBadInput, BasisuRequiredWithoutFallbackIsAnError) {
     expect_bad_input("basisu_required_no_fallback.gltf",
                      "texture 0: KHR_texture_basisu image 0 is KTX2, which glint cannot decode "
