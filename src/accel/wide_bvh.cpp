@@ -180,6 +180,57 @@ std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {
            max_pieces(n, split_budget) * (sizeof(Packet) / 2 + sizeof(Node) / 4);
 }
 
+void WideBvh::refit(std::span<const Triangle> triangles) {
+    // Children come after their parent (the collapse numbers nodes depth first), so walking the
+    // nodes backwards meets every child before the node that holds it.
+    for (std::size_t i = nodes_.size(); i-- > 0;) {
+        Node& node = nodes_[i];
+        for (int k = 0; k < width; ++k) {
+            if (!(node.used >> k & 1)) continue;
+            const uint32_t ref = node.ref[k];
+            Aabb box;
+            if (const uint32_t count = ref & 15) {
+                for (uint32_t slot = ref >> 4; slot < (ref >> 4) + count; ++slot) {
+                    Packet& packet = packets_[slot / 4];
+                    const Triangle& t = triangles[packet.prim[slot % 4]];
+                    const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
+                    for (int c = 0; c < 3; ++c) {
+                        for (int a = 0; a < 3; ++a) packet.p[c][a][slot % 4] = corners[c][a];
+                        box.extend(corners[c]);
+                    }
+                }
+            } else {
+                const Node& child = nodes_[ref >> 4];
+                for (int j = 0; j < width; ++j)
+                    if (child.used >> j & 1)
+                        box.extend(Aabb{{child.lo[0][j], child.lo[1][j], child.lo[2][j]},
+                                        {child.hi[0][j], child.hi[1][j], child.hi[2][j]}});
+            }
+            for (int a = 0; a < 3; ++a) {
+                node.lo[a][k] = box.lo[a];
+                node.hi[a][k] = box.hi[a];
+            }
+        }
+    }
+}
+
+double WideBvh::surface_cost() const {
+    double sum = 0.0;
+    Aabb root;
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+        for (int k = 0; k < width; ++k) {
+            if (!(nodes_[i].used >> k & 1)) continue;
+            const Node& n = nodes_[i];
+            const Aabb box{{n.lo[0][k], n.lo[1][k], n.lo[2][k]},
+                           {n.hi[0][k], n.hi[1][k], n.hi[2][k]}};
+            const uint32_t count = n.ref[k] & 15;
+            sum += double(box.half_area()) * (count ? double((count + 3) / 4) : 1.0);
+            if (i == 0) root.extend(box);
+        }
+    const double area = root.half_area();
+    return area > 0.0 ? sum / area : 0.0;
+}
+
 template <bool any_hit, NodeIsa isa>
 std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     std::optional<Hit> best;

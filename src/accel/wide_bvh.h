@@ -62,6 +62,18 @@ class WideBvh final : public Accelerator {
     template <class T>
     using Array = std::vector<T, HugePageAllocator<T>>;
 
+    /// Moves the tree to new corners of the same triangles (an animation's next pose): every
+    /// box is recomputed bottom-up from the triangles it holds, the tree's shape is kept. Hits
+    /// are then exactly those a new build would give (ties go by triangle index whatever the
+    /// shape), but traversal slows as the boxes stop fitting the motion; surface_cost() says by
+    /// how much. `triangles` must be the span the tree was built from, re-posed.
+    void refit(std::span<const Triangle> triangles);
+
+    /// The tree's SAH cost relative to its root box: the summed surface area of every child box
+    /// (a leaf's weighted by its packets), over the root's. A traversal estimate to compare
+    /// refits with the build they started from.
+    double surface_cost() const;
+
     std::size_t node_count() const { return nodes_.size(); }
     std::size_t packet_count() const { return packets_.size(); }
 

@@ -13,10 +13,9 @@ namespace {
 
 /// The wide BVH must return exactly what the scalar BVH returns: same t, same barycentrics and
 /// the same triangle, even where two triangles are hit at exactly the same t.
-void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays, int min_hits,
-                           const BvhOptions& wide_options = {}) {
+void expect_same_hits_as_scalar(const std::vector<Triangle>& tris, const WideBvh& wide,
+                                unsigned seed, int rays, int min_hits) {
     const Bvh scalar(tris);
-    const WideBvh wide(tris, wide_options);
     std::mt19937 gen(seed);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     int hits = 0;
@@ -41,6 +40,11 @@ void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int
     EXPECT_GT(hits, min_hits);  // The rays really exercise hits.
 }
 
+void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays, int min_hits,
+                           const BvhOptions& wide_options = {}) {
+    expect_same_hits_as_scalar(tris, WideBvh(tris, wide_options), seed, rays, min_hits);
+}
+
 TEST(WideBvh, MatchesTheScalarBvhExactly) {
     expect_same_as_scalar(random_soup(20000, 1, 0.05f), 2, 50000, 5000);
     expect_same_as_scalar(random_soup(7, 3, 0.8f), 4, 20000,
@@ -57,6 +61,48 @@ TEST(WideBvh, PreSplitTreesReturnTheSameHits) {
               WideBvh(sliver_soup(3000, 11)).packet_count() * 3 / 2);  // Really split.
     expect_same_as_scalar(sliver_soup(3000, 11), 12, 40000, 2500, split);
     expect_same_as_scalar(random_soup(5000, 13, 0.2f), 14, 20000, 2000, split);
+}
+
+/// `tris` moved the way an animation moves a mesh: each triangle by an offset that varies
+/// smoothly over space (a twist about y and a wave), so neighbours stay neighbours.
+std::vector<Triangle> moved(std::vector<Triangle> tris, float amount) {
+    auto move = [amount](glm::vec3 p) {
+        const float a = amount * p.y, c = std::cos(a), s = std::sin(a);
+        return glm::vec3(c * p.x - s * p.z, p.y + 0.3f * amount * std::sin(3.0f * p.x),
+                         s * p.x + c * p.z);
+    };
+    for (Triangle& t : tris) t = {move(t.p0), move(t.p1), move(t.p2)};
+    return tris;
+}
+
+// A refitted tree keeps its shape but must return exactly a new build's hits (and the scalar
+// BVH's), for small and large motions, from plain and from pre-split trees. Its cost against a
+// new build's grows with the motion, and a plain tree's returns to the build's exactly when the
+// triangles come back (a pre-split one's does not: refit boxes hold whole triangles).
+TEST(WideBvh, RefitGivesExactlyTheHitsOfANewBuild) {
+    for (const float split : {0.0f, 3.0f}) {
+        SCOPED_TRACE(split);
+        const BvhOptions options{.split_budget = split};
+        const std::vector<Triangle> rest = random_soup(8000, 21, 0.06f);
+        WideBvh wide(rest, options);
+        const double built_cost = wide.surface_cost();
+        double last_ratio = 0.0;
+        for (const float amount : {0.05f, 0.5f, 2.0f}) {
+            SCOPED_TRACE(amount);
+            const std::vector<Triangle> posed = moved(rest, amount);
+            wide.refit(posed);
+            expect_same_hits_as_scalar(posed, wide, 22, 20000, 2000);
+            const double ratio = wide.surface_cost() / WideBvh(posed, options).surface_cost();
+            EXPECT_GT(ratio, last_ratio);
+            last_ratio = ratio;
+        }
+        EXPECT_GT(last_ratio, 1.5);  // Far from the build it started from, a refit is poor.
+        wide.refit(rest);
+        if (split == 0.0f) {
+            EXPECT_EQ(wide.surface_cost(), built_cost);
+        }
+        expect_same_hits_as_scalar(rest, wide, 23, 20000, 2000);
+    }
 }
 
 TEST(WideBvh, AxisAlignedQuadsAndRaysInTheirPlanes) {
