@@ -308,13 +308,21 @@ std::string node_graph_error(const std::vector<int>& reached_from, int node, int
            std::to_string(std::max(first, parent));
 }
 
+/// Each mesh of the file decoded once, when first drawn, and kept for later poses.
+struct MeshCache {
+    std::vector<std::vector<gltf::PrimitiveData>> meshes;
+    std::vector<bool> decoded;
+};
+
 /// Walks the chosen scene depth-first (roots in order, children in order), instancing meshes
 /// and collecting cameras and lights in that order.
 void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t memory_budget,
-                Scene& scene) {
+                MeshCache& cache, Scene& scene) {
     const auto& model = ctx.model;
-    std::vector<std::vector<gltf::PrimitiveData>> meshes(model.meshes.size());
-    std::vector<bool> decoded(model.meshes.size(), false);
+    auto& meshes = cache.meshes;
+    auto& decoded = cache.decoded;
+    meshes.resize(model.meshes.size());
+    decoded.resize(model.meshes.size(), false);
     // The parent each node was first reached from: unvisited, or a root (no parent).
     constexpr int unvisited = -2, root = -1;
     std::vector<int> reached_from(model.nodes.size(), unvisited);
@@ -349,9 +357,9 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t m
             if (!decoded[node.mesh]) {
                 meshes[node.mesh] = gltf::decode_mesh(ctx, node.mesh, scene.materials);
                 decoded[node.mesh] = true;
-                scene.stats.primitives += meshes[node.mesh].size();
             }
-            meshes_used.insert(node.mesh);
+            if (meshes_used.insert(node.mesh).second)
+                scene.stats.primitives += meshes[node.mesh].size();
             // glTF ignores a skinned mesh node's own transform: its joints place it.
             const int skin = node.skin >= 0 && is_skinned(meshes[node.mesh]) ? node.skin : -1;
             const glm::mat4 placed = skin >= 0 ? glm::mat4(1) : world;
@@ -408,29 +416,87 @@ std::vector<int> scene_roots(const Context& ctx, int requested) {
 
 }  // namespace
 
-Scene load_gltf(const fs::path& file, const LoadOptions& options) {
-    Scene scene;
-    scene.source = file.string();
-    // Not const: an animation writes its pose into the nodes, so that everything the node
-    // graph places (meshes, cameras, lights) follows it.
-    tinygltf::Model model = gltf::read_model(file, scene.warnings, &scene.stats.extensions);
-    const Context ctx{model, file.string(), scene.warnings};
+/// What AnimatedGltf keeps between poses.
+struct AnimatedGltf::State {
+    /// An animation writes its pose into the nodes, so that everything the node graph places
+    /// (meshes, cameras, lights) follows it; the rest pose is restored before each.
+    tinygltf::Model model;
+    std::vector<tinygltf::Node> rest_nodes;
+    std::vector<gltf::Animation> animations;
+    MeshCache meshes;
+    LoadOptions options;
+    std::vector<int> roots;
+};
+
+AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
+    : state_(std::make_unique<State>()) {
+    State& st = *state_;
+    st.options = options;
+    scene_.source = file.string();
+    st.model = gltf::read_model(file, scene_.warnings, &scene_.stats.extensions);
+    const Context ctx = context();
     warn_unsupported_extensions(ctx);
-    const std::vector<gltf::Animation> animations = gltf::read_animations(ctx);
-    scene.animations = gltf::describe_animations(animations);
+    st.animations = gltf::read_animations(ctx);
+    scene_.animations = gltf::describe_animations(st.animations);
+    st.rest_nodes = st.model.nodes;
+    // Posed once before the materials load, so that an animation that cannot be played fails
+    // before the textures are decoded; pose() then poses from the rest pose again.
     if (options.anim_time)
-        gltf::pose_nodes(ctx, animations, options.animation, *options.anim_time, model);
-    scene.variants = gltf::variant_names(ctx);
-    gltf::apply_variant(ctx, scene.variants, options.variant, model);
+        gltf::pose_nodes(ctx, st.animations, options.animation, *options.anim_time, st.model);
+    scene_.variants = gltf::variant_names(ctx);
+    gltf::apply_variant(ctx, scene_.variants, options.variant, st.model);
     gltf::check_attribute_types(ctx);
-    gltf::load_materials(ctx, scene);
-    walk_nodes(ctx, scene_roots(ctx, options.scene), options.memory_budget, scene);
-    if (!model.animations.empty() && !options.anim_time)
-        ctx.warn(std::to_string(model.animations.size()) +
+    gltf::load_materials(ctx, scene_);
+    st.roots = scene_roots(ctx, options.scene);
+    place(options.anim_time);
+    if (!st.model.animations.empty() && !options.anim_time)
+        ctx.warn(std::to_string(st.model.animations.size()) +
                  " animations not played (no animation time asked for): glint draws the nodes' "
                  "own transforms and weights");
-    if (scene.triangles.empty()) ctx.warn("the scene has no triangles to render");
-    return scene;
+    if (scene_.triangles.empty()) ctx.warn("the scene has no triangles to render");
+}
+
+AnimatedGltf::~AnimatedGltf() = default;
+
+gltf::Context AnimatedGltf::context() {
+    return {state_->model, scene_.source, scene_.warnings};
+}
+
+void AnimatedGltf::pose(double time) {
+    // A warning a pose repeats (such as weights that do not sum to 1) is given once.
+    const std::size_t before = scene_.warnings.size();
+    place(time);
+    auto& w = scene_.warnings;
+    const auto seen = w.begin() + std::ptrdiff_t(before);
+    w.erase(
+        std::remove_if(seen, w.end(),
+                       [&](const std::string& x) { return std::find(w.begin(), seen, x) != seen; }),
+        w.end());
+}
+
+void AnimatedGltf::place(std::optional<double> time) {
+    State& st = *state_;
+    const Context ctx = context();
+    st.model.nodes = st.rest_nodes;
+    if (time) gltf::pose_nodes(ctx, st.animations, st.options.animation, *time, st.model);
+    for (auto* v : {&scene_.positions, &scene_.normals}) v->clear();
+    for (auto* v : {&scene_.texcoords0, &scene_.texcoords1}) v->clear();
+    scene_.tangents.clear();
+    scene_.colors.clear();
+    scene_.triangles.clear();
+    scene_.triangle_materials.clear();
+    scene_.triangle_uv_density.clear();
+    scene_.cameras.clear();
+    scene_.lights.clear();
+    scene_.bounds = Aabb{};
+    SceneStats& stats = scene_.stats;
+    stats.nodes = stats.meshes = stats.primitives = stats.instances = 0;
+    stats.poses.clear();
+    walk_nodes(ctx, st.roots, st.options.memory_budget, st.meshes, scene_);
+}
+
+Scene load_gltf(const fs::path& file, const LoadOptions& options) {
+    return AnimatedGltf(file, options).release();
 }
 
 }  // namespace glint

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,40 @@ struct LoadOptions {
 /// variant the file does not have); recoverable oddities
 /// (skipped primitives, unreadable optional textures) are recorded in Scene::warnings.
 Scene load_gltf(const std::filesystem::path& file, const LoadOptions& options = {});
+
+namespace gltf {
+struct Context;
+}
+
+/// A glTF file read once and posed at any time of its animation, for a sequence of frames: the
+/// parsed file, its materials and textures and its decoded meshes are kept, and each pose
+/// walks the node graph again and re-places meshes, cameras and lights. Every pose is, bit for
+/// bit, the scene load_gltf gives with that anim_time: both run the same code from the rest
+/// pose.
+class AnimatedGltf {
+  public:
+    /// Loads as load_gltf does, posed at options.anim_time.
+    AnimatedGltf(const std::filesystem::path& file, const LoadOptions& options);
+    ~AnimatedGltf();
+    AnimatedGltf(const AnimatedGltf&) = delete;
+    AnimatedGltf& operator=(const AnimatedGltf&) = delete;
+
+    const Scene& scene() const { return scene_; }
+    /// Poses the scene at `time` seconds of options.animation. Its materials, textures and
+    /// triangle count stay; positions, normals, tangents, bounds, cameras and lights change.
+    /// A warning an earlier pose gave is not added again.
+    void pose(double time);
+    /// The scene, moved out; the object is then spent.
+    Scene release() && { return std::move(scene_); }
+
+  private:
+    struct State;
+    gltf::Context context();
+    void place(std::optional<double> time);
+
+    std::unique_ptr<State> state_;
+    Scene scene_;
+};
 
 /// The extensions the file declares (extensionsUsed, then any only in extensionsRequired), read
 /// from its JSON alone: this works for files that load_gltf refuses for an extension too.

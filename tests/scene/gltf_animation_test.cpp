@@ -168,5 +168,38 @@ TEST(GltfAnimation, AnimationPointerChannelsAreIgnoredWithOneWarning) {
     EXPECT_TRUE(near(s.positions[mover], {3, 4, 3}));
 }
 
+// A sequence's AnimatedGltf, posed forwards, backwards and past the end, must hold exactly the
+// scene a fresh load at that time gives (the frames' byte-identity rests on it), on
+// scenes/animated.gltf: a skin, a morph, STEP and LINEAR tracks, and a moving light.
+TEST(GltfAnimation, ReposingGivesExactlyTheSceneOfAFreshLoad) {
+    const auto file = std::filesystem::path(GLINT_SOURCE_DIR) / "scenes" / "animated.gltf";
+    AnimatedGltf animated(file, at(0.0));
+    const std::vector<glm::vec3> rest = animated.scene().positions;
+    for (const double t : {0.3, 0.75, 1.7, 0.3, 2.5, 0.0}) {
+        SCOPED_TRACE(t);
+        animated.pose(t);
+        const Scene& posed = animated.scene();
+        const Scene fresh = load_gltf(file, at(t));
+        EXPECT_EQ(posed.positions, fresh.positions);
+        EXPECT_EQ(posed.normals, fresh.normals);
+        EXPECT_EQ(posed.tangents, fresh.tangents);
+        EXPECT_EQ(posed.triangles, fresh.triangles);
+        EXPECT_EQ(posed.triangle_materials, fresh.triangle_materials);
+        EXPECT_EQ(posed.triangle_uv_density, fresh.triangle_uv_density);
+        EXPECT_EQ(posed.bounds.lo, fresh.bounds.lo);
+        EXPECT_EQ(posed.bounds.hi, fresh.bounds.hi);
+        ASSERT_EQ(posed.lights.size(), 1u);
+        EXPECT_EQ(posed.lights[0].position, fresh.lights[0].position);
+        ASSERT_EQ(posed.cameras.size(), 1u);
+        EXPECT_EQ(posed.cameras[0].to_world, fresh.cameras[0].to_world);
+        EXPECT_EQ(posed.stats.primitives, fresh.stats.primitives);
+        EXPECT_EQ(posed.stats.poses.size(), fresh.stats.poses.size());
+        EXPECT_EQ(posed.warnings, fresh.warnings);
+        EXPECT_EQ(posed.materials.size(), fresh.materials.size());
+        // The pose really moves the geometry, except at t = 0 (the rest pose).
+        EXPECT_EQ(posed.positions == rest, t == 0.0);
+    }
+}
+
 }  // namespace
 }  // namespace glint
