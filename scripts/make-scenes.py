@@ -267,7 +267,7 @@ def check_winding(mesh, name):
 
 # --- glTF writer ---------------------------------------------------------------------------------
 
-FLOAT, UNSIGNED_SHORT, UNSIGNED_INT = 5126, 5123, 5125
+UNSIGNED_BYTE, FLOAT, UNSIGNED_SHORT, UNSIGNED_INT = 5121, 5126, 5123, 5125
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 NEAREST, LINEAR, LINEAR_MIPMAP_LINEAR = 9728, 9729, 9987
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
@@ -277,8 +277,8 @@ SPECULAR = "KHR_materials_specular"
 
 # The order of the top-level properties in the written file.
 TOP_LEVEL = ["asset", "extensionsUsed", "extensions", "scene", "scenes", "nodes", "cameras",
-             "meshes", "materials", "textures", "samplers", "images", "accessors", "bufferViews",
-             "buffers"]
+             "meshes", "skins", "animations", "materials", "textures", "samplers", "images",
+             "accessors", "bufferViews", "buffers"]
 
 
 class Gltf:
@@ -323,6 +323,24 @@ class Gltf:
         if with_bounds:
             accessor["min"] = [tidy(min(v[k] for v in vectors)) for k in range(width)]
             accessor["max"] = [tidy(max(v[k] for v in vectors)) for k in range(width)]
+        return self._add("accessors", accessor)
+
+    def _data(self, values, kind, target=None):
+        """An accessor of float (kind "SCALAR", "VEC3", "VEC4", "MAT4") values, or of unsigned
+        bytes for kind "UVEC4" (joint indices); target None for animation and skin data, which
+        no bufferView target fits."""
+        flat = [x for v in values for x in (v if isinstance(v, (list, tuple)) else [v])]
+        if kind == "UVEC4":
+            data, component, kind = struct.pack(f"<{len(flat)}B", *flat), UNSIGNED_BYTE, "VEC4"
+        else:
+            data, component = struct.pack(f"<{len(flat)}f", *map(float, flat)), FLOAT
+        view = self._view(data, target)
+        if target is None:
+            del self.doc["bufferViews"][view]["target"]
+        accessor = {"bufferView": view, "componentType": component, "count": len(values),
+                    "type": kind}
+        if kind == "SCALAR":  # Animation input times need their bounds.
+            accessor["min"], accessor["max"] = [tidy(min(flat))], [tidy(max(flat))]
         return self._add("accessors", accessor)
 
     def _indices(self, indices):
@@ -456,6 +474,34 @@ class Gltf:
         """A scene of the given root nodes; the first one made is the default."""
         self.doc.setdefault("scene", 0)
         return self._add("scenes", {"name": name, "nodes": nodes})
+
+    # Skins and animations.
+
+    def skinned(self, geometry, joints, weights):
+        """The primitive `geometry` with one JOINTS_0 / WEIGHTS_0 set: per vertex four joint
+        indices and four weights."""
+        attributes = {**geometry["attributes"], "JOINTS_0": self._data(joints, "UVEC4",
+                                                                       ARRAY_BUFFER),
+                      "WEIGHTS_0": self._data(weights, "VEC4", ARRAY_BUFFER)}
+        return {**geometry, "attributes": attributes}
+
+    def skin(self, name, joints, inverse_binds):
+        """A skin of the given joint nodes; inverse_binds are column-major 4x4 matrices."""
+        return self._add("skins", {"name": name, "joints": joints,
+                                   "inverseBindMatrices": self._data(inverse_binds, "MAT4")})
+
+    def animation(self, name, channels):
+        """channels: (node, path, interpolation, key times, values) each, one sampler each;
+        CUBICSPLINE values are in-tangent, value, out-tangent per key, as glTF stores them."""
+        samplers, targets = [], []
+        for node, path, interpolation, times, values in channels:
+            kind = "SCALAR" if path == "weights" else ("VEC4" if path == "rotation" else "VEC3")
+            targets.append({"sampler": len(samplers), "target": {"node": node, "path": path}})
+            samplers.append({"input": self._data(times, "SCALAR"),
+                             "interpolation": interpolation,
+                             "output": self._data(values, kind)})
+        return self._add("animations", {"name": name, "channels": targets,
+                                        "samplers": samplers})
 
     # Output.
 
@@ -714,8 +760,104 @@ def layers():
     return g
 
 
+def column(radius, height, rings, segments):
+    """A capped cylinder on y in [0, height] with `rings` rows of quads up its side (so that a
+    skin can bend it smoothly) and a flat cap on top, as one TRIANGLES mesh."""
+    positions, normals, uvs, indices = [], [], [], []
+    for i in range(rings + 1):
+        y = height * i / rings
+        for j in range(segments + 1):
+            a = 2 * math.pi * j / segments
+            positions.append(ring_point(radius, a, y))
+            normals.append(ring_point(1.0, a))
+            uvs.append((j / segments, 1 - i / rings))
+    for i in range(rings):
+        for j in range(segments):
+            a = i * (segments + 1) + j  # (i, j); b above it, c above-right, d right.
+            b, c, d = a + segments + 1, a + segments + 2, a + 1
+            indices += [a, d, c, a, c, b]
+    side = Mesh(positions, normals, uvs, indices)
+    cap = Mesh([(0.0, height, 0.0)] + [ring_point(radius, 2 * math.pi * j / segments, height)
+                                       for j in range(segments)],
+               [Y] * (segments + 1), [(0.5, 0.5)] * (segments + 1),
+               [k for j in range(segments) for k in (0, 1 + j, 1 + (j + 1) % segments)])
+    return merge(side, cap)
+
+
+def animated():
+    """An animation of every kind glint plays, for sequences and golden frames: a column bent and
+    swayed by a three-joint skin (LINEAR rotations), a sphere that squashes by a morph target
+    (CUBICSPLINE weights), a box that hops (STEP translation) and a point light that circles
+    (LINEAR translation), all over 2 s, on a floor seen by a fixed camera."""
+    g = Gltf("glint's animated scene: a skinned column, a morphing sphere, a hopping box")
+    floor = rect((0, 0, 0), Y, (0, 0, -1), 12, 12)
+    nodes = [g.node("floor", mesh=g.mesh("floor", (g.geometry(floor),
+                                                   g.material("floor", (0.7, 0.7, 0.7)))))]
+
+    # The column: joints at heights 0, 0.8 and 1.6, each vertex weighted between the two joints
+    # nearest below and above it, so that the bend is smooth.
+    height, joint_heights = 2.4, [0.0, 0.8, 1.6]
+    shape = column(0.25, height, 24, 24)
+    joints, weights = [], []
+    for (_, y, _) in shape.positions:
+        k = min(int(y / 0.8), 1)
+        f = min(max((y - joint_heights[k]) / 0.8, 0.0), 1.0)
+        if k == 1 and y > 1.6:
+            joints.append((2, 0, 0, 0))
+            weights.append((1.0, 0.0, 0.0, 0.0))
+        else:
+            joints.append((k, k + 1, 0, 0))
+            weights.append((tidy(1 - f), tidy(f), 0.0, 0.0))
+    column_mesh = g.mesh("column", (g.skinned(g.geometry(shape), joints, weights),
+                                    g.material("column", (0.15, 0.4, 0.8))))
+    base = g.node("column-base", (-1.2, 0, 0))
+    middle = g.node("column-middle", (0, 0.8, 0))
+    top = g.node("column-top", (0, 0.8, 0))
+    g.doc["nodes"][base]["children"] = [middle]
+    g.doc["nodes"][middle]["children"] = [top]
+    # Bound with the joints up the mesh's own axis; the skeleton then stands at x = -1.2.
+    skin = g.skin("column", [base, middle, top],
+                  [[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -y, 0, 1] for y in joint_heights])
+    nodes += [base, g.node("column", mesh=column_mesh, skin=skin)]
+
+    # The sphere squashes: its one target flattens it to half its height and widens it.
+    sphere = uv_sphere(0.6, 32, 16)
+    squash = [(0.3 * x, -0.5 * y - 0.3, 0.3 * z) for (x, y, z) in sphere.positions]
+    primitive = g.geometry(sphere)
+    primitive["targets"] = [{"POSITION": g._floats(squash, with_bounds=True)}]
+    ball = g.mesh("ball", (primitive, g.material("ball", (0.8, 0.25, 0.1))))
+    g.doc["meshes"][ball]["weights"] = [0.0]
+    ball_node = g.node("ball", (1.3, 0.6, 0.2), mesh=ball)
+
+    hop = g.node("box", (0.1, 0.5, -1.2), axis_angle(Y, 20), (0.5, 0.5, 0.5),
+                 mesh=g.mesh("box", (g.geometry(box()), g.material("box", (0.85, 0.8, 0.3)))))
+    lamp = g.node("lamp", (0, 3, 2.5), extensions=g.light("lamp", "point", (1, 0.9, 0.8), 25.0))
+    nodes += [ball_node, hop, lamp]
+    camera_at = (0.0, 2.6, 6.5)
+    nodes.append(g.node("camera", camera_at, look_at(camera_at, (0, 0.9, 0)),
+                        camera=g.perspective("camera", 0.65, 4 / 3)))
+    g.scene("Animated", nodes)
+
+    times = [0.0, 0.5, 1.0, 1.5, 2.0]
+    bend = [axis_angle((0, 0, 1), a) for a in (0, 30, 0, -30, 0)]
+    sway = [axis_angle((1, 0, 0), a) for a in (0, 12, 0, -12, 0)]
+    # CUBICSPLINE weights: 0 -> 1 -> 0 with flat tangents (in, value, out per key).
+    squash_keys = [0, 0, 0, 0, 1, 0, 0, 0, 0]
+    circle = [(3 * math.sin(math.pi * t), 3, 2.5 * math.cos(math.pi * t)) for t in times]
+    g.animation("dance", [
+        (middle, "rotation", "LINEAR", times, bend),
+        (top, "rotation", "LINEAR", times, bend),
+        (base, "rotation", "LINEAR", times, sway),
+        (ball_node, "weights", "CUBICSPLINE", [0.0, 1.0, 2.0], squash_keys),
+        (hop, "translation", "STEP", [0.0, 0.5, 1.0, 1.5],
+         [(0.1, 0.5, -1.2), (0.1, 1.1, -1.2), (0.1, 0.5, -1.2), (0.1, 0.8, -1.2)]),
+        (lamp, "translation", "LINEAR", times, circle)])
+    return g
+
+
 SCENES = {"cornell_box.gltf": cornell_box, "textured.gltf": textured,
-          "multi_camera.gltf": multi_camera, "default.gltf": default, "layers.gltf": layers}
+          "multi_camera.gltf": multi_camera, "default.gltf": default, "layers.gltf": layers,
+          "animated.gltf": animated}
 
 
 def main():
