@@ -9,7 +9,7 @@ target_link_libraries(glint_base PUBLIC glm::glm Threads::Threads)
 add_library(glint_geometry geometry/triangle.cpp)
 target_link_libraries(glint_geometry PUBLIC glint_base)
 
-add_library(glint_accel accel/bvh.cpp accel/presplit.cpp accel/wide_bvh.cpp)
+add_library(glint_accel accel/bvh.cpp accel/presplit.cpp accel/sequence_bvh.cpp accel/wide_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 # 8-wide node tests in one AVX2 register instead of two SSE halves (same results). PUBLIC, so
 # that every part of the program is compiled for the same instruction set.

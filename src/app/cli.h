@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "accel/sequence_bvh.h"
 #include "frame/frame_region.h"
 #include "image/pixel_window.h"
 
@@ -29,6 +30,12 @@ struct BackgroundArgs {
     /// automatic: a neutral grey behind the default studio lighting, else the environment.
     Kind kind = Kind::automatic;
     glm::vec3 color{0.0f};  ///< Kind::color: linear radiance.
+};
+
+/// --frames F0-F1: the frames of an animation to render, both ends included.
+struct FrameRange {
+    int first = 0, last = 0;
+    bool operator==(const FrameRange&) const = default;
 };
 
 /// `glint render` arguments.
@@ -66,8 +73,11 @@ struct RenderArgs {
     bool fit = false;                   ///< --fit: move the scene's camera to frame the model.
     int turntable = 0;                  ///< --turntable N: N views orbiting the model; 0 = off.
     std::optional<double> anim_time;    ///< --anim-time: seconds into the animation; unset = off.
-    std::string animation;              ///< --animation: index, name or "all"; empty = 0.
-    std::string variant;                ///< --variant: KHR_materials_variants name or index.
+    std::optional<FrameRange> frames;   ///< --frames F0-F1: an animation sequence; unset = off.
+    double fps = 24.0;                  ///< --fps: frames per second of --frames (time = F / fps).
+    BvhUpdate bvh_update = BvhUpdate::automatic;  ///< --bvh-update: refit or rebuild per frame.
+    std::string animation;                        ///< --animation: index, name or "all"; empty = 0.
+    std::string variant;  ///< --variant: KHR_materials_variants name or index.
 };
 
 /// The --spp cap when --noise or --time is given without --spp.

@@ -42,6 +42,26 @@ bool parse_resolution(const std::string& s, int& w, int& h) {
     return parse(s.data(), s.data() + x, w) && parse(s.data() + x + 1, s.data() + s.size(), h);
 }
 
+bool parse_frames(const std::string& s, FrameRange& out) {
+    auto parse = [](const char* b, const char* e, int& v) {
+        auto [p, ec] = std::from_chars(b, e, v);
+        return ec == std::errc() && p == e && b != e && v >= 0 && v <= max_frame_number;
+    };
+    const char* b = s.data();
+    const char* e = b + s.size();
+    const std::size_t dash = s.find('-');
+    FrameRange r;
+    if (dash == std::string::npos) {
+        if (!parse(b, e, r.first)) return false;
+        r.last = r.first;
+    } else if (!parse(b, b + dash, r.first) || !parse(b + dash + 1, e, r.last)) {
+        return false;
+    }
+    if (r.last < r.first || r.last - r.first >= max_sequence_frames) return false;
+    out = r;
+    return true;
+}
+
 bool parse_environment(const std::string& s, EnvironmentArgs& out) {
     using Kind = EnvironmentArgs::Kind;
     std::error_code ec;

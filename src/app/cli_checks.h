@@ -15,6 +15,14 @@ namespace glint {
 /// Parses "WxH" into positive sizes no larger than 32768.
 bool parse_resolution(const std::string& s, int& w, int& h);
 
+/// The most frames one --frames range renders, and the largest frame number.
+constexpr int max_sequence_frames = 100000;
+constexpr int max_frame_number = 10000000;
+
+/// Parses --frames: "F0-F1" (F0 <= F1) or "F", frame numbers from 0 to max_frame_number, at most
+/// max_sequence_frames of them.
+bool parse_frames(const std::string& s, FrameRange& out);
+
 /// Parses --env: "none", "sky", "R,G,B" or an image file. A value with a comma that is neither a
 /// colour nor an existing file is taken for a mistyped colour (a usage error), so that
 /// "-1,0,0" or "1,1" is refused here rather than reported as a missing file.

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "accel/sequence_bvh.h"
 #include "accel/wide_bvh.h"
 #include "app/cli_checks.h"
 #include "app/commands.h"
@@ -131,95 +132,183 @@ std::optional<glm::vec3> background_radiance(const RenderArgs& args) {
     return std::nullopt;
 }
 
-/// Renders one scene to args.output (a frame pattern with --turntable). Returns the exit code;
-/// throws Error.
+/// The times to pose the scene at, one per frame: none (the file's own transforms),
+/// --anim-time's, or frame / fps for each frame of --frames.
+std::vector<std::optional<double>> pose_times(const RenderArgs& args) {
+    if (!args.frames) return {args.anim_time};
+    std::vector<std::optional<double>> out;
+    for (int f = args.frames->first; f <= args.frames->last; ++f)
+        out.push_back(double(f) / args.fps);
+    return out;
+}
+
+/// "once", "twice", "N times".
+std::string times_text(int n) {
+    return n == 1 ? "once" : n == 2 ? "twice" : std::to_string(n) + " times";
+}
+
+/// Prints the scene's warnings from the `printed`-th on; returns how many there are now.
+std::size_t print_warnings(const Scene& scene, std::size_t printed) {
+    for (std::size_t i = printed; i < scene.warnings.size(); ++i)
+        std::cerr << "glint: warning: " << scene.warnings[i] << '\n';
+    return scene.warnings.size();
+}
+
+/// glint:anim_time as the render flags record it for a frame posed at `time`.
+std::string anim_time_attribute(const RenderArgs& args, std::optional<double> time) {
+    RenderArgs at = args;
+    at.anim_time = time;
+    for (const RenderFlag& flag : render_flags())
+        if (flag.name == "anim-time") return flag.record(at, {0, 0});
+    return "";
+}
+
+/// What every image of one `glint render` shares: the settings, the film and the display.
+struct ImageJob {
+    const RenderArgs& args;
+    const RenderOptions& options;
+    const DisplaySettings& display;
+    glm::ivec2 size;
+    const InterruptWatcher& interrupt;
+    StageTimes& stages;
+};
+
+/// Renders one view of the traced scene to `output` and prints its stats. Returns the exit
+/// code when interrupted, else nothing.
+std::optional<int> render_image(const ImageJob& job, const Tracer& tracer,
+                                const Environment& environment, const CameraSpec& spec,
+                                FrameInfo frame, const std::filesystem::path& output) {
+    const RenderArgs& args = job.args;
+    for (auto& attribute : camera_attributes(spec)) frame.attributes.push_back(attribute);
+    job.stages.start("render");
+    const Camera camera(spec, job.size.x, job.size.y);
+    const std::unique_ptr<Integrator> integrator =
+        make_integrator(args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
+    ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
+    RenderStats stats;
+    const Film film = render(
+        camera, *integrator, job.options, &stats, [&](double f) { progress.update(f); },
+        job.interrupt.token());
+    progress.finish();
+    if (!stats.complete) {
+        const int sig = job.interrupt.signal();
+        if (args.save_partial) {
+            frame.attributes.emplace_back("glint:partial", "interrupted");  // merge refuses it.
+            write_image(film, output, job.display, frame);
+        }
+        std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
+                  << (args.save_partial ? "partial image written to " + output.string()
+                                        : std::string("no image written"))
+                  << '\n';
+        return 128 + sig;
+    }
+    job.stages.start("write");
+    write_image(film, output, job.display, frame);
+    job.stages.stop();
+    if (!args.quiet) {
+        const PixelWindow window = job.options.region;
+        if (window != PixelWindow{0, 0, job.size.x, job.size.y})
+            std::printf("%s: region %s of the frame\n", output.string().c_str(),
+                        to_string(window).c_str());
+        print_stats(output, job.options, stats, tracer.scene().triangles.size());
+    }
+    return std::nullopt;
+}
+
+/// Renders one scene to args.output: one image, a turntable's views or an animation's frames
+/// (both into -o's run of #). A sequence loads the file once and re-poses it per frame, each
+/// frame's image the same bits as --anim-time F / fps gives. Returns the exit code; throws
+/// Error.
 int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
     StageTimes stages;
     stages.start("load");
-    const Scene scene = load_gltf(args.scene, {.scene = args.scene_index,
-                                               .anim_time = args.anim_time,
-                                               .animation = args.animation,
-                                               .variant = args.variant,
-                                               .memory_budget = 0});
-    for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
+    const std::vector<std::optional<double>> times = pose_times(args);
+    AnimatedGltf animated(args.scene, {.scene = args.scene_index,
+                                       .anim_time = times.front(),
+                                       .animation = args.animation,
+                                       .variant = args.variant,
+                                       .memory_budget = 0});
+    std::size_t warned = print_warnings(animated.scene(), 0);
 
-    const CameraSpec* scene_camera =
-        scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
+    const Scene& scene = animated.scene();
     const glm::ivec2 size =
-        args.width > 0 ? glm::ivec2(args.width, args.height) : default_resolution(scene_camera);
+        args.width > 0 ? glm::ivec2(args.width, args.height)
+                       : default_resolution(
+                             scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera));
     RenderOptions options = render_options(args, size);
-    const PixelWindow window = render_window(args.region, args.tile, size.x, size.y);
-    options.region = window;
+    options.region = render_window(args.region, args.tile, size.x, size.y);
     options.background = background_radiance(args);
     check_memory(scene, options, args.split_budget);
-    const int frames = std::max(args.turntable, 1);
+    const int views = std::max(args.turntable, 1);
     std::vector<float> turns;
-    for (int k = 0; k < args.turntable; ++k) turns.push_back(2.0f * pi * float(k) / float(frames));
-    const CameraSpec view =
-        choose_view(args, scene, scene_camera, float(size.x) / float(size.y), turns);
+    for (int k = 0; k < args.turntable; ++k) turns.push_back(2.0f * pi * float(k) / float(views));
 
-    // Before the BVH build, so that an unreadable map fails fast. Only the studio turns with the
-    // camera; a map or the sky stays where the user put it.
-    stages.start("environment");
-    const bool follows_camera = args.environment.kind == EnvironmentArgs::Kind::scene_default;
-    const Environment first_environment =
-        make_environment(args.environment, camera_yaw_degrees(view));
-    stages.start("bvh");
     BvhOptions bvh_options;
     bvh_options.threads = args.threads;  // --threads bounds the build too.
     bvh_options.split_budget = args.split_budget;
-    const WideBvh bvh(scene_triangles(scene), bvh_options);
-    const Tracer tracer(scene, bvh);
-    // Recorded before rendering, so the scene's identity is that of the file just loaded.
-    const ImageAttributes settings = render_settings(args, size.x, size.y);
+    SequenceBvh bvh(bvh_options, args.bvh_update);
+    ImageAttributes settings;
 
     Tonemap curve = Tonemap::neutral;
     parse_tonemap(args.tonemap, curve);
     const DisplaySettings display{args.exposure, curve, args.transparent};
-    for (int k = 0; k < frames; ++k) {
-        const CameraSpec spec = args.turntable ? orbit_camera(view, scene, turns[k]) : view;
-        const std::filesystem::path output =
-            args.turntable ? frame_file(args.output, k, frames) : args.output;
-        stages.start("environment");
-        const Environment environment =
-            follows_camera && k > 0 ? make_environment(args.environment, camera_yaw_degrees(spec))
-                                    : first_environment;
-        FrameInfo frame{window.x0, window.y0, size.x, size.y, settings};
-        for (auto& attribute : camera_attributes(spec)) frame.attributes.push_back(attribute);
-        if (args.turntable)
-            frame.attributes.emplace_back("glint:turntable_frame", std::to_string(k));
-        stages.start("render");
-        const Camera camera(spec, size.x, size.y);
-        const std::unique_ptr<Integrator> integrator = make_integrator(
-            args.integrator, tracer, environment, args.max_depth, camera.pixel_cone());
-        ProgressDisplay progress(!args.quiet && isatty(STDERR_FILENO));
-        RenderStats stats;
-        const Film film = render(
-            camera, *integrator, options, &stats, [&](double f) { progress.update(f); },
-            interrupt.token());
-        progress.finish();
-        if (!stats.complete) {
-            const int sig = interrupt.signal();
-            if (args.save_partial) {
-                frame.attributes.emplace_back("glint:partial", "interrupted");  // merge refuses it.
-                write_image(film, output, display, frame);
-            }
-            std::cerr << "glint: interrupted by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; "
-                      << (args.save_partial ? "partial image written to " + output.string()
-                                            : std::string("no image written"))
-                      << '\n';
-            return 128 + sig;
+    const ImageJob job{args, options, display, size, interrupt, stages};
+    const bool follows_camera = args.environment.kind == EnvironmentArgs::Kind::scene_default;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (i > 0) {
+            stages.start("pose");
+            animated.pose(*times[i]);
+            warned = print_warnings(scene, warned);
         }
-        stages.start("write");
-        write_image(film, output, display, frame);
-        stages.stop();
-        if (!args.quiet) {
-            if (window != PixelWindow{0, 0, size.x, size.y})
-                std::printf("%s: region %s of the frame\n", output.string().c_str(),
-                            to_string(window).c_str());
-            print_stats(output, options, stats, scene.triangles.size());
+        // Cameras follow their animated nodes, and the automatic view frames this pose.
+        const CameraSpec* scene_camera =
+            scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
+        const CameraSpec view =
+            choose_view(args, scene, scene_camera, float(size.x) / float(size.y), turns);
+        // Before the BVH build, so that an unreadable map fails fast. Only the studio turns
+        // with the camera; a map or the sky stays where the user put it.
+        stages.start("environment");
+        const Environment first_environment =
+            make_environment(args.environment, camera_yaw_degrees(view));
+        // Recorded before rendering, so the scene's identity is that of the file just loaded,
+        // and after the environment, whose map's identity it records and which says first
+        // that a map cannot be read.
+        if (i == 0) settings = render_settings(args, size.x, size.y);
+        stages.start("bvh");
+        const std::vector<Triangle> triangles = scene_triangles(scene);
+        const Tracer tracer(scene, bvh.update(triangles));
+        for (auto& [name, value] : settings)
+            if (name == "glint:anim_time") value = anim_time_attribute(args, times[i]);
+        for (int k = 0; k < views; ++k) {
+            const CameraSpec spec = args.turntable ? orbit_camera(view, scene, turns[k]) : view;
+            stages.start("environment");
+            const Environment environment =
+                follows_camera && k > 0
+                    ? make_environment(args.environment, camera_yaw_degrees(spec))
+                    : first_environment;
+            FrameInfo frame{options.region.x0, options.region.y0, size.x, size.y, settings};
+            if (args.turntable)
+                frame.attributes.emplace_back("glint:turntable_frame", std::to_string(k));
+            const std::filesystem::path output =
+                args.turntable ? frame_file(args.output, k, views)
+                : args.frames  ? frame_file(args.output, args.frames->first + int(i), 1)
+                               : args.output;
+            if (auto code = render_image(job, tracer, environment, spec, frame, output))
+                return *code;
+        }
+        if (args.frames && !args.quiet) {
+            const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+            const std::size_t done = i + 1, left = times.size() - done;
+            std::fprintf(stderr, "glint: frame %d done (%zu of %zu), %.1f s, ETA %.1f s\n",
+                         args.frames->first + int(i), done, times.size(), elapsed,
+                         elapsed / double(done) * double(left));
         }
     }
+    if (args.frames && !args.quiet)
+        std::printf("sequence: %zu frames, BVH built %s and refitted %s\n", times.size(),
+                    times_text(bvh.builds()).c_str(), times_text(bvh.refits()).c_str());
     if (args.timings) std::printf("%s\n", stages.summary().c_str());
     return 0;
 }
@@ -278,6 +367,14 @@ void add_render_options(CLI::App& render, RenderArgs& r) {
         std::error_code ec;
         r.batch = r.scenes.size() > 1 || (!out.empty() && out.back() == '/') ||
                   fs::is_directory(r.output, ec);
+        if (render.count("--animation") && !r.anim_time && !r.frames)
+            throw CLI::ValidationError("--animation", "requires --anim-time or --frames");
+        if (r.batch && r.frames)
+            throw CLI::ValidationError("--frames", "renders one scene, not a batch");
+        if (r.frames && r.output.filename().string().find('#') == std::string::npos)
+            throw CLI::ValidationError(
+                "-o", "--frames needs a run of # in the output name for the frame number (e.g. " +
+                          r.output.stem().string() + "_####" + r.output.extension().string() + ")");
         if (r.batch) {
             const std::string problem = batch_problem(r.output, r.scenes);
             if (!problem.empty()) throw CLI::ValidationError("-o", problem);

@@ -19,6 +19,14 @@ std::string float_text(float v) {
     return std::string(text, ec == std::errc() ? end : text);
 }
 
+/// The shortest text that reads back as the same double: a sequence frame's time F / fps,
+/// given back to --anim-time, renders the same frame.
+std::string double_text(double v) {
+    char text[32];
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+    return std::string(text, ec == std::errc() ? end : text);
+}
+
 /// Everything --env and its companions chose; a map by its file's identity, so that parts lit
 /// by different copies of the same map still match.
 std::string environment_text(const EnvironmentArgs& env) {
@@ -279,7 +287,7 @@ constexpr RenderFlag table[] = {
      }},
     {"anim-time", Type::number, "glint:anim_time",
      [](const RenderArgs& r, glm::ivec2) {
-         return r.anim_time ? float_text(float(*r.anim_time)) : std::string("none");
+         return r.anim_time ? double_text(*r.anim_time) : std::string("none");
      },
      "0.5", "",
      [](CLI::App& cli, RenderArgs& r) {
@@ -295,9 +303,50 @@ constexpr RenderFlag table[] = {
      },
      "all", "--anim-time 0.5",
      [](CLI::App& cli, RenderArgs& r) {
+         // Needs --anim-time or --frames: checked with the other flags (render_command.cpp).
          cli.add_option("--animation", r.animation,
-                        "Which animation --anim-time plays: index, name, or all (default 0)")
-             ->needs(cli.get_option("--anim-time"));
+                        "Which animation --anim-time or --frames plays: index, name, or all "
+                        "(default 0)");
+     }},
+    // A sequence's frame is the image --anim-time F / fps renders, attributes and all: what
+    // changes the pixels is the time, which glint:anim_time records per frame.
+    {"frames", Type::none, "", nullptr, "0-3", "-o seq_##.exr",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option_function<std::string>(
+                "--frames",
+                [&r](const std::string& s) {
+                    FrameRange f;
+                    parse_frames(s, f);
+                    r.frames = f;
+                },
+                "Render animation frames F0 to F1 (or one frame F) at time F / --fps, each to "
+                "-o's run of # as the zero-padded frame number (walk_####.png)")
+             ->check(parser_validator(
+                 [](const std::string& s) {
+                     FrameRange f;
+                     return parse_frames(s, f);
+                 },
+                 "F0-F1 or F: frame numbers from 0 to 10000000, F0 <= F1, at most 100000 frames"))
+             ->excludes(cli.get_option("--anim-time"))
+             ->excludes(cli.get_option("--turntable"));
+     }},
+    {"fps", Type::none, "", nullptr, "30", "-o seq_##.exr --frames 0-3",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--fps", r.fps, "Frames per second of --frames (default 24)")
+             ->check(positive_up_to(1e6))
+             ->needs(cli.get_option("--frames"));
+     }},
+    {"bvh-update", Type::none, "", nullptr, "rebuild", "-o seq_##.exr --frames 0-3",
+     [](CLI::App& cli, RenderArgs& r) {
+         cli.add_option("--bvh-update", r.bvh_update,
+                        "How --frames updates the BVH for each pose: auto (default: refit, "
+                        "rebuild when the fit has worsened), refit or rebuild; the images do not "
+                        "change")
+             ->transform(CLI::CheckedTransformer(
+                 std::map<std::string, BvhUpdate>{{"auto", BvhUpdate::automatic},
+                                                  {"refit", BvhUpdate::refit},
+                                                  {"rebuild", BvhUpdate::rebuild}}))
+             ->needs(cli.get_option("--frames"));
      }},
     {"variant", Type::string_or_integer, "glint:variant",
      [](const RenderArgs& r, glm::ivec2) { return r.variant.empty() ? "none" : r.variant; },

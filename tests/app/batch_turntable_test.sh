@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Batches (several scenes into -o FOLDER/) and turntables (--turntable N into numbered frames),
-# end to end: outputs, names, one line per failed file, exit codes, same bits as single renders.
+# Batches (several scenes into -o FOLDER/), turntables (--turntable N into numbered frames) and
+# animation sequences (--frames F0-F1 --fps N, the same), end to end: outputs, names, one line per failed file, exit codes, same bits as single renders.
 # Usage: batch_turntable_test.sh GLINT SOURCE_DIR WORK_DIR
 set -uo pipefail
 source "$(dirname "$0")/cli_helpers.sh" "$@"
@@ -52,5 +52,43 @@ view turn_002.exr projection | grep -q '"perspective yfov 0.69813168"' && pass |
 expect 0 "" -- render "$b" -o t1_#.exr "${small[@]}" --turntable 2 --threads 1 -q
 expect 0 "" -- render "$b" -o t2_#.exr "${small[@]}" --turntable 2 --threads 2 -q
 idiff -a t1_1.exr t2_1.exr >/dev/null 2>&1 && pass || fail "turntable frames differ by thread count"
+
+# Animation sequences (scenes/animated.gltf: a skin, a morph, STEP and LINEAR tracks, a moving
+# light): each frame is the same file, byte for byte, as --anim-time F / fps renders alone, with
+# any thread count and either BVH update; -o's run of # gives the zero-padded frame number.
+anim=$src/scenes/animated.gltf
+seq=(--res 40x30 --spp 2)
+expect 0 "^sequence: 4 frames, BVH built once and refitted 3 times$" -- render "$anim" -o walk_####.exr "${seq[@]}" --frames 9-12 --fps 24 --threads 1
+has "^walk_0012.exr: 40x30, 2 spp, 2150 triangles"
+has "^glint: frame 12 done \(4 of 4\), [0-9.]+ s, ETA 0.0 s$"
+[ -f walk_0009.exr ] && [ -f walk_0012.exr ] && [ ! -e walk_0008.exr ] && [ ! -e walk_0013.exr ] &&
+  pass || fail "sequence frames: $(ls walk_*)"
+for f in 9 12; do
+  t=$(python3 -c "print($f / 24)")  # The shortest text of the double, as glint:anim_time is.
+  frame=$(printf 'walk_%04d.exr' $f)
+  iinfo -v "$frame" | grep -q "glint:anim_time: \"$t\"" && pass ||
+    fail "$frame records $(iinfo -v "$frame" | grep anim_time), not $t"
+  "$glint" render "$anim" -o single_$f.exr "${seq[@]}" --anim-time "$t" --threads 2 -q &&
+    cmp -s single_$f.exr "$frame" && pass || fail "frame $f of a sequence differs from --anim-time $t"
+done
+cmp -s walk_0009.exr walk_0010.exr && fail "two sequence frames are the same image" || pass
+expect 0 "BVH built 4 times and refitted 0 times" -- render "$anim" -o rebuilt_#.exr "${seq[@]}" --frames 9-12 --fps 24 --bvh-update rebuild
+cmp -s rebuilt_12.exr walk_0012.exr && pass || fail "--bvh-update rebuild changed frame 12"
+# One frame, a PNG, and the default 24 fps.
+expect 0 "" -- render "$anim" -o one_#.png "${seq[@]}" --frames 18 -q
+"$glint" render "$anim" -o one.png "${seq[@]}" --anim-time 0.75 -q && cmp -s one.png one_18.png &&
+  pass || fail "--frames 18 differs from --anim-time 0.75"
+# Usage errors, nothing written.
+expect 2 "--frames needs a run of # in the output name for the frame number \(e.g. nohash_####.png\)" -- render "$anim" -o nohash.png --frames 0-3
+expect 2 "--frames: expected F0-F1 or F" -- render "$anim" -o bad_#.png --frames 5-2
+expect 2 "--frames: expected F0-F1 or F" -- render "$anim" -o bad_#.png --frames -3
+expect 2 "--frames: expected F0-F1 or F" -- render "$anim" -o bad_#.png --frames 0-100000
+expect 2 "--anim-time excludes --frames|--frames excludes --anim-time" -- render "$anim" -o bad_#.png --frames 0-3 --anim-time 1
+expect 2 "--turntable excludes --frames|--frames excludes --turntable" -- render "$anim" -o bad_#.png --frames 0-3 --turntable 2
+expect 2 "--fps requires --frames" -- render "$anim" -o bad_#.png --fps 30
+expect 2 "--fps: expected a number above 0" -- render "$anim" -o bad_#.png --frames 0-3 --fps 0
+expect 2 "--frames: renders one scene, not a batch" -- render "$anim" "$a" -o out/ --frames 0-3
+expect 1 "animated.gltf: animation 'walk' does not exist" -- render "$anim" -o bad_#.png --frames 0-3 --animation walk
+ls bad_* nohash* >/dev/null 2>&1 && fail "a refused sequence wrote something: $(ls bad_* nohash*)" || pass
 
 finish

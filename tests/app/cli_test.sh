@@ -172,7 +172,7 @@ recoverable material_extensions.gltf 4 'extension EXT_glint_unknown is not suppo
 anim=$data/animated.gltf
 expect 2 'anim-time: expected a finite number from 0' -- render "$anim" -o a.png --anim-time -1
 expect 2 'anim-time: expected a finite number from 0' -- render "$anim" -o a.png --anim-time nan
-expect 2 '--animation requires --anim-time' -- render "$anim" -o a.png --animation 1
+expect 2 '--animation: requires --anim-time or --frames' -- render "$anim" -o a.png --animation 1
 expect 1 "animated.gltf: animation 'walk' does not exist \(the file has animation 0 'slide', animation 1 'spin', animation 2 'dolly', animation 3 'morph'\)" -- render "$anim" -o a.png --anim-time 1 --animation walk
 expect 1 "anim_nan_input.gltf: animation 0 'slide' channel 0 sampler 0: input time 1 is nan" -- render "$data/bad/anim_nan_input.gltf" -o a.png --anim-time 1
 [ -e a.png ] && fail "a failed animated render left a.png behind" || pass

@@ -76,12 +76,13 @@ JSON
 expect 2 "^glint: error: --out goldens: the new render of 'default' would overwrite its golden goldens/default.png$" \
   -- check clash.json --out goldens
 cmp -s goldens/default.png goldens/default.orig.png && pass || fail "--out clobbered a golden"
-# Every value flag of `glint render` (but the ones check owns) is a manifest setting, end to end:
+# Every value flag of `glint render` (but the ones check owns, and a sequence's, as a case is one
+# image: its anim-time picks the frame) is a manifest setting, end to end:
 # tests/app/render_flags_test.cpp checks the render flag table itself.
 flags=$("$glint" render --help | grep -oE '^ +--[a-z-]+' | grep -oE -- '--[a-z-]+' | sort -u)
 [ -n "$flags" ] && pass || fail "no flags found in glint render --help"
 for flag in $flags; do
-  case $flag in --save-partial | --timings | --format) continue ;; esac
+  case $flag in --save-partial | --timings | --format | --frames | --fps | --bvh-update) continue ;; esac
   echo "{\"cases\": [{$case, \"settings\": {\"${flag#--}\": {}}}]}" > flag.json
   msg=$("$glint" check flag.json 2>&1)
   grep -q "settings.${flag#--}: expected " <<<"$msg" && pass ||
