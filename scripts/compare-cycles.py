@@ -6,6 +6,7 @@ from PyPI (`python3 -m venv /tmp/cyc && /tmp/cyc/bin/pip install bpy==5.0.1 flip
 never runs in CI. Run it with that Python:
 
     /tmp/cyc/bin/python scripts/compare-cycles.py MODEL.gltf... [--spp 512] [--res 192]
+        [--variant NAME] [--anim-time SECONDS]
 
 Both renderers see a uniform white environment (glint `--env 1,1,1`, a white Cycles world),
 8 bounces, a one-pixel box filter, no clamping, no denoising. glint renders first, to EXR; the
@@ -73,6 +74,8 @@ def render_glint(glint, model, out, args):
                str(args.threads), "--quiet"]
     if args.variant:
         command += ["--variant", args.variant]
+    if args.anim_time is not None:
+        command += ["--anim-time", str(args.anim_time)]
     start = time.perf_counter()
     subprocess.run(command, check=True)
     return time.perf_counter() - start
@@ -104,6 +107,7 @@ def render_cycles(model, out, attributes, args):
     bpy.ops.import_scene.gltf(filepath=str(model), export_import_convert_lighting_mode="COMPAT")
     for obj in [o for o in bpy.context.scene.objects if o.type == "CAMERA"]:
         bpy.data.objects.remove(obj)
+    pose(args.anim_time)
     add_thin_film(model)
     match_anisotropy(model)
     if args.variant:
@@ -148,6 +152,23 @@ def render_cycles(model, out, attributes, args):
     start = time.perf_counter()
     bpy.ops.render.render(write_still=True)
     return time.perf_counter() - start
+
+
+def pose(anim_time):
+    """Blender's pose at glTF time `anim_time` (seconds) of the animation its importer made
+    active (the file's first), or, with no time, the nodes' own transforms: the importer plays
+    the first animation from its first frame unless the actions are removed."""
+    scene = bpy.context.scene
+    if anim_time is None:
+        for obj in scene.objects:
+            obj.animation_data_clear()
+            if obj.data is not None and getattr(obj.data, "shape_keys", None):
+                obj.data.shape_keys.animation_data_clear()
+        scene.frame_set(0)
+        return
+    # The importer keys glTF time t at frame t * fps (its default start, frame 0).
+    frame = anim_time * scene.render.fps / scene.render.fps_base
+    scene.frame_set(int(frame), subframe=frame - int(frame))
 
 
 def gltf_json(model):
@@ -274,6 +295,9 @@ def main():
     parser.add_argument("--res", type=int, default=192)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--variant", help="a KHR_materials_variants name, for both renderers")
+    parser.add_argument("--anim-time", type=float,
+                        help="seconds into the file's first animation, for both renderers "
+                             "(default: no animation, the nodes' own transforms)")
     parser.add_argument("--glint", default=str(Path(__file__).parent.parent / "build" / "glint"))
     parser.add_argument("--out", type=Path, default=Path("build/compare-cycles"))
     args = parser.parse_args()
@@ -286,7 +310,8 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     worst = []
     for model in args.models:
-        name = model.stem + (f"-{args.variant}" if args.variant else "")
+        name = model.stem + (f"-{args.variant}" if args.variant else "") + \
+            (f"-t{args.anim_time:g}" if args.anim_time is not None else "")
         glint_exr = args.out / f"{name}.glint.exr"
         cycles_exr = args.out / f"{name}.cycles.exr"
         glint_seconds = render_glint(args.glint, model, glint_exr, args)
