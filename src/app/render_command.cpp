@@ -256,10 +256,12 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     const DisplaySettings display{args.exposure, curve, args.transparent};
     const ImageJob job{args, options, display, size, interrupt, stages};
     const bool follows_camera = args.environment.kind == EnvironmentArgs::Kind::scene_default;
+    std::size_t replaced = 0;  // Mesh instances placed again, over the frames after the first.
     for (std::size_t i = 0; i < times.size(); ++i) {
         if (i > 0) {
             stages.start("pose");
             animated.pose(*times[i]);
+            replaced += animated.instances_placed();
             warned = print_warnings(scene, warned);
         }
         // Cameras follow their animated nodes, and the automatic view frames this pose.
@@ -307,8 +309,12 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
         }
     }
     if (args.frames && !args.quiet)
-        std::printf("sequence: %zu frames, BVH built %s and refitted %s\n", times.size(),
-                    times_text(bvh.builds()).c_str(), times_text(bvh.refits()).c_str());
+        std::printf(
+            "sequence: %zu frames, BVH built %s and refitted %s, %.1f of %zu mesh instances "
+            "placed again per frame\n",
+            times.size(), times_text(bvh.builds()).c_str(), times_text(bvh.refits()).c_str(),
+            times.size() > 1 ? double(replaced) / double(times.size() - 1) : 0.0,
+            scene.stats.instances);
     if (args.timings) std::printf("%s\n", stages.summary().c_str());
     return 0;
 }

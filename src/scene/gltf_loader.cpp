@@ -120,13 +120,13 @@ struct Placement {
     int skin;
 };
 
-/// Makes room in the scene for every placement at once (each array allocated once, at its
-/// size), after refusing a flattened scene past 2^32 vertices (its indices are 32-bit) or past
-/// the memory there is: shared meshes and instancing let a small file ask for more than any
-/// machine holds.
-void reserve_flattened(const Context& ctx, const std::vector<Placement>& placements,
-                       const std::vector<std::vector<gltf::PrimitiveData>>& meshes,
-                       std::size_t budget, Scene& scene) {
+/// Sizes the scene's arrays for every placement at once (each allocated once, at its size),
+/// after refusing a flattened scene past 2^32 vertices (its indices are 32-bit) or past the
+/// memory there is: shared meshes and instancing let a small file ask for more than any machine
+/// holds.
+void size_flattened(const Context& ctx, const std::vector<Placement>& placements,
+                    const std::vector<std::vector<gltf::PrimitiveData>>& meshes, std::size_t budget,
+                    Scene& scene) {
     uint64_t vertices = 0, triangles = 0;
     for (const Placement& p : placements)
         for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
@@ -145,38 +145,44 @@ void reserve_flattened(const Context& ctx, const std::vector<Placement>& placeme
         ctx.fail("the flattened scene needs " + std::to_string(bytes >> 20) + " MiB (" +
                  std::to_string(triangles) + " triangles), and only " +
                  std::to_string(available >> 20) + " MiB of memory are available");
-    for (auto* v : {&scene.texcoords0, &scene.texcoords1}) v->reserve(std::size_t(vertices));
-    for (auto* v : {&scene.colors, &scene.tangents}) v->reserve(std::size_t(vertices));
-    scene.positions.reserve(std::size_t(vertices));
-    scene.normals.reserve(std::size_t(vertices));
-    scene.triangles.reserve(std::size_t(triangles));
-    scene.triangle_materials.reserve(std::size_t(triangles));
-    scene.triangle_uv_density.reserve(std::size_t(triangles));
+    for (auto* v : {&scene.texcoords0, &scene.texcoords1}) v->resize(std::size_t(vertices));
+    for (auto* v : {&scene.colors, &scene.tangents}) v->resize(std::size_t(vertices));
+    scene.positions.resize(std::size_t(vertices));
+    scene.normals.resize(std::size_t(vertices));
+    scene.triangles.resize(std::size_t(triangles));
+    scene.triangle_materials.resize(std::size_t(triangles));
+    scene.triangle_uv_density.resize(std::size_t(triangles));
 }
 
-/// Appends one instance of a decoded mesh, transformed to world space.
-void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
-                  const glm::mat4& world) {
+/// Where a placement's vertices and triangles start in the flattened scene.
+struct Slot {
+    std::size_t vertex = 0, triangle = 0;
+};
+
+/// Writes one instance of a decoded mesh, transformed to world space, into the scene's arrays
+/// from `slot` on; returns the bounds of its triangles.
+Aabb write_instance(Scene& scene, Slot slot, const std::vector<gltf::PrimitiveData>& mesh,
+                    const glm::mat4& world) {
     const glm::mat3 linear(world);
     const glm::mat3 normal_matrix = gltf::normal_matrix(linear);
     // A mirroring transform turns counter-clockwise into clockwise (glTF 3.7.4): swap corners
     // so that the stored winding keeps meaning "front".
     const bool mirrored = glm::determinant(linear) < 0.0f;
     const uint32_t default_material = uint32_t(scene.materials.size() - 1);
+    Aabb bounds;
     for (const gltf::PrimitiveData& p : mesh) {
-        const uint32_t base = uint32_t(scene.positions.size());
+        const uint32_t base = uint32_t(slot.vertex);
         const std::size_t vertices = p.positions.size();
         for (std::size_t i = 0; i < vertices; ++i) {
-            const glm::vec3 pos = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
-            scene.positions.push_back(pos);
-            scene.texcoords0.push_back(p.texcoords0.empty() ? glm::vec2(0) : p.texcoords0[i]);
-            scene.texcoords1.push_back(p.texcoords1.empty() ? scene.texcoords0.back()
-                                                            : p.texcoords1[i]);
-            scene.colors.push_back(p.colors.empty() ? glm::vec4(1) : p.colors[i]);
-            scene.normals.push_back(p.has_normals ? normal_matrix * p.normals[i] : glm::vec3(0));
-            scene.tangents.push_back(
-                p.tangents.empty() ? glm::vec4(0, 0, 0, 1)
-                                   : gltf::transform_tangent(linear, p.tangents[i], mirrored));
+            const std::size_t v = base + i;
+            scene.positions[v] = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
+            scene.texcoords0[v] = p.texcoords0.empty() ? glm::vec2(0) : p.texcoords0[i];
+            scene.texcoords1[v] = p.texcoords1.empty() ? scene.texcoords0[v] : p.texcoords1[i];
+            scene.colors[v] = p.colors.empty() ? glm::vec4(1) : p.colors[i];
+            scene.normals[v] = p.has_normals ? normal_matrix * p.normals[i] : glm::vec3(0);
+            scene.tangents[v] = p.tangents.empty()
+                                    ? glm::vec4(0, 0, 0, 1)
+                                    : gltf::transform_tangent(linear, p.tangents[i], mirrored);
         }
         const uint32_t material =
             p.material >= 0 && std::size_t(p.material) < scene.materials.size() - 1
@@ -190,16 +196,16 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
             if (mirrored != skin_mirrored) std::swap(t.y, t.z);
             // The bounds are those of the triangles: vertices no triangle uses (such as the
             // non-finite ones whose triangles were dropped) do not count.
-            for (int k = 0; k < 3; ++k) scene.bounds.extend(scene.positions[t[k]]);
-            scene.triangles.push_back(t);
-            scene.triangle_materials.push_back(material);
+            for (int k = 0; k < 3; ++k) bounds.extend(scene.positions[t[k]]);
+            const std::size_t tri = slot.triangle++;
+            scene.triangles[tri] = t;
+            scene.triangle_materials[tri] = material;
             const Triangle corners{scene.positions[t.x], scene.positions[t.y],
                                    scene.positions[t.z]};
             const auto& uv0 = scene.texcoords0;
             const auto& uv1 = scene.texcoords1;
-            scene.triangle_uv_density.push_back(
-                {uv_density(corners, uv0[t.x], uv0[t.y], uv0[t.z]),
-                 uv_density(corners, uv1[t.x], uv1[t.y], uv1[t.z])});
+            scene.triangle_uv_density[tri] = {uv_density(corners, uv0[t.x], uv0[t.y], uv0[t.z]),
+                                              uv_density(corners, uv1[t.x], uv1[t.y], uv1[t.z])};
             if (!p.has_normals) {
                 // Flat normals, computed after the transform (glTF 3.7.2.1).
                 const glm::vec3 n = glm::cross(scene.positions[t.y] - scene.positions[t.x],
@@ -207,28 +213,19 @@ void add_instance(Scene& scene, const std::vector<gltf::PrimitiveData>& mesh,
                 scene.normals[t.x] = scene.normals[t.y] = scene.normals[t.z] = n;
             }
         }
-        for (std::size_t i = base; i < scene.normals.size(); ++i) {
+        for (std::size_t i = base; i < base + vertices; ++i) {
             const float len = glm::length(scene.normals[i]);
             scene.normals[i] =
                 len > 0.0f && std::isfinite(len) ? scene.normals[i] / len : glm::vec3(0);
         }
+        slot.vertex += vertices;
     }
+    return bounds;
 }
 
 bool is_skinned(const std::vector<gltf::PrimitiveData>& mesh) {
     return std::any_of(mesh.begin(), mesh.end(),
                        [](const gltf::PrimitiveData& p) { return p.influences.per_vertex > 0; });
-}
-
-/// Whether placement `p` moves any vertex of its mesh by morphing: the mesh has targets and
-/// its node's (or mesh's) weights are not all 0. Throws for weights the targets do not match.
-bool morphs(const Context& ctx, const Placement& p, const std::vector<gltf::PrimitiveData>& mesh) {
-    for (const gltf::PrimitiveData& prim : mesh) {
-        if (prim.targets.empty()) continue;
-        const std::vector<float> w = gltf::morph_weights(ctx, p.node, prim.targets.size());
-        if (std::any_of(w.begin(), w.end(), [](float x) { return x != 0.0f; })) return true;
-    }
-    return false;
 }
 
 /// The mesh as placement `p` poses it: morphed by its node's weights, then skinned by `joints`
@@ -250,10 +247,44 @@ std::vector<gltf::PrimitiveData> posed(const Context& ctx, const Placement& p,
     return out;
 }
 
-/// Adds every placement to the scene, posing those whose mesh morphs or is skinned. Each skin's
-/// joint matrices are computed once, however many nodes and instances use it.
+/// What places one drawing's vertices: its transform, its morph weights (per primitive with
+/// targets) and its skin's joint matrices. Equal inputs give equal vertices, bit for bit, so a
+/// later pose with the same inputs keeps the vertices it has.
+struct PoseInputs {
+    glm::mat4 world{1.0f};
+    std::vector<float> weights;
+    std::vector<glm::mat4> joints;
+    bool operator==(const PoseInputs&) const = default;
+};
+
+/// The flattened geometry of every placement: where each sits, what posed it and its bounds.
+struct Flattened {
+    std::vector<Slot> slots;
+    std::vector<PoseInputs> inputs;
+    std::vector<Aabb> bounds;
+    std::size_t placed = 0;  ///< How many placements the last pose wrote.
+};
+
+/// Writes every placement into the scene, posing those whose mesh morphs or is skinned, and
+/// only those whose pose inputs differ from `flat`'s (all of them when `flat` is empty: the
+/// first pose). Each skin's joint matrices are computed once, however many nodes and
+/// instances use it.
 void place_all(const Context& ctx, const std::vector<Placement>& placements,
-               const std::vector<std::vector<gltf::PrimitiveData>>& meshes, Scene& scene) {
+               const std::vector<std::vector<gltf::PrimitiveData>>& meshes, Flattened& flat,
+               Scene& scene) {
+    const bool first = flat.slots.empty();
+    if (first) {
+        Slot next;
+        for (const Placement& p : placements) {
+            flat.slots.push_back(next);
+            for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
+                next.vertex += prim.positions.size();
+                next.triangle += prim.triangles.size();
+            }
+        }
+        flat.inputs.resize(placements.size());
+        flat.bounds.resize(placements.size());
+    }
     const bool any_skin = std::any_of(placements.begin(), placements.end(),
                                       [](const Placement& p) { return p.skin >= 0; });
     // Joints are nodes anywhere in the file, in or out of the rendered scene.
@@ -261,15 +292,30 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
         any_skin ? gltf::world_transforms(ctx) : std::vector<glm::mat4>{};
     std::map<int, std::vector<glm::mat4>> joints;
     const std::vector<glm::mat4> unskinned;
-    for (const Placement& p : placements) {
+    scene.bounds = Aabb{};
+    flat.placed = 0;
+    for (std::size_t i = 0; i < placements.size(); ++i) {
+        const Placement& p = placements[i];
         const auto& mesh = meshes[std::size_t(p.mesh)];
         if (p.skin >= 0 && !joints.count(p.skin))
             joints[p.skin] = gltf::joint_matrices(ctx, p.skin, worlds);
-        if (p.skin >= 0 || morphs(ctx, p, mesh))
-            add_instance(scene, posed(ctx, p, mesh, p.skin >= 0 ? joints[p.skin] : unskinned),
-                         p.world);
-        else
-            add_instance(scene, mesh, p.world);
+        PoseInputs in{p.world, {}, p.skin >= 0 ? joints[p.skin] : unskinned};
+        for (const gltf::PrimitiveData& prim : mesh)
+            if (!prim.targets.empty()) {
+                const std::vector<float> w = gltf::morph_weights(ctx, p.node, prim.targets.size());
+                in.weights.insert(in.weights.end(), w.begin(), w.end());
+            }
+        if (first || !(in == flat.inputs[i])) {
+            const bool morphs = std::any_of(in.weights.begin(), in.weights.end(),
+                                            [](float x) { return x != 0.0f; });
+            flat.bounds[i] =
+                p.skin >= 0 || morphs
+                    ? write_instance(scene, flat.slots[i], posed(ctx, p, mesh, in.joints), p.world)
+                    : write_instance(scene, flat.slots[i], mesh, p.world);
+            flat.inputs[i] = std::move(in);
+            ++flat.placed;
+        }
+        scene.bounds.extend(flat.bounds[i]);
     }
 }
 
@@ -317,7 +363,7 @@ struct MeshCache {
 /// Walks the chosen scene depth-first (roots in order, children in order), instancing meshes
 /// and collecting cameras and lights in that order.
 void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t memory_budget,
-                MeshCache& cache, Scene& scene) {
+                MeshCache& cache, Flattened& flat, Scene& scene) {
     const auto& model = ctx.model;
     auto& meshes = cache.meshes;
     auto& decoded = cache.decoded;
@@ -383,9 +429,10 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t m
     }
     scene.stats.meshes = meshes_used.size();
     scene.stats.instances = placements.size();
-    reserve_flattened(ctx, placements, meshes, memory_budget, scene);
+    // The node graph's shape does not change from pose to pose, so neither do the placements.
+    if (flat.slots.empty()) size_flattened(ctx, placements, meshes, memory_budget, scene);
     describe_poses(model, placements, meshes, scene.stats);
-    place_all(ctx, placements, meshes, scene);
+    place_all(ctx, placements, meshes, flat, scene);
 }
 
 /// The root nodes to render: the requested scene, the default scene, or (for a file without
@@ -424,6 +471,7 @@ struct AnimatedGltf::State {
     std::vector<tinygltf::Node> rest_nodes;
     std::vector<gltf::Animation> animations;
     MeshCache meshes;
+    Flattened flat;  ///< Where each placement's geometry is, and what posed it last.
     LoadOptions options;
     std::vector<int> roots;
 };
@@ -458,6 +506,10 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
 
 AnimatedGltf::~AnimatedGltf() = default;
 
+std::size_t AnimatedGltf::instances_placed() const {
+    return state_->flat.placed;
+}
+
 gltf::Context AnimatedGltf::context() {
     return {state_->model, scene_.source, scene_.warnings};
 }
@@ -479,20 +531,13 @@ void AnimatedGltf::place(std::optional<double> time) {
     const Context ctx = context();
     st.model.nodes = st.rest_nodes;
     if (time) gltf::pose_nodes(ctx, st.animations, st.options.animation, *time, st.model);
-    for (auto* v : {&scene_.positions, &scene_.normals}) v->clear();
-    for (auto* v : {&scene_.texcoords0, &scene_.texcoords1}) v->clear();
-    scene_.tangents.clear();
-    scene_.colors.clear();
-    scene_.triangles.clear();
-    scene_.triangle_materials.clear();
-    scene_.triangle_uv_density.clear();
+    // The geometry arrays stay: a placement whose pose inputs did not change keeps its vertices.
     scene_.cameras.clear();
     scene_.lights.clear();
-    scene_.bounds = Aabb{};
     SceneStats& stats = scene_.stats;
     stats.nodes = stats.meshes = stats.primitives = stats.instances = 0;
     stats.poses.clear();
-    walk_nodes(ctx, st.roots, st.options.memory_budget, st.meshes, scene_);
+    walk_nodes(ctx, st.roots, st.options.memory_budget, st.meshes, st.flat, scene_);
 }
 
 Scene load_gltf(const fs::path& file, const LoadOptions& options) {

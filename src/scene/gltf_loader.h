@@ -37,9 +37,10 @@ struct Context;
 
 /// A glTF file read once and posed at any time of its animation, for a sequence of frames: the
 /// parsed file, its materials and textures and its decoded meshes are kept, and each pose
-/// walks the node graph again and re-places meshes, cameras and lights. Every pose is, bit for
-/// bit, the scene load_gltf gives with that anim_time: both run the same code from the rest
-/// pose.
+/// walks the node graph again, moves cameras and lights, and re-places the mesh instances whose
+/// transform, morph weights or joints changed (the others keep their vertices, which the same
+/// inputs would give again). Every pose is, bit for bit, the scene load_gltf gives with that
+/// anim_time: both run the same code from the rest pose.
 class AnimatedGltf {
   public:
     /// Loads as load_gltf does, posed at options.anim_time.
@@ -53,6 +54,8 @@ class AnimatedGltf {
     /// triangle count stay; positions, normals, tangents, bounds, cameras and lights change.
     /// A warning an earlier pose gave is not added again.
     void pose(double time);
+    /// How many mesh instances the last pose placed (all of them at the first).
+    std::size_t instances_placed() const;
     /// The scene, moved out; the object is then spent.
     Scene release() && { return std::move(scene_); }
 

@@ -58,7 +58,9 @@ idiff -a t1_1.exr t2_1.exr >/dev/null 2>&1 && pass || fail "turntable frames dif
 # any thread count and either BVH update; -o's run of # gives the zero-padded frame number.
 anim=$src/scenes/animated.gltf
 seq=(--res 40x30 --spp 2)
-expect 0 "^sequence: 4 frames, BVH built once and refitted 3 times$" -- render "$anim" -o walk_####.exr "${seq[@]}" --frames 9-12 --fps 24 --threads 1
+# Frames 10 to 12 move the column and the ball, and frame 12 (0.5 s) the box too: 7 placements of
+# the 4 instances in 3 re-poses.
+expect 0 "^sequence: 4 frames, BVH built once and refitted 3 times, 2.3 of 4 mesh instances placed again per frame$" -- render "$anim" -o walk_####.exr "${seq[@]}" --frames 9-12 --fps 24 --threads 1
 has "^walk_0012.exr: 40x30, 2 spp, 2150 triangles"
 has "^glint: frame 12 done \(4 of 4\), [0-9.]+ s, ETA 0.0 s$"
 [ -f walk_0009.exr ] && [ -f walk_0012.exr ] && [ ! -e walk_0008.exr ] && [ ! -e walk_0013.exr ] &&
@@ -72,7 +74,7 @@ for f in 9 12; do
     cmp -s single_$f.exr "$frame" && pass || fail "frame $f of a sequence differs from --anim-time $t"
 done
 cmp -s walk_0009.exr walk_0010.exr && fail "two sequence frames are the same image" || pass
-expect 0 "BVH built 4 times and refitted 0 times" -- render "$anim" -o rebuilt_#.exr "${seq[@]}" --frames 9-12 --fps 24 --bvh-update rebuild
+expect 0 "BVH built 4 times and refitted 0 times, " -- render "$anim" -o rebuilt_#.exr "${seq[@]}" --frames 9-12 --fps 24 --bvh-update rebuild
 cmp -s rebuilt_12.exr walk_0012.exr && pass || fail "--bvh-update rebuild changed frame 12"
 # One frame, a PNG, and the default 24 fps.
 expect 0 "" -- render "$anim" -o one_#.png "${seq[@]}" --frames 18 -q

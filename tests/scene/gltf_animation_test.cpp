@@ -201,5 +201,20 @@ TEST(GltfAnimation, ReposingGivesExactlyTheSceneOfAFreshLoad) {
     }
 }
 
+// Only what moves is placed again: of the floor, the column, the ball and the box, a pose
+// 0.1 s later moves the column (its joints) and the ball (its weight) but not the floor, nor
+// the box, whose STEP key holds from 0 to 0.5 s; the same time again moves nothing.
+TEST(GltfAnimation, AReposePlacesOnlyTheInstancesThatMove) {
+    const auto file = std::filesystem::path(GLINT_SOURCE_DIR) / "scenes" / "animated.gltf";
+    AnimatedGltf animated(file, at(0.2));
+    EXPECT_EQ(animated.instances_placed(), 4u);
+    animated.pose(0.3);
+    EXPECT_EQ(animated.instances_placed(), 2u);
+    animated.pose(0.3);
+    EXPECT_EQ(animated.instances_placed(), 0u);
+    animated.pose(0.6);  // The box hops.
+    EXPECT_EQ(animated.instances_placed(), 3u);
+}
+
 }  // namespace
 }  // namespace glint
