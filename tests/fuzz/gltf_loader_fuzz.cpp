@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -147,7 +148,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
             glint::LoadOptions posed = options;
             posed.anim_time = 0.37;
             posed.animation = "all";
-            check_consistent(glint::load_gltf(file, posed));
+            glint::AnimatedGltf animated(file, posed);
+            check_consistent(animated.scene());
+            // A sequence's next frame: re-posed from the loaded file, it must hold exactly
+            // the triangles a fresh load at that time gives.
+            animated.pose(1.61);
+            check_consistent(animated.scene());
+            posed.anim_time = 1.61;
+            // Compared as bits: a NaN vertex (its triangles dropped) is kept as it is.
+            const auto& a = animated.scene().positions;
+            const auto b = glint::load_gltf(file, posed).positions;
+            if (a.size() != b.size() ||
+                std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) != 0) {
+                std::fprintf(stderr, "gltf_loader_fuzz: a re-pose differs from a fresh load\n");
+                std::abort();
+            }
         }
     } catch (const glint::Error&) {
         // Bad input, reported the way the command line reports it: expected.
