@@ -35,11 +35,13 @@ def run(glint, scene, out_dir, mode, args):
     stages = {name: float(sec) for name, sec in
               re.findall(r"(\w+) ([0-9.]+) s", done.stdout.split("stages:")[1])}
     builds = re.search(r"BVH built (\w+)(?: times)? and refitted (\w+)", done.stdout)
+    placed = re.search(r"([0-9.]+) of (\d+) mesh instances placed again", done.stdout)
     peaks = [int(m) for m in re.findall(r"peak memory (\d+) MiB", done.stdout)]
     count = {"once": 1, "twice": 2}
     return {"stages": stages, "wall": sum(stages.values()), "peaks": peaks,
             "builds": count.get(builds.group(1)) or int(builds.group(1)),
-            "refits": count.get(builds.group(2)) or int(builds.group(2))}
+            "refits": count.get(builds.group(2)) or int(builds.group(2)),
+            "placed": f"{placed.group(1)} of {placed.group(2)}"}
 
 
 def median_text(values, scale=1.0, digits=1):
@@ -77,8 +79,8 @@ def main():
           f"[min-max] of {args.repeat} runs; peak MiB at the first / last frame")
     print()
     print("| scene | BVH update | frames/s | pose | BVH | render | builds / refits | "
-          "peak MiB |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+          "instances placed per frame | peak MiB |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for scene in scenes:
         out_dir = os.path.join(args.work_dir, os.path.splitext(os.path.basename(scene))[0])
         os.makedirs(out_dir, exist_ok=True)
@@ -93,7 +95,8 @@ def main():
             print(f"| {os.path.basename(scene)} | {mode} | {median_text(fps, digits=2)} | "
                   f"{median_text(per_frame('pose'), 1e3)} | {median_text(per_frame('bvh'), 1e3)} "
                   f"| {median_text(per_frame('render'), 1e3)} | {rs[0]['builds']} / "
-                  f"{rs[0]['refits']} | {rs[0]['peaks'][0]} / {rs[0]['peaks'][-1]} |")
+                  f"{rs[0]['refits']} | {rs[0]['placed']} | {rs[0]['peaks'][0]} / "
+                  f"{rs[0]['peaks'][-1]} |")
 
 
 if __name__ == "__main__":

@@ -104,10 +104,14 @@ def place_camera(attributes):
 
 def render_cycles(model, out, attributes, args):
     bpy.ops.wm.read_factory_settings(use_empty=True)
-    bpy.ops.import_scene.gltf(filepath=str(model), export_import_convert_lighting_mode="COMPAT")
+    # guess_original_bind_pose off: the armature's rest pose is then the nodes' own transforms,
+    # which is what glTF (and glint) draws when no animation plays.
+    bpy.ops.import_scene.gltf(filepath=str(model), export_import_convert_lighting_mode="COMPAT",
+                              guess_original_bind_pose=False)
     for obj in [o for o in bpy.context.scene.objects if o.type == "CAMERA"]:
         bpy.data.objects.remove(obj)
     pose(args.anim_time)
+    give_default_material()
     add_thin_film(model)
     match_anisotropy(model)
     if args.variant:
@@ -160,15 +164,41 @@ def pose(anim_time):
     the first animation from its first frame unless the actions are removed."""
     scene = bpy.context.scene
     if anim_time is None:
+        # Removing the actions leaves the pose they last set: bones are put back to their
+        # rest (the nodes' transforms, as imported without guessing a bind pose).
         for obj in scene.objects:
             obj.animation_data_clear()
             if obj.data is not None and getattr(obj.data, "shape_keys", None):
                 obj.data.shape_keys.animation_data_clear()
+            if obj.pose is not None:
+                for bone in obj.pose.bones:
+                    bone.matrix_basis.identity()
         scene.frame_set(0)
         return
     # The importer keys glTF time t at frame t * fps (its default start, frame 0).
     frame = anim_time * scene.render.fps / scene.render.fps_base
     scene.frame_set(int(frame), subframe=frame - int(frame))
+
+
+def give_default_material():
+    """glTF's default material (white, metallic 1, roughness 1) where the file gives none:
+    Blender's importer leaves such primitives without a material, which Cycles draws grey
+    diffuse."""
+    default = None
+    for obj in bpy.context.scene.objects:
+        if obj.type != "MESH" or any(m is not None for m in obj.data.materials):
+            continue
+        if default is None:
+            default = bpy.data.materials.new("gltf_default")
+            default.use_nodes = True
+            bsdf = default.node_tree.nodes["Principled BSDF"]
+            bsdf.inputs["Base Color"].default_value = (1, 1, 1, 1)
+            bsdf.inputs["Metallic"].default_value = 1.0
+            bsdf.inputs["Roughness"].default_value = 1.0
+        if len(obj.data.materials) == 0:
+            obj.data.materials.append(default)
+        for k in range(len(obj.data.materials)):
+            obj.data.materials[k] = default
 
 
 def gltf_json(model):
