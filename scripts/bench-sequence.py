@@ -5,7 +5,8 @@ memory grows with the frame count. Renders each scene's sequence once per mode, 
 turn, --repeat times, and prints a Markdown table of medians (spread in brackets).
 
 The default scenes are a generated field of skinned columns (make-bench-skinned.py, about 1M
-triangles, every vertex moving) and any of CesiumMan and Fox found in ../shared/gltf-samples.
+triangles, every vertex moving) and any of CesiumMan, Fox and CesiumMilkTruck (only its wheels
+move) found in ../shared/gltf-samples.
 A benchmark, not a test: it is never run by CI.
 
 usage: bench-sequence.py GLINT_BINARY WORK_DIR [--frames 0-47] [--res 256x256] [--spp 4]
@@ -73,7 +74,8 @@ def main():
             subprocess.run([sys.executable, os.path.join(HERE, "make-bench-skinned.py"),
                             args.triangles, field], check=True, stdout=subprocess.DEVNULL)
         scenes = [field] + [p for p in (os.path.join(SAMPLES, m, "glTF", m + ".gltf")
-                                        for m in ("CesiumMan", "Fox")) if os.path.exists(p)]
+                                        for m in ("CesiumMan", "Fox", "CesiumMilkTruck"))
+                            if os.path.exists(p)]
 
     print(f"{frames} frames at {args.res}, {args.spp} spp; per frame in ms, median "
           f"[min-max] of {args.repeat} runs; peak MiB at the first / last frame")

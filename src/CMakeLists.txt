@@ -33,6 +33,7 @@ add_library(glint_scene
   scene/gltf_draco.cpp scene/gltf_meshopt.cpp scene/gltf_extensions.cpp
   scene/gltf_attribute_types.cpp scene/gltf_instancing.cpp scene/gltf_nodes.cpp
   scene/gltf_morph_targets.cpp scene/gltf_skins.cpp scene/keyframes.cpp scene/gltf_animation.cpp
+  scene/gltf_animation_pointer.cpp
   scene/tangents.cpp scene/gltf_variants.cpp)
 target_link_libraries(glint_scene PUBLIC glint_geometry glint_image
                       PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer

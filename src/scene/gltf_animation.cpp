@@ -8,6 +8,7 @@
 
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_choice.h"
+#include "scene/gltf_json.h"
 
 namespace glint::gltf {
 namespace {
@@ -100,36 +101,97 @@ Keyframes read_sampler(const Context& ctx, const tinygltf::Animation& anim, int 
     return keys;
 }
 
-/// Reads animation `a`'s channels, throwing Invalid for anything that is not valid glTF.
-void read_channels(const Context& ctx, int a, Animation& out) {
+/// The KHR_animation_pointer pointer of a channel's target, or "" when it has none.
+std::string pointer_text(const tinygltf::AnimationChannel& ch) {
+    const auto ext = ch.target_extensions.find("KHR_animation_pointer");
+    if (ext == ch.target_extensions.end()) return "";
+    const tinygltf::Value& pointer = member(ext->second, "pointer");
+    return pointer.IsString() ? pointer.Get<std::string>() : "";
+}
+
+/// How many components the sampler's output accessor has (0 when it has none).
+std::size_t output_components(const tinygltf::Model& model, const tinygltf::AnimationSampler& s) {
+    if (s.output < 0 || std::size_t(s.output) >= model.accessors.size()) return 0;
+    const int n = tinygltf::GetNumComponentsInType(uint32_t(model.accessors[s.output].type));
+    return n > 0 ? std::size_t(n) : 0;
+}
+
+/// The morph target count of mesh `m`'s first primitive (0 for none).
+std::size_t morph_targets(const tinygltf::Model& model, int m) {
+    if (m < 0 || std::size_t(m) >= model.meshes.size()) return 0;
+    const auto& prims = model.meshes[std::size_t(m)].primitives;
+    return prims.empty() ? 0 : prims[0].targets.size();
+}
+
+/// Reads animation `a`'s channels, throwing Invalid for anything that is not valid glTF. A
+/// pointer glint does not animate is warned about once and its channel ignored.
+void read_channels(const Context& ctx, int a, Animation& out, std::set<std::string>& warned) {
     const tinygltf::Animation& anim = ctx.model.animations[std::size_t(a)];
     for (std::size_t c = 0; c < anim.channels.size(); ++c) {
         const tinygltf::AnimationChannel& ch = anim.channels[c];
         const std::string who = animation_name(ctx.model, a) + " channel " + std::to_string(c);
         static const std::set<std::string> paths = {"translation", "rotation", "scale", "weights"};
-        if (!paths.count(ch.target_path)) {
-            // "pointer" is KHR_animation_pointer's: warned about once, as the extension is.
-            if (ch.target_path != "pointer")
-                ctx.warn(who + ": unknown target path '" + ch.target_path + "'; ignored");
+        if (ch.target_path != "pointer" && !paths.count(ch.target_path)) {
+            ctx.warn(who + ": unknown target path '" + ch.target_path + "'; ignored");
             ++out.channels_ignored;
             continue;
         }
         if (ch.sampler < 0 || std::size_t(ch.sampler) >= anim.samplers.size())
             throw Invalid{who + ": sampler " + std::to_string(ch.sampler) + " does not exist"};
-        if (ch.target_node < 0 || std::size_t(ch.target_node) >= ctx.model.nodes.size())
-            throw Invalid{who + ": target node " + std::to_string(ch.target_node) +
-                          " does not exist"};
+        const std::string sampler_who = who + " sampler " + std::to_string(ch.sampler);
+        int node = ch.target_node;
+        std::string path = ch.target_path;
+        std::optional<PointerTarget> pointer;
+        if (path == "pointer") {
+            const std::string text = pointer_text(ch);
+            std::string why = "is missing";
+            pointer =
+                text.empty()
+                    ? std::nullopt
+                    : resolve_pointer(ctx.model, text,
+                                      output_components(ctx.model, anim.samplers[ch.sampler]), why);
+            if (!pointer) {
+                const std::string what =
+                    "KHR_animation_pointer " + (text.empty() ? "pointer" : "'" + text + "'");
+                if (warned.insert(what).second)
+                    ctx.warn(who + ": " + what + " " + why + "; ignored");
+                ++out.channels_ignored;
+                continue;
+            }
+            // A node's transform or weights: the node channel it is.
+            if (pointer->kind == PointerTarget::Kind::node) {
+                node = int(pointer->index);
+                path = pointer->path[0];
+                pointer.reset();
+            } else if (pointer->kind == PointerTarget::Kind::mesh) {
+                const std::size_t targets = morph_targets(ctx.model, int(pointer->index));
+                if (targets == 0)
+                    throw Invalid{who + ": animates the weights of mesh " +
+                                  std::to_string(pointer->index) + ", which has no morph targets"};
+                pointer->width = targets;
+                out.channels.push_back(
+                    {-1, text, read_sampler(ctx, anim, ch.sampler, "weights", targets, sampler_who),
+                     pointer});
+                continue;
+            } else {
+                out.channels.push_back(
+                    {-1, text,
+                     read_sampler(ctx, anim, ch.sampler, "pointer", pointer->width, sampler_who),
+                     pointer});
+                continue;
+            }
+        }
+        if (node < 0 || std::size_t(node) >= ctx.model.nodes.size())
+            throw Invalid{who + ": target node " + std::to_string(node) + " does not exist"};
         // glTF 3.11: "When a node is targeted for animation, only TRS properties MAY be
         // present"; which transform the author meant cannot be told, so it is not guessed.
-        if (ch.target_path != "weights" &&
-            ctx.model.nodes[std::size_t(ch.target_node)].matrix.size() == 16)
-            throw Invalid{who + ": target node " + std::to_string(ch.target_node) +
+        if (path != "weights" && ctx.model.nodes[std::size_t(node)].matrix.size() == 16)
+            throw Invalid{who + ": target node " + std::to_string(node) +
                           " has a matrix (glTF: an animated node must use translation, "
                           "rotation and scale)"};
-        const std::size_t width = path_width(ctx, ch.target_path, ch.target_node, who);
-        out.channels.push_back({ch.target_node, ch.target_path,
-                                read_sampler(ctx, anim, ch.sampler, ch.target_path, width,
-                                             who + " sampler " + std::to_string(ch.sampler))});
+        const std::size_t width = path_width(ctx, path, node, who);
+        out.channels.push_back(
+            {node, path, read_sampler(ctx, anim, ch.sampler, path, width, sampler_who), {}});
     }
 }
 
@@ -154,26 +216,25 @@ std::vector<std::size_t> chosen(const Context& ctx, const std::vector<Animation>
 
 std::vector<Animation> read_animations(const Context& ctx) {
     std::vector<Animation> out(ctx.model.animations.size());
-    std::size_t pointers = 0;
+    std::set<std::string> warned;
     for (std::size_t a = 0; a < out.size(); ++a) {
         out[a].name = ctx.model.animations[a].name;
         try {
-            read_channels(ctx, int(a), out[a]);
+            read_channels(ctx, int(a), out[a], warned);
         } catch (const Invalid& e) {
             out[a].channels.clear();
             out[a].problem = e.what;
             ctx.warn(e.what + "; the animation cannot be played");
         }
-        for (const auto& ch : ctx.model.animations[a].channels)
-            pointers += ch.target_path == "pointer";
     }
-    // A file that declares the extension has been warned about it already.
-    const auto& used = ctx.model.extensionsUsed;
-    if (pointers > 0 && std::find(used.begin(), used.end(), "KHR_animation_pointer") == used.end())
-        ctx.warn(std::to_string(pointers) +
-                 " animation channels target KHR_animation_pointer paths, which glint does not "
-                 "animate; ignored");
     return out;
+}
+
+bool animates_materials(const std::vector<Animation>& animations) {
+    for (const Animation& a : animations)
+        for (const Channel& c : a.channels)
+            if (c.pointer && c.pointer->animates_materials()) return true;
+    return false;
 }
 
 std::vector<AnimationInfo> describe_animations(const std::vector<Animation>& animations) {
@@ -186,8 +247,13 @@ std::vector<AnimationInfo> describe_animations(const std::vector<Animation>& ani
         info.problem = a.problem;
         std::map<int, std::set<std::string>> paths_of;  // node -> what moves it
         std::vector<int> nodes;
+        std::vector<std::string> pointers;
         for (const Channel& c : a.channels) {
             info.duration = std::max(info.duration, double(c.keys.times.back()));
+            if (c.pointer) {
+                pointers.push_back(c.path);
+                continue;
+            }
             if (paths_of[c.node].empty()) nodes.push_back(c.node);
             paths_of[c.node].insert(c.path);
         }
@@ -207,6 +273,12 @@ std::vector<AnimationInfo> describe_animations(const std::vector<Animation>& ani
         for (const auto& [what, count] : groups)
             info.targets += (info.targets.empty() ? "" : "; ") + std::to_string(count) +
                             (count == 1 ? " node: " : " nodes: ") + what;
+        if (!pointers.empty()) {
+            info.targets += (info.targets.empty() ? "" : "; ") + std::to_string(pointers.size()) +
+                            (pointers.size() == 1 ? " pointer: " : " pointers: ");
+            for (std::size_t k = 0; k < pointers.size(); ++k)
+                info.targets += (k ? ", " : "") + pointers[k];
+        }
         out.push_back(info);
     }
     return out;
@@ -218,6 +290,10 @@ void pose_nodes(const Context& ctx, const std::vector<Animation>& animations,
         if (!animations[a].problem.empty()) ctx.fail(animations[a].problem);
         for (const Channel& c : animations[a].channels) {
             const std::vector<double> v = sample(c.keys, time);
+            if (c.pointer) {
+                write_pointer(model, *c.pointer, v);
+                continue;
+            }
             tinygltf::Node& node = model.nodes[std::size_t(c.node)];
             if (c.path == "translation")
                 node.translation = v;

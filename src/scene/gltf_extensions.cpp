@@ -11,14 +11,29 @@ namespace {
 
 /// Sorted, for binary search. Of KHR_texture_basisu only the textures' fallback sources are
 /// used (gltf_textures.cpp): no Debian library decodes KTX2.
-constexpr std::array<std::string_view, 21> supported = {
-    "EXT_mesh_gpu_instancing",  "EXT_meshopt_compression",    "EXT_texture_avif",
-    "EXT_texture_webp",         "KHR_draco_mesh_compression", "KHR_lights_punctual",
-    "KHR_materials_anisotropy", "KHR_materials_clearcoat",    "KHR_materials_emissive_strength",
-    "KHR_materials_ior",        "KHR_materials_iridescence",  "KHR_materials_pbrSpecularGlossiness",
-    "KHR_materials_sheen",      "KHR_materials_specular",     "KHR_materials_transmission",
-    "KHR_materials_unlit",      "KHR_materials_variants",     "KHR_materials_volume",
-    "KHR_mesh_quantization",    "KHR_texture_basisu",         "KHR_texture_transform",
+constexpr std::array<std::string_view, 22> supported = {
+    "EXT_mesh_gpu_instancing",
+    "EXT_meshopt_compression",
+    "EXT_texture_avif",
+    "EXT_texture_webp",
+    "KHR_animation_pointer",
+    "KHR_draco_mesh_compression",
+    "KHR_lights_punctual",
+    "KHR_materials_anisotropy",
+    "KHR_materials_clearcoat",
+    "KHR_materials_emissive_strength",
+    "KHR_materials_ior",
+    "KHR_materials_iridescence",
+    "KHR_materials_pbrSpecularGlossiness",
+    "KHR_materials_sheen",
+    "KHR_materials_specular",
+    "KHR_materials_transmission",
+    "KHR_materials_unlit",
+    "KHR_materials_variants",
+    "KHR_materials_volume",
+    "KHR_mesh_quantization",
+    "KHR_texture_basisu",
+    "KHR_texture_transform",
 };
 
 static_assert(std::is_sorted(supported.begin(), supported.end()));

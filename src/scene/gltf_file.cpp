@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "base/error.h"
+#include "scene/gltf_animation_pointer.h"
 #include "scene/gltf_draco.h"
 #include "scene/gltf_extensions.h"
 #include "scene/gltf_meshopt.h"
@@ -275,7 +276,8 @@ tinygltf::Model read_model(const fs::path& file, std::vector<std::string>& warni
             if (declared) *declared = extensions;
             hidden = hide_draco_indices(doc);
             fallbacks = stub_meshopt_fallbacks(doc);
-            if (!hidden.empty() || !fallbacks.empty())
+            const bool pointers = keep_pointer_channels(doc);
+            if (!hidden.empty() || !fallbacks.empty() || pointers)
                 patched = replace_json(in.bytes, in.length, in.glb, doc.dump());
         }
     }

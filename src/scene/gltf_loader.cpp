@@ -19,6 +19,7 @@
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
 #include "scene/gltf_nodes.h"
+#include "scene/gltf_textures.h"
 #include "scene/gltf_variants.h"
 #include "scene/gltf_vertex_transform.h"
 
@@ -470,6 +471,8 @@ struct AnimatedGltf::State {
     tinygltf::Model model;
     std::vector<tinygltf::Node> rest_nodes;
     std::vector<gltf::Animation> animations;
+    /// Kept when an animation changes materials, which each pose then reads again.
+    std::unique_ptr<gltf::TextureTable> textures;
     MeshCache meshes;
     Flattened flat;  ///< Where each placement's geometry is, and what posed it last.
     LoadOptions options;
@@ -494,7 +497,9 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
     scene_.variants = gltf::variant_names(ctx);
     gltf::apply_variant(ctx, scene_.variants, options.variant, st.model);
     gltf::check_attribute_types(ctx);
-    gltf::load_materials(ctx, scene_);
+    if (gltf::animates_materials(st.animations))
+        st.textures = std::make_unique<gltf::TextureTable>(ctx, scene_);
+    gltf::load_materials(ctx, scene_, st.textures.get());
     st.roots = scene_roots(ctx, options.scene);
     place(options.anim_time);
     if (!st.model.animations.empty() && !options.anim_time)
@@ -531,6 +536,8 @@ void AnimatedGltf::place(std::optional<double> time) {
     const Context ctx = context();
     st.model.nodes = st.rest_nodes;
     if (time) gltf::pose_nodes(ctx, st.animations, st.options.animation, *time, st.model);
+    // Every pose writes every property its channels animate, so the materials need no rest.
+    if (st.textures) gltf::load_materials(ctx, scene_, st.textures.get());
     // The geometry arrays stay: a placement whose pose inputs did not change keeps its vertices.
     scene_.cameras.clear();
     scene_.lights.clear();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "scene/gltf_json.h"
 #include "scene/gltf_textures.h"
@@ -263,8 +264,10 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
 
 }  // namespace
 
-void load_materials(const Context& ctx, Scene& scene) {
-    TextureTable textures(ctx, scene);
+void load_materials(const Context& ctx, Scene& scene, TextureTable* kept) {
+    std::optional<TextureTable> own;
+    TextureTable& textures = kept ? *kept : own.emplace(ctx, scene);
+    scene.materials.clear();
     for (std::size_t i = 0; i < ctx.model.materials.size(); ++i) {
         const tinygltf::Material& m = ctx.model.materials[i];
         const std::string who =

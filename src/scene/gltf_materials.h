@@ -7,9 +7,13 @@
 
 namespace glint::gltf {
 
+class TextureTable;
+
 /// Fills scene.materials (the file's, then a default one last), scene.textures and
 /// scene.images. Images that cannot be read or decoded are warned about and left out; the
-/// material slot then behaves as if it had no texture.
-void load_materials(const Context& ctx, Scene& scene);
+/// material slot then behaves as if it had no texture. With `textures`, a table kept from an
+/// earlier call, the materials are read again (as an animation changed them) and the images
+/// already decoded are not decoded again.
+void load_materials(const Context& ctx, Scene& scene, TextureTable* textures = nullptr);
 
 }  // namespace glint::gltf

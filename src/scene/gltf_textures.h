@@ -42,7 +42,7 @@ class TextureTable {
     void warn_once(const std::string& what);
     const Decoded& decode(int source, bool srgb, const std::string& who);
 
-    const Context& ctx_;
+    const Context ctx_;  ///< A copy: a table may outlive the Context it was made with.
     Scene& scene_;
     std::map<std::pair<int, bool>, int> textures_;
     std::map<std::pair<int, bool>, Decoded> images_;

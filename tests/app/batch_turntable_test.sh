@@ -76,6 +76,13 @@ done
 cmp -s walk_0009.exr walk_0010.exr && fail "two sequence frames are the same image" || pass
 expect 0 "BVH built 4 times and refitted 0 times, " -- render "$anim" -o rebuilt_#.exr "${seq[@]}" --frames 9-12 --fps 24 --bvh-update rebuild
 cmp -s rebuilt_12.exr walk_0012.exr && pass || fail "--bvh-update rebuild changed frame 12"
+# KHR_animation_pointer (tests/data/gltf/animation_pointer.gltf) animates materials, a camera's
+# lens and a light: a sequence reads them again per frame, and matches the single render.
+ptr=$src/tests/data/gltf/animation_pointer.gltf
+expect 0 "" -- render "$ptr" -o ptr_#.exr "${seq[@]}" --frames 3-5 --fps 8 -q
+"$glint" render "$ptr" -o ptr_single.exr "${seq[@]}" --anim-time 0.5 -q 2>/dev/null &&
+  cmp -s ptr_single.exr ptr_4.exr && pass || fail "frame 4 of the pointer sequence differs from --anim-time 0.5"
+cmp -s ptr_3.exr ptr_5.exr && fail "the pointer animation changed nothing" || pass
 # One frame, a PNG, and the default 24 fps.
 expect 0 "" -- render "$anim" -o one_#.png "${seq[@]}" --frames 18 -q
 "$glint" render "$anim" -o one.png "${seq[@]}" --anim-time 0.75 -q && cmp -s one.png one_18.png &&

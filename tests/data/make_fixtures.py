@@ -1334,6 +1334,73 @@ def animated_document():
 
 def animations():
     animated_document().write_datauri("animated.gltf")
+    pointer_document().write_datauri("animation_pointer.gltf")
+
+
+def pointer_document():
+    """KHR_animation_pointer: one animation 'pointers', LINEAR from t = 0 to 1, whose channels
+    move node 0 by (2,0,0), morph mesh 0 by weight 0 -> 1, take material 0 'glow' from white to
+    (0, 0.5, 1) with emissive (0,0,0) -> (1,0.5,0) at strength 1 -> 5, slide material 1's base
+    colour texture by offset (0,0) -> (0.5,0.25), widen camera 0 from yfov 0.8 to 1.2, and turn
+    light 0 from 10 to 30 and from white to red. Two more channels point where glint animates
+    nothing (material 0's doubleSided, a node that does not exist): one warning each."""
+    g = Gltf()
+    prim = unit_triangle(g)
+    prim["targets"] = [{"POSITION": g.positions([[0, 0, 1]] * 3)}]
+    prim["material"] = 0
+    g.mesh([prim], "morphing")
+    g.doc["meshes"][0]["weights"] = [0]
+    textured = unit_triangle(g)
+    textured["attributes"]["TEXCOORD_0"] = g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])
+    textured["material"] = 1
+    g.mesh([textured], "textured")
+    png = png_bytes(2, 2, [[(255, 0, 0, 255), (0, 255, 0, 255)],
+                           [(0, 0, 255, 255), (255, 255, 255, 255)]])
+    g.doc["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(png).decode()}]
+    g.doc["textures"] = [{"source": 0}]
+    transform = {"KHR_texture_transform": {"offset": [0, 0]}}
+    g.doc["materials"] = [
+        {"name": "glow", "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1]},
+         "emissiveFactor": [0, 0, 0],
+         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 1}}},
+        {"name": "textured",
+         "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": transform}}}]
+    g.doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}}]
+    g.doc["extensionsUsed"] = ["KHR_animation_pointer", "KHR_lights_punctual",
+                               "KHR_materials_emissive_strength", "KHR_texture_transform"]
+    g.doc["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"type": "point", "color": [1, 1, 1], "intensity": 10}]}}
+    g.node(name="moved", mesh=0)
+    g.node(name="textured", mesh=1, translation=[0, -2, 0])
+    g.node(name="cam", camera=0, translation=[0, 0, 5])
+    g.node(name="lamp", translation=[0, 3, 0],
+           extensions={"KHR_lights_punctual": {"light": 0}})
+    g.scene([0, 1, 2, 3])
+    channels = [
+        ("/nodes/0/translation", "VEC3", [[0, 0, 0], [2, 0, 0]]),
+        ("/meshes/0/weights", "SCALAR", [0, 1]),
+        ("/materials/0/pbrMetallicRoughness/baseColorFactor", "VEC4",
+         [[1, 1, 1, 1], [0, 0.5, 1, 1]]),
+        ("/materials/0/emissiveFactor", "VEC3", [[0, 0, 0], [1, 0.5, 0]]),
+        ("/materials/0/extensions/KHR_materials_emissive_strength/emissiveStrength", "SCALAR",
+         [1, 5]),
+        ("/materials/1/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/"
+         "offset", "VEC2", [[0, 0], [0.5, 0.25]]),
+        ("/cameras/0/perspective/yfov", "SCALAR", [0.8, 1.2]),
+        ("/extensions/KHR_lights_punctual/lights/0/intensity", "SCALAR", [10, 30]),
+        ("/extensions/KHR_lights_punctual/lights/0/color", "VEC3", [[1, 1, 1], [1, 0, 0]]),
+        ("/materials/0/doubleSided", "SCALAR", [0, 1]),
+        ("/nodes/9/translation", "VEC3", [[0, 0, 0], [1, 1, 1]]),
+    ]
+    times = key_times(g, [0, 1])
+    samplers, chans = [], []
+    for pointer, kind, values in channels:
+        chans.append({"sampler": len(samplers), "target": {
+            "path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": pointer}}}})
+        samplers.append({"input": times, "interpolation": "LINEAR",
+                         "output": g.data(FLOAT, kind, values, target=None)})
+    g.add("animations", {"name": "pointers", "channels": chans, "samplers": samplers})
+    return g
 
 
 def bad_animations():

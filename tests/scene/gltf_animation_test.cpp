@@ -161,11 +161,84 @@ TEST(GltfAnimation, AnUnknownPathIsIgnoredWithAWarning) {
     EXPECT_EQ(s.animations[0].targets, "1 node: translation");
 }
 
-TEST(GltfAnimation, AnimationPointerChannelsAreIgnoredWithOneWarning) {
+// Two channels (each with a node, which tinygltf needs) point at a material the file does not
+// have: one warning for the pointer, and the rest of the animation plays.
+TEST(GltfAnimation, PointersToWhatDoesNotExistAreIgnoredWithOneWarning) {
     const Scene s = load("bad/warn_anim_pointer.gltf", at(2.0, "all"));
     ASSERT_EQ(s.warnings.size(), 1u);
-    EXPECT_TRUE(contains(s.warnings[0], "extension KHR_animation_pointer is not supported"));
+    EXPECT_TRUE(contains(s.warnings[0],
+                         "animation 0 'slide' channel 2: KHR_animation_pointer "
+                         "'/materials/0/emissiveFactor' names material 0, which does not exist; "
+                         "ignored"))
+        << s.warnings[0];
     EXPECT_TRUE(near(s.positions[mover], {3, 4, 3}));
+}
+
+// KHR_animation_pointer (animation_pointer.gltf, see pointer_document() in make_fixtures.py):
+// halfway through, every animated property is halfway between its keys.
+TEST(GltfAnimation, PointersAnimateNodesMeshesMaterialsCamerasAndLights) {
+    const Scene rest = load("animation_pointer.gltf", at(0.0));
+    const Scene s = load("animation_pointer.gltf", at(0.5));
+    // Unsupported or dangling pointers: one warning each, naming the pointer.
+    ASSERT_EQ(s.warnings.size(), 2u) << ::testing::PrintToString(s.warnings);
+    EXPECT_TRUE(contains(s.warnings[0],
+                         "'/materials/0/doubleSided' is not a property glint "
+                         "animates; ignored"))
+        << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[1],
+                         "'/nodes/9/translation' names node 9, which does not "
+                         "exist; ignored"))
+        << s.warnings[1];
+    // Node 0 moved by (1,0,0) and its mesh morphed by weight 0.5 of (0,0,1).
+    EXPECT_TRUE(near(rest.positions[0], {0, 0, 0}));
+    EXPECT_TRUE(near(s.positions[0], {1, 0, 0.5f}));
+    const Material& glow = s.materials[0];
+    EXPECT_TRUE(near(glow.base_color_factor, {0.5f, 0.75f, 1, 1}));
+    EXPECT_TRUE(near(glow.emissive_factor, {0.5f, 0.25f, 0}));
+    EXPECT_FLOAT_EQ(glow.emissive_strength, 3.0f);
+    EXPECT_FLOAT_EQ(rest.materials[0].emissive_strength, 1.0f);
+    // KHR_texture_transform's offset is the third column of the UV map.
+    const TextureRef& tex = s.materials[1].base_color_texture;
+    ASSERT_GE(tex.texture, 0);
+    EXPECT_TRUE(near(tex.transform({0, 0}), {0.25f, 0.125f}));
+    EXPECT_TRUE(near(rest.materials[1].base_color_texture.transform({0, 0}), {0, 0}));
+    ASSERT_EQ(s.cameras.size(), 1u);
+    EXPECT_FLOAT_EQ(s.cameras[0].yfov, 1.0f);
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_FLOAT_EQ(s.lights[0].intensity, 20.0f);
+    EXPECT_TRUE(near(s.lights[0].color, {1, 0.5f, 0.5f}));
+    EXPECT_EQ(s.animations[0].targets,
+              "1 node: translation; 8 pointers: /meshes/0/weights, "
+              "/materials/0/pbrMetallicRoughness/baseColorFactor, /materials/0/emissiveFactor, "
+              "/materials/0/extensions/KHR_materials_emissive_strength/emissiveStrength, "
+              "/materials/1/pbrMetallicRoughness/baseColorTexture/extensions/"
+              "KHR_texture_transform/offset, /cameras/0/perspective/yfov, "
+              "/extensions/KHR_lights_punctual/lights/0/intensity, "
+              "/extensions/KHR_lights_punctual/lights/0/color");
+}
+
+// A sequence re-reads the materials a pointer animates at each pose, and still matches a fresh
+// load bit for bit, textures decoded once.
+TEST(GltfAnimation, ReposingFollowsAnimatedMaterials) {
+    AnimatedGltf animated(fixture("animation_pointer.gltf"), at(0.0));
+    for (const double t : {0.25, 0.75, 0.5}) {
+        SCOPED_TRACE(t);
+        animated.pose(t);
+        const Scene fresh = load("animation_pointer.gltf", at(t));
+        const Scene& posed = animated.scene();
+        ASSERT_EQ(posed.materials.size(), fresh.materials.size());
+        for (std::size_t m = 0; m < posed.materials.size(); ++m) {
+            EXPECT_EQ(posed.materials[m].base_color_factor, fresh.materials[m].base_color_factor);
+            EXPECT_EQ(posed.materials[m].emissive_strength, fresh.materials[m].emissive_strength);
+            EXPECT_EQ(posed.materials[m].base_color_texture.uv_row0,
+                      fresh.materials[m].base_color_texture.uv_row0);
+        }
+        EXPECT_EQ(posed.images.size(), 1u);
+        EXPECT_EQ(posed.textures.size(), fresh.textures.size());
+        EXPECT_EQ(posed.positions, fresh.positions);
+        EXPECT_EQ(posed.lights[0].intensity, fresh.lights[0].intensity);
+        EXPECT_EQ(posed.warnings, fresh.warnings);
+    }
 }
 
 // A sequence's AnimatedGltf, posed forwards, backwards and past the end, must hold exactly the
