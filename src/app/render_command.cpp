@@ -119,6 +119,22 @@ CameraSpec choose_view(const RenderArgs& args, const Scene& scene, const CameraS
     return framing_camera(scene, fit);
 }
 
+/// The automatic view of an animated render: one camera that frames the played animation's
+/// poses at 17 times from its start to its end, so that a sequence's view stays put (it does
+/// not follow or zoom with the model) and a frame rendered alone with --anim-time is seen from
+/// where its sequence sees it. Leaves `animated` posed at `time`.
+CameraSpec animation_view(AnimatedGltf& animated, double time, float aspect) {
+    PoseFit fit(automatic_camera(), {aspect, 0.9f, {}});
+    const double duration = animated.animation_duration();
+    constexpr int intervals = 16;
+    for (int k = 0; k <= intervals; ++k) {
+        animated.pose(duration * k / intervals);
+        fit.add(animated.scene());
+    }
+    animated.pose(time);
+    return fit.camera();
+}
+
 /// What escaped camera rays show: --background's colour, the studio's grey backdrop behind
 /// the default lighting (for the path and direct integrators; debugging views keep black
 /// misses), else the environment itself.
@@ -257,6 +273,13 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     const ImageJob job{args, options, display, size, interrupt, stages};
     const bool follows_camera = args.environment.kind == EnvironmentArgs::Kind::scene_default;
     std::size_t replaced = 0;  // Mesh instances placed again, over the frames after the first.
+    // A file without cameras, animated: the view that frames the whole animation.
+    std::optional<CameraSpec> steady_view;
+    if (times.front() && scene.cameras.empty() && args.camera == "0" && !args.turntable) {
+        stages.start("pose");
+        steady_view = animation_view(animated, *times.front(), float(size.x) / float(size.y));
+        warned = print_warnings(scene, warned);
+    }
     for (std::size_t i = 0; i < times.size(); ++i) {
         if (i > 0) {
             stages.start("pose");
@@ -267,8 +290,9 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
         // Cameras follow their animated nodes, and the automatic view frames this pose.
         const CameraSpec* scene_camera =
             scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
-        const CameraSpec view =
-            choose_view(args, scene, scene_camera, float(size.x) / float(size.y), turns);
+        const CameraSpec view = steady_view ? *steady_view
+                                            : choose_view(args, scene, scene_camera,
+                                                          float(size.x) / float(size.y), turns);
         // Before the BVH build, so that an unreadable map fails fast. Only the studio turns
         // with the camera; a map or the sky stays where the user put it.
         stages.start("environment");

@@ -34,68 +34,87 @@ void for_each_vertex(const Scene& scene, std::span<const float> turns, Visit vis
 
 }  // namespace
 
-CameraSpec fit_camera(const CameraSpec& camera, const Scene& scene, const FitOptions& options) {
-    const glm::vec3 right = glm::normalize(glm::vec3(camera.to_world[0]));
-    const glm::vec3 up = glm::normalize(glm::vec3(camera.to_world[1]));
-    const glm::vec3 back = glm::normalize(glm::vec3(camera.to_world[2]));
-    const glm::vec3 origin = pivot_of(scene);
-    constexpr float lowest = -std::numeric_limits<float>::max();
-    CameraSpec out = camera;
-    bool any = false;
-    if (camera.projection == Projection::perspective) {
-        // With the camera at origin + a right + b up + d back, a point at (x, y, z) in that
-        // basis is in view when |x - a| <= tx (d - z) and |y - b| <= ty (d - z). The planes
-        // touch the outermost points when a + tx d = max(x + tx z) and -a + tx d =
+PoseFit::PoseFit(const CameraSpec& camera, const FitOptions& options)
+    : camera_(camera),
+      options_(options),
+      right_(glm::normalize(glm::vec3(camera.to_world[0]))),
+      up_(glm::normalize(glm::vec3(camera.to_world[1]))),
+      back_(glm::normalize(glm::vec3(camera.to_world[2]))) {
+    // With the camera at origin + a right + b up + d back, a point at (x, y, z) in that basis
+    // is in view when |x - a| <= tx (d - z) and |y - b| <= ty (d - z).
+    ty_ = options.fill * std::tan(0.5f * camera.yfov);
+    tx_ = ty_ * options.aspect;
+}
+
+void PoseFit::add(const Scene& scene) {
+    // The origin only names the points: any one gives the same fit, up to rounding. The first
+    // pose's centre is kept, so that adding poses in the same order gives the same bits.
+    if (!origin_) origin_ = pivot_of(scene);
+    const glm::vec3 origin = *origin_;
+    for_each_vertex(scene, options_.turns, [&](const glm::vec3& p) {
+        const glm::vec3 v = p - origin;
+        const float x = glm::dot(v, right_), y = glm::dot(v, up_), z = glm::dot(v, back_);
+        if (camera_.projection == Projection::perspective) {
+            px_ = std::max(px_, x + tx_ * z);
+            qx_ = std::max(qx_, -x + tx_ * z);
+            py_ = std::max(py_, y + ty_ * z);
+            qy_ = std::max(qy_, -y + ty_ * z);
+        } else {
+            lo_ = glm::min(lo_, glm::vec3(x, y, z));
+            hi_ = glm::max(hi_, glm::vec3(x, y, z));
+        }
+        any_ = true;
+    });
+}
+
+CameraSpec PoseFit::camera() const {
+    if (!any_) return camera_;
+    CameraSpec out = camera_;
+    const glm::vec3 origin = *origin_;
+    if (camera_.projection == Projection::perspective) {
+        // The planes touch the outermost points when a + tx d = max(x + tx z) and -a + tx d =
         // max(-x + tx z): solved for a and d per axis; the larger d wins, the other axis is
         // centred at its own solution.
-        const float ty = options.fill * std::tan(0.5f * camera.yfov);
-        const float tx = ty * options.aspect;
-        float px = lowest, qx = lowest, py = lowest, qy = lowest;
-        for_each_vertex(scene, options.turns, [&](const glm::vec3& p) {
-            const glm::vec3 v = p - origin;
-            const float x = glm::dot(v, right), y = glm::dot(v, up), z = glm::dot(v, back);
-            px = std::max(px, x + tx * z);
-            qx = std::max(qx, -x + tx * z);
-            py = std::max(py, y + ty * z);
-            qy = std::max(qy, -y + ty * z);
-            any = true;
-        });
-        if (!any) return camera;
-        const float d = std::max((px + qx) / (2.0f * tx), (py + qy) / (2.0f * ty));
-        const glm::vec3 eye = origin + 0.5f * (px - qx) * right + 0.5f * (py - qy) * up + d * back;
+        const float d = std::max((px_ + qx_) / (2.0f * tx_), (py_ + qy_) / (2.0f * ty_));
+        const glm::vec3 eye =
+            origin + 0.5f * (px_ - qx_) * right_ + 0.5f * (py_ - qy_) * up_ + d * back_;
         out.to_world[3] = glm::vec4(eye, 1.0f);
         return out;
     }
     // Orthographic: the extents in the view plane give the centre and the magnification; the
     // camera plane goes just in front of the nearest point.
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(lowest);
-    for_each_vertex(scene, options.turns, [&](const glm::vec3& p) {
-        const glm::vec3 v = p - origin;
-        const glm::vec3 c(glm::dot(v, right), glm::dot(v, up), glm::dot(v, back));
-        lo = glm::min(lo, c);
-        hi = glm::max(hi, c);
-        any = true;
-    });
-    if (!any) return camera;
-    const glm::vec3 half = 0.5f * (hi - lo) / options.fill;
-    out.ymag = std::max({half.y, half.x / options.aspect, 1e-30f});
-    out.xmag = out.ymag * options.aspect;
-    const glm::vec3 mid = 0.5f * (hi + lo);
-    const float margin = std::max(hi.z - lo.z, std::max(half.x, half.y)) * 0.01f + 1e-30f;
-    const glm::vec3 eye = origin + mid.x * right + mid.y * up + (hi.z + margin) * back;
+    const glm::vec3 half = 0.5f * (hi_ - lo_) / options_.fill;
+    out.ymag = std::max({half.y, half.x / options_.aspect, 1e-30f});
+    out.xmag = out.ymag * options_.aspect;
+    const glm::vec3 mid = 0.5f * (hi_ + lo_);
+    const float margin = std::max(hi_.z - lo_.z, std::max(half.x, half.y)) * 0.01f + 1e-30f;
+    const glm::vec3 eye = origin + mid.x * right_ + mid.y * up_ + (hi_.z + margin) * back_;
     out.to_world[3] = glm::vec4(eye, 1.0f);
     return out;
 }
 
-CameraSpec framing_camera(const Scene& scene, const FitOptions& options) {
+CameraSpec fit_camera(const CameraSpec& camera, const Scene& scene, const FitOptions& options) {
+    PoseFit fit(camera, options);
+    fit.add(scene);
+    return fit.camera();
+}
+
+CameraSpec automatic_camera() {
     CameraSpec cam;
     cam.name = "(auto)";
     cam.yfov = 0.6981317f;  // 40 degrees.
     const glm::vec3 back = glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f));
     const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
     const glm::vec3 up = glm::cross(back, right);
-    cam.to_world = glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0),
-                             glm::vec4(pivot_of(scene) + 3.0f * back, 1));
+    cam.to_world =
+        glm::mat4(glm::vec4(right, 0), glm::vec4(up, 0), glm::vec4(back, 0), glm::vec4(0, 0, 0, 1));
+    return cam;
+}
+
+CameraSpec framing_camera(const Scene& scene, const FitOptions& options) {
+    CameraSpec cam = automatic_camera();
+    // Where it stands when the scene has no triangles to fit.
+    cam.to_world[3] = glm::vec4(pivot_of(scene) + 3.0f * glm::vec3(cam.to_world[2]), 1);
     return fit_camera(cam, scene, options);
 }
 

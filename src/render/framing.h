@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+#include <optional>
 #include <span>
 
 #include "scene/scene.h"
@@ -17,6 +19,32 @@ struct FitOptions {
     /// an orbit. Empty: the scene as it is.
     std::span<const float> turns = {};
 };
+
+/// A camera fitted to several scenes at once, added one after another: the poses of an
+/// animation, so that one view frames all of them (the camera does not follow the model from
+/// frame to frame). Adding one scene is fit_camera().
+class PoseFit {
+  public:
+    PoseFit(const CameraSpec& camera, const FitOptions& options);
+    void add(const Scene& scene);
+    /// The camera moved to frame every scene added; unchanged when none had triangles.
+    CameraSpec camera() const;
+
+  private:
+    CameraSpec camera_;
+    FitOptions options_;
+    glm::vec3 right_, up_, back_;
+    float tx_ = 0.0f, ty_ = 0.0f;
+    std::optional<glm::vec3> origin_;
+    bool any_ = false;
+    float px_ = lowest, qx_ = lowest, py_ = lowest, qy_ = lowest;   ///< Perspective extremes.
+    glm::vec3 lo_{std::numeric_limits<float>::max()}, hi_{lowest};  ///< Orthographic extents.
+    static constexpr float lowest = -std::numeric_limits<float>::max();
+};
+
+/// glint's automatic view's orientation and lens: 40 degrees, looking from the front (+Z), a
+/// little from above and the right. Its position is left at the origin, for a fit to set.
+CameraSpec automatic_camera();
 
 /// `camera` moved, keeping its orientation and projection, so that the scene's triangles fill
 /// options.fill of the frame's limiting dimension, centred in it: for perspective cameras the

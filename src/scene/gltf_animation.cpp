@@ -230,6 +230,15 @@ std::vector<Animation> read_animations(const Context& ctx) {
     return out;
 }
 
+double played_duration(const Context& ctx, const std::vector<Animation>& animations,
+                       const std::string& choice) {
+    double end = 0.0;
+    for (std::size_t a : chosen(ctx, animations, choice))
+        for (const Channel& c : animations[a].channels)
+            end = std::max(end, double(c.keys.times.back()));
+    return end;
+}
+
 bool animates_materials(const std::vector<Animation>& animations) {
     for (const Animation& a : animations)
         for (const Channel& c : a.channels)

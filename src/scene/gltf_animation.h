@@ -39,6 +39,10 @@ std::vector<Animation> read_animations(const Context& ctx);
 /// What `glint info` says of each animation.
 std::vector<AnimationInfo> describe_animations(const std::vector<Animation>& animations);
 
+/// The last key time of the animations `choice` names (as pose_nodes plays them), in seconds.
+double played_duration(const Context& ctx, const std::vector<Animation>& animations,
+                       const std::string& choice);
+
 /// Whether any channel of the animations changes a material (through KHR_animation_pointer):
 /// then the materials are read again at each pose.
 bool animates_materials(const std::vector<Animation>& animations);

@@ -511,6 +511,13 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
 
 AnimatedGltf::~AnimatedGltf() = default;
 
+double AnimatedGltf::animation_duration() const {
+    const State& st = *state_;
+    std::vector<std::string> ignored;
+    const Context ctx{st.model, scene_.source, ignored};
+    return gltf::played_duration(ctx, st.animations, st.options.animation);
+}
+
 std::size_t AnimatedGltf::instances_placed() const {
     return state_->flat.placed;
 }

@@ -54,6 +54,8 @@ class AnimatedGltf {
     /// triangle count stay; positions, normals, tangents, bounds, cameras and lights change.
     /// A warning an earlier pose gave is not added again.
     void pose(double time);
+    /// The played animation's length in seconds (its last key; with "all", the longest).
+    double animation_duration() const;
     /// How many mesh instances the last pose placed (all of them at the first).
     std::size_t instances_placed() const;
     /// The scene, moved out; the object is then spent.

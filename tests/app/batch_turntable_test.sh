@@ -83,6 +83,14 @@ expect 0 "" -- render "$ptr" -o ptr_#.exr "${seq[@]}" --frames 3-5 --fps 8 -q
 "$glint" render "$ptr" -o ptr_single.exr "${seq[@]}" --anim-time 0.5 -q 2>/dev/null &&
   cmp -s ptr_single.exr ptr_4.exr && pass || fail "frame 4 of the pointer sequence differs from --anim-time 0.5"
 cmp -s ptr_3.exr ptr_5.exr && fail "the pointer animation changed nothing" || pass
+# A file without a camera: one automatic view frames the whole animation, so every frame records
+# the same camera, and a frame rendered alone is seen from where its sequence sees it.
+nocam=$src/tests/data/gltf/animated_no_camera.gltf
+expect 0 "" -- render "$nocam" -o nocam_#.exr "${seq[@]}" --frames 0-3 --fps 2 --animation all -q
+[ "$(view nocam_0.exr to_world)" = "$(view nocam_3.exr to_world)" ] && pass ||
+  fail "the automatic view moved during the sequence: $(view nocam_0.exr to_world) / $(view nocam_3.exr to_world)"
+"$glint" render "$nocam" -o nocam_single.exr "${seq[@]}" --anim-time 1 --animation all -q &&
+  cmp -s nocam_single.exr nocam_2.exr && pass || fail "frame 2 without a camera differs from --anim-time 1"
 # One frame, a PNG, and the default 24 fps.
 expect 0 "" -- render "$anim" -o one_#.png "${seq[@]}" --frames 18 -q
 "$glint" render "$anim" -o one.png "${seq[@]}" --anim-time 0.75 -q && cmp -s one.png one_18.png &&

@@ -1335,6 +1335,10 @@ def animated_document():
 def animations():
     animated_document().write_datauri("animated.gltf")
     pointer_document().write_datauri("animation_pointer.gltf")
+    # The same animations with the camera node left out of the scene: a file glint frames itself.
+    g = animated_document()
+    g.doc["scenes"][0]["nodes"] = [0, 1, 3]
+    g.write_datauri("animated_no_camera.gltf")
 
 
 def pointer_document():

@@ -145,6 +145,48 @@ TEST(Framing, FitKeepsTheCamerasDirectionAndProjection) {
     expect_framed(film_extent(fitted_ortho, s, 1.5f));
 }
 
+// An animation's poses, fitted together: a box that moves from one place to another and grows
+// is framed as the union of its poses would be (the frame's limit filled 90 %, centred), every
+// pose stays in frame, and the same poses in the same order give the same camera, bit for bit.
+TEST(Framing, PoseFitFramesEveryPoseAsTheirUnionWouldBe) {
+    const std::vector<Scene> poses = {box_scene({-1, 0, -1}, {1, 1, 1}),
+                                      box_scene({2, 0, -1}, {4, 2, 1}),
+                                      box_scene({0, -1, -2}, {1, 0, 0})};
+    for (const Projection projection : {Projection::perspective, Projection::orthographic}) {
+        SCOPED_TRACE(int(projection));
+        CameraSpec start = automatic_camera();
+        start.projection = projection;
+        const float aspect = 1.5f;
+        PoseFit fit(start, {aspect});
+        for (const Scene& pose : poses) fit.add(pose);
+        const CameraSpec cam = fit.camera();
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(cam.to_world[c], start.to_world[c]);
+        Scene all;  // The union, as one scene.
+        for (const Scene& pose : poses) {
+            const unsigned base = unsigned(all.positions.size());
+            all.positions.insert(all.positions.end(), pose.positions.begin(), pose.positions.end());
+            for (glm::uvec3 t : pose.triangles) all.triangles.push_back(t + base);
+            all.bounds.extend(pose.bounds);
+        }
+        expect_framed(film_extent(cam, all, aspect));
+        for (const Scene& pose : poses) {
+            const Extent e = film_extent(cam, pose, aspect);
+            EXPECT_GE(e.lo.x, -1.0f);
+            EXPECT_LE(e.hi.x, 1.0f);
+            EXPECT_GE(e.lo.y, -1.0f);
+            EXPECT_LE(e.hi.y, 1.0f);
+        }
+        PoseFit again(start, {aspect});
+        for (const Scene& pose : poses) again.add(pose);
+        EXPECT_EQ(again.camera().to_world, cam.to_world);
+        EXPECT_EQ(again.camera().ymag, cam.ymag);
+        // One pose alone is fit_camera's fit.
+        PoseFit one(start, {aspect});
+        one.add(poses[1]);
+        EXPECT_EQ(one.camera().to_world, fit_camera(start, poses[1], {aspect}).to_world);
+    }
+}
+
 TEST(Framing, AnEmptySceneKeepsTheCamera) {
     const Scene s;
     CameraSpec cam;
