@@ -4,7 +4,7 @@ namespace glint {
 
 const WideBvh& SequenceBvh::update(std::span<const Triangle> triangles) {
     if (bvh_ && mode_ != BvhUpdate::rebuild && triangles.size() == triangles_) {
-        bvh_->refit(triangles);
+        bvh_->refit(triangles, options_.threads);
         ++refits_;
         if (mode_ == BvhUpdate::refit || bvh_->surface_cost() <= max_refit_cost * built_cost_)
             return *bvh_;

@@ -9,6 +9,7 @@
 
 #include "accel/presplit.h"
 #include "accel/wide_bvh_kernels.h"
+#include "base/parallel_for.h"
 
 namespace glint {
 namespace {
@@ -180,10 +181,10 @@ std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {
            max_pieces(n, split_budget) * (sizeof(Packet) / 2 + sizeof(Node) / 4);
 }
 
-void WideBvh::refit(std::span<const Triangle> triangles) {
-    // Children come after their parent (the collapse numbers nodes depth first), so walking the
-    // nodes backwards meets every child before the node that holds it.
-    for (std::size_t i = nodes_.size(); i-- > 0;) {
+void WideBvh::refit(std::span<const Triangle> triangles, int threads) {
+    // One node's boxes, from its triangles' corners (a leaf) or its child's boxes (an inner
+    // node, already refitted).
+    auto refit_node = [&](std::size_t i) {
         Node& node = nodes_[i];
         for (int k = 0; k < width; ++k) {
             if (!(node.used >> k & 1)) continue;
@@ -211,7 +212,24 @@ void WideBvh::refit(std::span<const Triangle> triangles) {
                 node.hi[a][k] = box.hi[a];
             }
         }
-    }
+    };
+    if (nodes_.empty()) return;
+    // The collapse numbers nodes depth first, children after their parent, so each of the
+    // root's inner children heads a run of consecutive nodes that no other run touches (nor
+    // their leaves' packets): the runs are refitted in parallel, each backwards so that a
+    // child comes before the node that holds it, and the root last.
+    std::vector<std::size_t> heads;
+    for (int k = 0; k < width; ++k)
+        if ((nodes_[0].used >> k & 1) && !(nodes_[0].ref[k] & 15))
+            heads.push_back(nodes_[0].ref[k] >> 4);
+    std::sort(heads.begin(), heads.end());
+    heads.push_back(nodes_.size());
+    parallel_for_index(
+        int(heads.size()) - 1, threads > 0 ? threads : hardware_threads(), [&](int r) {
+            for (std::size_t i = heads[std::size_t(r) + 1]; i-- > heads[std::size_t(r)];)
+                refit_node(i);
+        });
+    refit_node(0);
 }
 
 double WideBvh::surface_cost() const {

@@ -66,8 +66,9 @@ class WideBvh final : public Accelerator {
     /// box is recomputed bottom-up from the triangles it holds, the tree's shape is kept. Hits
     /// are then exactly those a new build would give (ties go by triangle index whatever the
     /// shape), but traversal slows as the boxes stop fitting the motion; surface_cost() says by
-    /// how much. `triangles` must be the span the tree was built from, re-posed.
-    void refit(std::span<const Triangle> triangles);
+    /// how much. `triangles` must be the span the tree was built from, re-posed. The root's
+    /// subtrees are refitted on `threads` threads (0 = all); the result does not depend on it.
+    void refit(std::span<const Triangle> triangles, int threads = 0);
 
     /// The tree's SAH cost relative to its root box: the summed surface area of every child box
     /// (a leaf's weighted by its packets), over the root's. A traversal estimate to compare

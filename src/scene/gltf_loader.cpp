@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <set>
 
 #include "base/memory.h"
+#include "base/parallel_for.h"
 #include "scene/gltf_animation.h"
 #include "scene/gltf_attribute_types.h"
 #include "scene/gltf_context.h"
@@ -293,31 +295,52 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
         any_skin ? gltf::world_transforms(ctx) : std::vector<glm::mat4>{};
     std::map<int, std::vector<glm::mat4>> joints;
     const std::vector<glm::mat4> unskinned;
-    scene.bounds = Aabb{};
-    flat.placed = 0;
+    // What poses each placement, in order (cheap); then the placements whose inputs changed
+    // are written, in parallel: each into its own slots.
+    std::vector<std::size_t> changed;
     for (std::size_t i = 0; i < placements.size(); ++i) {
         const Placement& p = placements[i];
-        const auto& mesh = meshes[std::size_t(p.mesh)];
         if (p.skin >= 0 && !joints.count(p.skin))
             joints[p.skin] = gltf::joint_matrices(ctx, p.skin, worlds);
         PoseInputs in{p.world, {}, p.skin >= 0 ? joints[p.skin] : unskinned};
-        for (const gltf::PrimitiveData& prim : mesh)
+        for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)])
             if (!prim.targets.empty()) {
                 const std::vector<float> w = gltf::morph_weights(ctx, p.node, prim.targets.size());
                 in.weights.insert(in.weights.end(), w.begin(), w.end());
             }
         if (first || !(in == flat.inputs[i])) {
+            flat.inputs[i] = std::move(in);
+            changed.push_back(i);
+        }
+    }
+    // Warnings and errors are kept per placement and reported in placement order, so that
+    // they do not depend on which thread finished first.
+    std::vector<std::vector<std::string>> warnings(changed.size());
+    std::vector<std::exception_ptr> errors(changed.size());
+    parallel_for_index(int(changed.size()), hardware_threads(), [&](int k) {
+        const std::size_t i = changed[std::size_t(k)];
+        const Placement& p = placements[i];
+        const auto& mesh = meshes[std::size_t(p.mesh)];
+        const PoseInputs& in = flat.inputs[i];
+        const Context local{ctx.model, ctx.file, warnings[std::size_t(k)]};
+        try {
             const bool morphs = std::any_of(in.weights.begin(), in.weights.end(),
                                             [](float x) { return x != 0.0f; });
-            flat.bounds[i] =
-                p.skin >= 0 || morphs
-                    ? write_instance(scene, flat.slots[i], posed(ctx, p, mesh, in.joints), p.world)
-                    : write_instance(scene, flat.slots[i], mesh, p.world);
-            flat.inputs[i] = std::move(in);
-            ++flat.placed;
+            flat.bounds[i] = p.skin >= 0 || morphs
+                                 ? write_instance(scene, flat.slots[i],
+                                                  posed(local, p, mesh, in.joints), p.world)
+                                 : write_instance(scene, flat.slots[i], mesh, p.world);
+        } catch (...) {
+            errors[std::size_t(k)] = std::current_exception();
         }
-        scene.bounds.extend(flat.bounds[i]);
+    });
+    for (std::size_t k = 0; k < changed.size(); ++k) {
+        for (std::string& w : warnings[k]) ctx.warnings.push_back(std::move(w));
+        if (errors[k]) std::rethrow_exception(errors[k]);
     }
+    flat.placed = changed.size();
+    scene.bounds = Aabb{};
+    for (const Aabb& b : flat.bounds) scene.bounds.extend(b);
 }
 
 /// What `glint info` says of each used mesh's primitives: morph targets, weight sets, skinned.

@@ -97,6 +97,12 @@ TEST(WideBvh, RefitGivesExactlyTheHitsOfANewBuild) {
             last_ratio = ratio;
         }
         EXPECT_GT(last_ratio, 1.5);  // Far from the build it started from, a refit is poor.
+        // The subtrees refitted on one thread or several: the same tree.
+        WideBvh one(rest, options), two(rest, options);
+        one.refit(moved(rest, 0.5f), 1);
+        two.refit(moved(rest, 0.5f), 2);
+        EXPECT_EQ(one.surface_cost(), two.surface_cost());
+        expect_same_hits_as_scalar(moved(rest, 0.5f), two, 24, 5000, 500);
         wide.refit(rest);
         if (split == 0.0f) {
             EXPECT_EQ(wide.surface_cost(), built_cost);
