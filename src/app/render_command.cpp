@@ -271,7 +271,20 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     parse_tonemap(args.tonemap, curve);
     const DisplaySettings display{args.exposure, curve, args.transparent};
     const ImageJob job{args, options, display, size, interrupt, stages};
+    // The environment is made again only when what it depends on changes: the studio turns
+    // with the camera's yaw; a map or the sky stays where the user put it, read once however
+    // many frames and views there are. (Copies share the map.)
     const bool follows_camera = args.environment.kind == EnvironmentArgs::Kind::scene_default;
+    std::optional<Environment> environment_made;
+    float environment_yaw = 0.0f;
+    auto environment_for = [&](const CameraSpec& spec) {
+        const float yaw = follows_camera ? camera_yaw_degrees(spec) : 0.0f;
+        if (!environment_made || yaw != environment_yaw) {
+            environment_made = make_environment(args.environment, yaw);
+            environment_yaw = yaw;
+        }
+        return *environment_made;
+    };
     std::size_t replaced = 0;  // Mesh instances placed again, over the frames after the first.
     // A file without cameras, animated: the view that frames the whole animation.
     std::optional<CameraSpec> steady_view;
@@ -293,11 +306,9 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
         const CameraSpec view = steady_view ? *steady_view
                                             : choose_view(args, scene, scene_camera,
                                                           float(size.x) / float(size.y), turns);
-        // Before the BVH build, so that an unreadable map fails fast. Only the studio turns
-        // with the camera; a map or the sky stays where the user put it.
+        // Before the BVH build, so that an unreadable map fails fast.
         stages.start("environment");
-        const Environment first_environment =
-            make_environment(args.environment, camera_yaw_degrees(view));
+        const Environment first_environment = environment_for(view);
         // Recorded before rendering, so the scene's identity is that of the file just loaded,
         // and after the environment, whose map's identity it records and which says first
         // that a map cannot be read.
@@ -310,10 +321,7 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
         for (int k = 0; k < views; ++k) {
             const CameraSpec spec = args.turntable ? orbit_camera(view, scene, turns[k]) : view;
             stages.start("environment");
-            const Environment environment =
-                follows_camera && k > 0
-                    ? make_environment(args.environment, camera_yaw_degrees(spec))
-                    : first_environment;
+            const Environment environment = k > 0 ? environment_for(spec) : first_environment;
             FrameInfo frame{options.region.x0, options.region.y0, size.x, size.y, settings};
             if (args.turntable)
                 frame.attributes.emplace_back("glint:turntable_frame", std::to_string(k));
