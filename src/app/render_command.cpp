@@ -300,7 +300,8 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
             replaced += animated.instances_placed();
             warned = print_warnings(scene, warned);
         }
-        // Cameras follow their animated nodes, and the automatic view frames this pose.
+        // Cameras follow their animated nodes; the automatic view frames the scene (an
+        // animated one: all of its poses, steady_view).
         const CameraSpec* scene_camera =
             scene.cameras.empty() ? nullptr : &select_camera(scene, args.camera);
         const CameraSpec view = steady_view ? *steady_view
