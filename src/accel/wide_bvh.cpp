@@ -30,6 +30,12 @@ void clear_slot(WideBvh::Node& node, int k) {
     node.used &= ~(1u << k);
 }
 
+/// Child slot k's box.
+Aabb slot_box(const WideBvh::Node& node, int k) {
+    return {{node.lo[0][k], node.lo[1][k], node.lo[2][k]},
+            {node.hi[0][k], node.hi[1][k], node.hi[2][k]}};
+}
+
 /// The most triangles a ref's four count bits can hold.
 constexpr uint32_t max_leaf_triangles = 15;
 
@@ -203,9 +209,7 @@ void WideBvh::refit(std::span<const Triangle> triangles, int threads) {
             } else {
                 const Node& child = nodes_[ref >> 4];
                 for (int j = 0; j < width; ++j)
-                    if (child.used >> j & 1)
-                        box.extend(Aabb{{child.lo[0][j], child.lo[1][j], child.lo[2][j]},
-                                        {child.hi[0][j], child.hi[1][j], child.hi[2][j]}});
+                    if (child.used >> j & 1) box.extend(slot_box(child, j));
             }
             for (int a = 0; a < 3; ++a) {
                 node.lo[a][k] = box.lo[a];
@@ -238,10 +242,8 @@ double WideBvh::surface_cost() const {
     for (std::size_t i = 0; i < nodes_.size(); ++i)
         for (int k = 0; k < width; ++k) {
             if (!(nodes_[i].used >> k & 1)) continue;
-            const Node& n = nodes_[i];
-            const Aabb box{{n.lo[0][k], n.lo[1][k], n.lo[2][k]},
-                           {n.hi[0][k], n.hi[1][k], n.hi[2][k]}};
-            const uint32_t count = n.ref[k] & 15;
+            const Aabb box = slot_box(nodes_[i], k);
+            const uint32_t count = nodes_[i].ref[k] & 15;
             sum += double(box.half_area()) * (count ? double((count + 3) / 4) : 1.0);
             if (i == 0) root.extend(box);
         }

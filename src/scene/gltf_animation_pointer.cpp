@@ -44,6 +44,162 @@ bool is(const std::vector<std::string>& path, std::initializer_list<const char*>
     return true;
 }
 
+using Values = std::vector<double>;
+
+}  // namespace
+
+/// A property at a fixed place below its object, of a fixed width, and how it is written.
+struct PointerProperty {
+    Kind kind;
+    const char* path[2];  ///< The second is null for a property right below the object.
+    std::size_t width;    ///< Values per key; 1 for weights, which have one per morph target.
+    void (*write)(tinygltf::Model& model, std::size_t index, const Values& v);
+};
+
+namespace {
+
+// Every property glint animates whose place is fixed: the resolver and the writer both read it.
+const PointerProperty properties[] = {
+    {Kind::node,
+     {"translation"},
+     3,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.nodes[i].translation = v; }},
+    {Kind::node,
+     {"rotation"},
+     4,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.nodes[i].rotation = v; }},
+    {Kind::node,
+     {"scale"},
+     3,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.nodes[i].scale = v; }},
+    {Kind::node,
+     {"weights"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.nodes[i].weights = v; }},
+    {Kind::mesh,
+     {"weights"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.meshes[i].weights = v; }},
+    {Kind::material,
+     {"pbrMetallicRoughness", "baseColorFactor"},
+     4,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.materials[i].pbrMetallicRoughness.baseColorFactor = v;
+     }},
+    {Kind::material,
+     {"pbrMetallicRoughness", "metallicFactor"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.materials[i].pbrMetallicRoughness.metallicFactor = v[0];
+     }},
+    {Kind::material,
+     {"pbrMetallicRoughness", "roughnessFactor"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.materials[i].pbrMetallicRoughness.roughnessFactor = v[0];
+     }},
+    {Kind::material,
+     {"emissiveFactor"},
+     3,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.materials[i].emissiveFactor = v; }},
+    {Kind::material,
+     {"alphaCutoff"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.materials[i].alphaCutoff = v[0]; }},
+    {Kind::material,
+     {"normalTexture", "scale"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.materials[i].normalTexture.scale = v[0];
+     }},
+    {Kind::material,
+     {"occlusionTexture", "strength"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.materials[i].occlusionTexture.strength = v[0];
+     }},
+    {Kind::camera,
+     {"perspective", "yfov"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].perspective.yfov = v[0];
+     }},
+    {Kind::camera,
+     {"perspective", "aspectRatio"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].perspective.aspectRatio = v[0];
+     }},
+    {Kind::camera,
+     {"perspective", "znear"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].perspective.znear = v[0];
+     }},
+    {Kind::camera,
+     {"perspective", "zfar"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].perspective.zfar = v[0];
+     }},
+    {Kind::camera,
+     {"orthographic", "xmag"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].orthographic.xmag = v[0];
+     }},
+    {Kind::camera,
+     {"orthographic", "ymag"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].orthographic.ymag = v[0];
+     }},
+    {Kind::camera,
+     {"orthographic", "znear"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].orthographic.znear = v[0];
+     }},
+    {Kind::camera,
+     {"orthographic", "zfar"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.cameras[i].orthographic.zfar = v[0];
+     }},
+    {Kind::light,
+     {"color"},
+     3,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.lights[i].color = v; }},
+    {Kind::light,
+     {"intensity"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.lights[i].intensity = v[0]; }},
+    {Kind::light,
+     {"range"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) { m.lights[i].range = v[0]; }},
+    {Kind::light,
+     {"spot", "innerConeAngle"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.lights[i].spot.innerConeAngle = v[0];
+     }},
+    {Kind::light,
+     {"spot", "outerConeAngle"},
+     1,
+     [](tinygltf::Model& m, std::size_t i, const Values& v) {
+         m.lights[i].spot.outerConeAngle = v[0];
+     }},
+};
+
+const PointerProperty* fixed_property(Kind kind, const std::vector<std::string>& p) {
+    for (const PointerProperty& prop : properties)
+        if (prop.kind == kind &&
+            (prop.path[1] ? is(p, {prop.path[0], prop.path[1]}) : is(p, {prop.path[0]})))
+            return &prop;
+    return nullptr;
+}
+
 /// The texture infos of the core material, as paths below the material.
 constexpr const char* core_textures[][2] = {{"pbrMetallicRoughness", "baseColorTexture"},
                                             {"pbrMetallicRoughness", "metallicRoughnessTexture"},
@@ -51,29 +207,20 @@ constexpr const char* core_textures[][2] = {{"pbrMetallicRoughness", "baseColorT
                                             {"occlusionTexture", nullptr},
                                             {"emissiveTexture", nullptr}};
 
-/// How many values a KHR_texture_transform property takes.
-std::size_t texture_transform_width(const std::string& property) {
-    if (property == "offset" || property == "scale") return 2;
-    return property == "rotation" ? 1 : 0;
-}
-
-/// The width of a material property below the material (core or KHR_texture_transform), 0 for
-/// one glint does not animate; `ext_components` for a property inside a material extension.
+/// The width of a material property the table does not hold, 0 for one glint does not
+/// animate: KHR_texture_transform's on a core or extension texture, or (`ext_components`
+/// wide) a numeric property of a material extension.
 std::size_t material_width(const std::vector<std::string>& p, std::size_t ext_components) {
-    if (is(p, {"pbrMetallicRoughness", "baseColorFactor"})) return 4;
-    if (is(p, {"pbrMetallicRoughness", "metallicFactor"}) ||
-        is(p, {"pbrMetallicRoughness", "roughnessFactor"}) || is(p, {"alphaCutoff"}) ||
-        is(p, {"normalTexture", "scale"}) || is(p, {"occlusionTexture", "strength"}))
-        return 1;
-    if (is(p, {"emissiveFactor"})) return 3;
-    // .../TEXTURE/extensions/KHR_texture_transform/PROPERTY, on a core or extension texture.
+    // .../TEXTURE/extensions/KHR_texture_transform/PROPERTY.
     if (p.size() >= 4 && p[p.size() - 3] == "extensions" &&
         p[p.size() - 2] == "KHR_texture_transform") {
         const std::vector<std::string> info(p.begin(), p.end() - 3);
         bool known = info.size() >= 2 && info[0] == "extensions";
         for (const auto& t : core_textures)
             known = known || (t[1] ? is(info, {t[0], t[1]}) : is(info, {t[0]}));
-        return known ? texture_transform_width(p.back()) : 0;
+        if (!known) return 0;
+        if (p.back() == "offset" || p.back() == "scale") return 2;
+        return p.back() == "rotation" ? 1 : 0;
     }
     // A factor of a material extension: scalars and colours, 1 to 4 numbers.
     if (p.size() >= 3 && p[0] == "extensions" && p[1].rfind("KHR_materials_", 0) == 0)
@@ -93,50 +240,34 @@ void set_value(tinygltf::Value& obj, const std::string* path, std::size_t depth,
     obj = tinygltf::Value(std::move(members));
 }
 
-tinygltf::Value to_value(const std::vector<double>& v, std::size_t width) {
+tinygltf::Value to_value(const Values& v, std::size_t width) {
     if (width == 1) return tinygltf::Value(v[0]);
     tinygltf::Value::Array a;
     for (double x : v) a.push_back(tinygltf::Value(x));
     return tinygltf::Value(std::move(a));
 }
 
-/// The texture info a core texture path names.
-tinygltf::TextureInfo* core_texture(tinygltf::Material& m, const std::vector<std::string>& p) {
-    if (p[0] == "pbrMetallicRoughness")
-        return p[1] == "baseColorTexture" ? &m.pbrMetallicRoughness.baseColorTexture
-                                          : &m.pbrMetallicRoughness.metallicRoughnessTexture;
-    return p[0] == "emissiveTexture" ? &m.emissiveTexture : nullptr;
+/// The extensions of the core texture info a path starts with (null for none).
+tinygltf::ExtensionMap* core_texture_extensions(tinygltf::Material& m,
+                                                const std::vector<std::string>& p) {
+    if (p[0] == "normalTexture") return &m.normalTexture.extensions;
+    if (p[0] == "occlusionTexture") return &m.occlusionTexture.extensions;
+    if (p[0] == "emissiveTexture") return &m.emissiveTexture.extensions;
+    if (p[0] != "pbrMetallicRoughness") return nullptr;
+    auto& pbr = m.pbrMetallicRoughness;
+    return p[1] == "baseColorTexture" ? &pbr.baseColorTexture.extensions
+                                      : &pbr.metallicRoughnessTexture.extensions;
 }
 
-void write_material(tinygltf::Material& m, const std::vector<std::string>& p,
-                    const std::vector<double>& v, std::size_t width) {
-    auto& pbr = m.pbrMetallicRoughness;
-    if (is(p, {"pbrMetallicRoughness", "baseColorFactor"})) {
-        pbr.baseColorFactor = v;
-    } else if (is(p, {"pbrMetallicRoughness", "metallicFactor"})) {
-        pbr.metallicFactor = v[0];
-    } else if (is(p, {"pbrMetallicRoughness", "roughnessFactor"})) {
-        pbr.roughnessFactor = v[0];
-    } else if (is(p, {"alphaCutoff"})) {
-        m.alphaCutoff = v[0];
-    } else if (is(p, {"emissiveFactor"})) {
-        m.emissiveFactor = v;
-    } else if (is(p, {"normalTexture", "scale"})) {
-        m.normalTexture.scale = v[0];
-    } else if (is(p, {"occlusionTexture", "strength"})) {
-        m.occlusionTexture.strength = v[0];
-    } else if (p[0] == "extensions") {  // A material extension's property, at any depth.
+/// Writes a material property the table does not hold (see material_width).
+void write_material(tinygltf::Material& m, const std::vector<std::string>& p, const Values& v,
+                    std::size_t width) {
+    if (p[0] == "extensions") {  // A material extension's property, at any depth.
         set_value(m.extensions[p[1]], p.data() + 2, p.size() - 2, to_value(v, width));
-    } else {  // KHR_texture_transform on a core texture: TEXTURE/extensions/EXT/PROPERTY.
+    } else if (tinygltf::ExtensionMap* ext = core_texture_extensions(m, p)) {
+        // TEXTURE/extensions/KHR_texture_transform/PROPERTY.
         const std::size_t n = p.size() - 3;
-        tinygltf::ExtensionMap* ext = nullptr;
-        if (p[0] == "normalTexture")
-            ext = &m.normalTexture.extensions;
-        else if (p[0] == "occlusionTexture")
-            ext = &m.occlusionTexture.extensions;
-        else if (tinygltf::TextureInfo* info = core_texture(m, p))
-            ext = &info->extensions;
-        if (ext) set_value((*ext)[p[n + 1]], &p[n + 2], 1, to_value(v, width));
+        set_value((*ext)[p[n + 1]], &p[n + 2], 1, to_value(v, width));
     }
 }
 
@@ -184,36 +315,12 @@ std::optional<PointerTarget> resolve_pointer(const tinygltf::Model& model,
     }
     out.index = *index;
     out.path.assign(t->begin() + std::ptrdiff_t(first), t->end());
-    const auto& p = out.path;
-    switch (out.kind) {
-        case Kind::node:
-            if (is(p, {"translation"}) || is(p, {"scale"}))
-                out.width = 3;
-            else if (is(p, {"rotation"}))
-                out.width = 4;
-            else if (is(p, {"weights"}) && output_components == 1)
-                out.width = 1;  // Scalars; the animation reader counts the morph targets.
-            break;
-        case Kind::mesh:
-            out.width = is(p, {"weights"}) && output_components == 1 ? 1 : 0;
-            break;
-        case Kind::material:
-            out.width = material_width(p, output_components);
-            break;
-        case Kind::camera:
-            if (is(p, {"perspective", "yfov"}) || is(p, {"perspective", "aspectRatio"}) ||
-                is(p, {"perspective", "znear"}) || is(p, {"perspective", "zfar"}) ||
-                is(p, {"orthographic", "xmag"}) || is(p, {"orthographic", "ymag"}) ||
-                is(p, {"orthographic", "znear"}) || is(p, {"orthographic", "zfar"}))
-                out.width = 1;
-            break;
-        case Kind::light:
-            if (is(p, {"color"}))
-                out.width = 3;
-            else if (is(p, {"intensity"}) || is(p, {"range"}) ||
-                     is(p, {"spot", "innerConeAngle"}) || is(p, {"spot", "outerConeAngle"}))
-                out.width = 1;
-            break;
+    if ((out.property = fixed_property(out.kind, out.path))) {
+        // Weights are scalars, one per morph target, which the animation reader counts.
+        const bool weights = out.path[0] == "weights";
+        out.width = weights && output_components != 1 ? 0 : out.property->width;
+    } else if (out.kind == Kind::material) {
+        out.width = material_width(out.path, output_components);
     }
     if (out.width == 0) {
         why = "is not a property glint animates";
@@ -222,59 +329,11 @@ std::optional<PointerTarget> resolve_pointer(const tinygltf::Model& model,
     return out;
 }
 
-void write_pointer(tinygltf::Model& model, const PointerTarget& target,
-                   const std::vector<double>& v) {
-    const auto& p = target.path;
-    switch (target.kind) {
-        case Kind::node: {
-            tinygltf::Node& n = model.nodes[target.index];
-            if (p[0] == "translation")
-                n.translation = v;
-            else if (p[0] == "rotation")
-                n.rotation = v;
-            else if (p[0] == "scale")
-                n.scale = v;
-            else
-                n.weights = v;
-            break;
-        }
-        case Kind::mesh:
-            model.meshes[target.index].weights = v;
-            break;
-        case Kind::material:
-            write_material(model.materials[target.index], p, v, target.width);
-            break;
-        case Kind::camera: {
-            tinygltf::Camera& c = model.cameras[target.index];
-            const std::string& what = p[1];
-            if (p[0] == "perspective") {
-                if (what == "yfov") c.perspective.yfov = v[0];
-                if (what == "aspectRatio") c.perspective.aspectRatio = v[0];
-                if (what == "znear") c.perspective.znear = v[0];
-                if (what == "zfar") c.perspective.zfar = v[0];
-            } else {
-                if (what == "xmag") c.orthographic.xmag = v[0];
-                if (what == "ymag") c.orthographic.ymag = v[0];
-                if (what == "znear") c.orthographic.znear = v[0];
-                if (what == "zfar") c.orthographic.zfar = v[0];
-            }
-            break;
-        }
-        case Kind::light: {
-            tinygltf::Light& l = model.lights[target.index];
-            if (p[0] == "color")
-                l.color = v;
-            else if (p[0] == "intensity")
-                l.intensity = v[0];
-            else if (p[0] == "range")
-                l.range = v[0];
-            else if (p[1] == "innerConeAngle")
-                l.spot.innerConeAngle = v[0];
-            else
-                l.spot.outerConeAngle = v[0];
-            break;
-        }
-    }
+void write_pointer(tinygltf::Model& model, const PointerTarget& target, const Values& v) {
+    if (target.property)
+        target.property->write(model, target.index, v);
+    else
+        write_material(model.materials[target.index], target.path, v, target.width);
 }
 
 bool keep_pointer_channels(nlohmann::json& doc) {

@@ -14,6 +14,8 @@
 
 namespace glint::gltf {
 
+struct PointerProperty;
+
 /// A property a pointer names, resolved against the file: which object, and the path below it.
 struct PointerTarget {
     enum class Kind { node, mesh, material, camera, light };
@@ -24,6 +26,9 @@ struct PointerTarget {
     /// Values per key: fixed by the property (3 for a colour, 1 for a factor), or the output
     /// accessor's component count for an extension's property glint has no table for.
     std::size_t width = 0;
+    /// The table entry of a property at a fixed place; null for a material extension's
+    /// property or a texture transform, written by their path.
+    const PointerProperty* property = nullptr;
 
     bool animates_materials() const { return kind == Kind::material; }
 };

@@ -489,10 +489,10 @@ std::vector<int> scene_roots(const Context& ctx, int requested) {
 
 /// What AnimatedGltf keeps between poses.
 struct AnimatedGltf::State {
-    /// An animation writes its pose into the nodes, so that everything the node graph places
-    /// (meshes, cameras, lights) follows it; the rest pose is restored before each.
+    /// An animation writes its pose into the model (nodes, and through pointers materials,
+    /// cameras and lights), so that everything the node graph places follows it. Each pose
+    /// writes every property the played channels animate, so no rest pose needs restoring.
     tinygltf::Model model;
-    std::vector<tinygltf::Node> rest_nodes;
     std::vector<gltf::Animation> animations;
     /// Kept when an animation changes materials, which each pose then reads again.
     std::unique_ptr<gltf::TextureTable> textures;
@@ -512,9 +512,8 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
     warn_unsupported_extensions(ctx);
     st.animations = gltf::read_animations(ctx);
     scene_.animations = gltf::describe_animations(st.animations);
-    st.rest_nodes = st.model.nodes;
-    // Posed once before the materials load, so that an animation that cannot be played fails
-    // before the textures are decoded; pose() then poses from the rest pose again.
+    // Posed before the materials load, so that an animation that cannot be played fails
+    // before the textures are decoded.
     if (options.anim_time)
         gltf::pose_nodes(ctx, st.animations, options.animation, *options.anim_time, st.model);
     scene_.variants = gltf::variant_names(ctx);
@@ -524,7 +523,7 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
         st.textures = std::make_unique<gltf::TextureTable>(ctx, scene_);
     gltf::load_materials(ctx, scene_, st.textures.get());
     st.roots = scene_roots(ctx, options.scene);
-    place(options.anim_time);
+    place();
     if (!st.model.animations.empty() && !options.anim_time)
         ctx.warn(std::to_string(st.model.animations.size()) +
                  " animations not played (no animation time asked for): glint draws the nodes' "
@@ -552,7 +551,11 @@ gltf::Context AnimatedGltf::context() {
 void AnimatedGltf::pose(double time) {
     // A warning a pose repeats (such as weights that do not sum to 1) is given once.
     const std::size_t before = scene_.warnings.size();
-    place(time);
+    State& st = *state_;
+    const Context ctx = context();
+    gltf::pose_nodes(ctx, st.animations, st.options.animation, time, st.model);
+    if (st.textures) gltf::load_materials(ctx, scene_, st.textures.get());
+    place();
     auto& w = scene_.warnings;
     const auto seen = w.begin() + std::ptrdiff_t(before);
     w.erase(
@@ -561,13 +564,9 @@ void AnimatedGltf::pose(double time) {
         w.end());
 }
 
-void AnimatedGltf::place(std::optional<double> time) {
+void AnimatedGltf::place() {
     State& st = *state_;
     const Context ctx = context();
-    st.model.nodes = st.rest_nodes;
-    if (time) gltf::pose_nodes(ctx, st.animations, st.options.animation, *time, st.model);
-    // Every pose writes every property its channels animate, so the materials need no rest.
-    if (st.textures) gltf::load_materials(ctx, scene_, st.textures.get());
     // The geometry arrays stay: a placement whose pose inputs did not change keeps its vertices.
     scene_.cameras.clear();
     scene_.lights.clear();

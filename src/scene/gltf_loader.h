@@ -40,7 +40,7 @@ struct Context;
 /// walks the node graph again, moves cameras and lights, and re-places the mesh instances whose
 /// transform, morph weights or joints changed (the others keep their vertices, which the same
 /// inputs would give again). Every pose is, bit for bit, the scene load_gltf gives with that
-/// anim_time: both run the same code from the rest pose.
+/// anim_time: each pose writes every property the played channels animate, then places alike.
 class AnimatedGltf {
   public:
     /// Loads as load_gltf does, posed at options.anim_time.
@@ -64,7 +64,8 @@ class AnimatedGltf {
   private:
     struct State;
     gltf::Context context();
-    void place(std::optional<double> time);
+    /// Walks the node graph as the model is posed now and places what it holds.
+    void place();
 
     std::unique_ptr<State> state_;
     Scene scene_;
