@@ -58,6 +58,14 @@ inline F4 operator>(F4 a, F4 b) {
 inline F4 operator==(F4 a, F4 b) {
     return {_mm_cmpeq_ps(a.v, b.v)};
 }
+/// Lanes where a is not above b: a < b, or either is NaN.
+inline F4 below_or_nan(F4 a, F4 b) {
+    return {_mm_cmpnge_ps(a.v, b.v)};
+}
+/// |a|, by clearing the sign bit.
+inline F4 abs(F4 a) {
+    return {_mm_andnot_ps(_mm_set1_ps(-0.0f), a.v)};
+}
 /// Lanes that are neither zero nor NaN.
 inline F4 nonzero(F4 a) {
     const __m128 zero = _mm_setzero_ps();
@@ -133,6 +141,12 @@ inline F8 operator>(F8 a, F8 b) {
 }
 inline F8 operator==(F8 a, F8 b) {
     return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)};
+}
+inline F8 below_or_nan(F8 a, F8 b) {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_NGE_UQ)};
+}
+inline F8 abs(F8 a) {
+    return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v)};
 }
 inline F8 nonzero(F8 a) {
     return {_mm256_cmp_ps(a.v, _mm256_setzero_ps(), _CMP_NEQ_OQ)};

@@ -266,8 +266,8 @@ std::optional<Hit> WideBvh::traverse(const Ray& ray) const {
     // any-hit query is answered.
     auto test_lanes = [&]<class V>(uint32_t p, int lanes, V) __attribute__((always_inline)) {
         V t{}, u{}, v{};
-        const int hits = lanes & wide::intersect_lanes(&packets_[p], r.tri, V::all(ray.t_min),
-                                                       V::all(t_max), t, u, v);
+        const int hits =
+            wide::intersect_lanes(&packets_[p], r.tri, lanes, ray.t_min, t_max, t, u, v);
         if (!hits) return false;
         float ts[V::lanes], us[V::lanes], vs[V::lanes];
         store(ts, t);

@@ -15,6 +15,7 @@
 #include "accel/simd_lanes.h"
 #include "accel/wide_bvh.h"
 #include "geometry/aabb.h"
+#include "geometry/triangle.h"
 
 namespace glint::wide {
 
@@ -232,11 +233,13 @@ inline V past_start(V t, V t_min) {
 }
 
 /// intersect() of geometry/triangle.cpp on the triangles of one packet (V = F4) or of two
-/// consecutive packets (V = F8): the same operations in the same order, so each lane's result
-/// equals the scalar one bit for bit. Returns the lanes that hit, with their t, u, v.
+/// consecutive packets (V = F8), those of `lanes` only: the same operations in the same order,
+/// so each lane's result equals the scalar one bit for bit. Returns the lanes that hit, with
+/// their t, u, v.
 template <class V>
 [[gnu::always_inline]] inline int intersect_lanes(const WideBvh::Packet* pk, const TriangleRay& r,
-                                                  V t_min, V t_max, V& t_out, V& u_out, V& v_out) {
+                                                  int lanes, float t_min, float t_max, V& t_out,
+                                                  V& u_out, V& v_out) {
     // The corners relative to the origin, loaded in the ray's axis order (indexing memory by
     // kx, ky, kz rather than registers keeps them out of the stack).
     const V origin_x = V::all(r.origin_x), origin_y = V::all(r.origin_y),
@@ -257,11 +260,15 @@ template <class V>
     // e, but then the sum is NaN and its ordered test against zero rejects the lane, as the
     // scalar code rejects it.
     const V zero = V::all(0.0f);
-    const V pos = min(min(e0, e1), e2) >= zero;
-    const V neg = max(max(e0, e1), e2) <= zero;
+    const V e_min = min(min(e0, e1), e2), e_max = max(max(e0, e1), e2);
+    const int inside = lanes & bits((e_min >= zero) | (e_max <= zero));
+    if (inside == 0) return 0;
+    // Choice 4's lanes, left to hit_from_exact_edges(): an e of 0 in a lane inside is its
+    // minimum or its maximum; a sum below the smallest normal float, or NaN, goes there too.
     const V sum = (e0 + e1) + e2;
-    V mask = (pos | neg) & nonzero(sum);
-    if (bits(mask) == 0) return 0;
+    const int exact =
+        inside & bits(((e_min == zero) | (e_max == zero)) |
+                      below_or_nan(abs(sum), V::all(std::numeric_limits<float>::min())));
 
     V n[3], rel0[3], dir[3];
     normal_lanes(pk, n);
@@ -281,11 +288,38 @@ template <class V>
     const V z_lo = min(min(z0, z1), z2);
     const V z_hi = max(max(z0, z1), z2);
     const V t = select((t_plane >= z_lo) & (t_plane <= z_hi), t_plane, t_bary);
-    mask = mask & past_start(t, t_min) & (t <= t_max);
+    int hits = inside & ~exact & bits(past_start(t, V::all(t_min)) & (t <= V::all(t_max)));
     t_out = t;
     u_out = e1 * inv;
     v_out = e2 * inv;
-    return bits(mask);
+    if (exact) [[unlikely]] {
+        alignas(32) float xs[3][V::lanes], ys[3][V::lanes], zs[3][V::lanes], planes[V::lanes];
+        alignas(32) float ts[V::lanes], us[V::lanes], vs[V::lanes];
+        const V zv[3] = {z0, z1, z2};
+        for (int c = 0; c < 3; ++c) {
+            store(xs[c], x[c]);
+            store(ys[c], y[c]);
+            store(zs[c], zv[c]);
+        }
+        store(planes, t_plane);
+        store(ts, t_out);
+        store(us, u_out);
+        store(vs, v_out);
+        for (int lane = 0; lane < V::lanes; ++lane) {
+            if (!(exact >> lane & 1)) continue;
+            const float lx[3] = {xs[0][lane], xs[1][lane], xs[2][lane]};
+            const float ly[3] = {ys[0][lane], ys[1][lane], ys[2][lane]};
+            const float lz[3] = {zs[0][lane], zs[1][lane], zs[2][lane]};
+            const auto h = hit_from_exact_edges(lx, ly, lz, planes[lane], t_min, t_max);
+            if (!h) continue;
+            hits |= 1 << lane;
+            ts[lane] = h->t, us[lane] = h->u, vs[lane] = h->v;
+        }
+        t_out = V::load(ts);
+        u_out = V::load(us);
+        v_out = V::load(vs);
+    }
+    return hits;
 }
 
 }  // namespace glint::wide

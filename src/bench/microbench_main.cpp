@@ -83,12 +83,12 @@ void triangle_packet4(benchmark::State& state) {
     }
     std::vector<wide::SimdRay> rays;
     for (const Ray& r : c.rays) rays.push_back(simd_ray(r));
-    const wide::F4 t_min = wide::F4::all(0.0f), t_max = wide::F4::all(INFINITY);
+    const float t_min = 0.0f, t_max = INFINITY;
     int i = 0;
     for (auto _ : state) {
         wide::F4 t{}, u{}, v{};
         benchmark::DoNotOptimize(
-            wide::intersect_lanes(&packets[i / 4], rays[i].tri, t_min, t_max, t, u, v));
+            wide::intersect_lanes(&packets[i / 4], rays[i].tri, 0xf, t_min, t_max, t, u, v));
         benchmark::DoNotOptimize(t.v);
         i = (i + 4) & (cases - 1);
     }

@@ -85,6 +85,14 @@ PreparedTriangle prepare(const Triangle& tri) {
 // when it does and the barycentric form otherwise (a NaN or infinite plane t included). The
 // result is accepted for t in [t_min, t_max] (but not t = 0 for t_min = 0, see past_start);
 // every comparison is written so that NaN fails it: NaN rays miss.
+// Choice 4, a float e of exactly 0, or a sum below the smallest normal float, sends the test
+// to double (hit_from_exact_edges). A product of two sheared coordinates can underflow (2^-24
+// times a subnormal is below the smallest float), which made a ray just outside a nearly flat
+// triangle near 0 read as on its edge, and hit it; and the reciprocal of a subnormal sum
+// overflows, which made u = 0 * inf = NaN. A nonzero float e has the exact sign already
+// (rounding is monotonic: it can take a difference to 0, never across it), and in double the
+// products are exact, so the inside test is exact on both paths and neighbours still meet
+// watertight.
 std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame& ray, float t_min,
                                      float t_max) {
     const glm::vec3 a = tri.p0 - ray.origin;
@@ -97,17 +105,18 @@ std::optional<TriangleHit> intersect(const PreparedTriangle& tri, const RayFrame
     const float e0 = bx * cy - by * cx;
     const float e1 = cx * ay - cy * ax;
     const float e2 = ax * by - ay * bx;
-    const bool inside =
-        (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f) || (e0 <= 0.0f && e1 <= 0.0f && e2 <= 0.0f);
-    if (!inside) return std::nullopt;
+    if (!edges_inside(e0, e1, e2)) return std::nullopt;
     const float sum = e0 + e1 + e2;
-    if (sum == 0.0f) return std::nullopt;
-
     const float az = ray.shear_z * a[ray.kz], bz = ray.shear_z * b[ray.kz],
                 cz = ray.shear_z * c[ray.kz];
+    const float t_plane = glm::dot(a, tri.n) / glm::dot(ray.dir, tri.n);
+    if (e0 == 0.0f || e1 == 0.0f || e2 == 0.0f ||
+        !(std::abs(sum) >= std::numeric_limits<float>::min())) {
+        const float x[3] = {ax, bx, cx}, y[3] = {ay, by, cy}, z[3] = {az, bz, cz};
+        return hit_from_exact_edges(x, y, z, t_plane, t_min, t_max);
+    }
     const float inv = 1.0f / sum;
     const float t_bary = ((e0 * az + e1 * bz) + e2 * cz) * inv;
-    const float t_plane = glm::dot(a, tri.n) / glm::dot(ray.dir, tri.n);
     const float z_lo = std::min(std::min(az, bz), cz), z_hi = std::max(std::max(az, bz), cz);
     const float t = t_plane >= z_lo && t_plane <= z_hi ? t_plane : t_bary;
     if (!(past_start(t, t_min) && t <= t_max)) return std::nullopt;

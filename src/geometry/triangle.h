@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
 #include <optional>
@@ -88,6 +89,34 @@ inline RayFrame make_ray_frame(const Ray& ray) {
 /// triangle's t then rounds to 0 of either sign, where it must not be hit.
 inline bool past_start(float t, float t_min) {
     return t > t_min || (t == t_min && t_min != 0.0f);
+}
+
+/// Whether edge values put the ray inside the triangle: all of one sign, edges inclusive (a NaN
+/// fails).
+template <typename T>
+inline bool edges_inside(T e0, T e1, T e2) {
+    return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
+}
+
+/// Choice 4 of the production intersector (triangle.cpp): its hit from the sheared corners
+/// (x, y across the ray, z along it) with the edge values, their sum and the barycentrics in
+/// double, for a triangle whose float edge values include a 0 or sum to less than the smallest
+/// normal float. t_plane is the plane form of t, as intersect() computes it. Inline, because
+/// the packet kernels use it on their rare lanes and a call there costs every ray.
+[[gnu::always_inline]] inline std::optional<TriangleHit> hit_from_exact_edges(
+    const float x[3], const float y[3], const float z[3], float t_plane, float t_min, float t_max) {
+    auto edge = [&](int i, int j) { return double(x[i]) * y[j] - double(y[i]) * x[j]; };
+    const double e0 = edge(1, 2), e1 = edge(2, 0), e2 = edge(0, 1);
+    if (!edges_inside(e0, e1, e2)) return std::nullopt;
+    const double sum = e0 + e1 + e2;
+    if (sum == 0.0) return std::nullopt;
+    const double inv = 1.0 / sum;
+    const float t_bary = float(((e0 * z[0] + e1 * z[1]) + e2 * z[2]) * inv);
+    const float z_lo = std::min(std::min(z[0], z[1]), z[2]);
+    const float z_hi = std::max(std::max(z[0], z[1]), z[2]);
+    const float t = t_plane >= z_lo && t_plane <= z_hi ? t_plane : t_bary;
+    if (!(past_start(t, t_min) && t <= t_max)) return std::nullopt;
+    return TriangleHit{t, float(e1 * inv), float(e2 * inv)};
 }
 
 /// The production intersector: Cramer's rule arranged per edge so that it is watertight, for

@@ -293,5 +293,39 @@ TEST(WideBvh, HitsOnTheFlatBoxesThatHoldThemAreNeverCulled) {
     EXPECT_EQ(rays, 32000);
 }
 
+// Found by the fuzzer: a nearly flat fan at z ~ 1e-43 (subnormal), seen edge-on along -x. For the
+// ray just below y = 1, an edge value's products (2^-24 times a subnormal) underflowed to 0,
+// which read as "on the edge": the packet kernel, reaching the leaf through its wider boxes,
+// reported a hit that the scalar BVH's tighter box culled. Such an edge is now decided in
+// double, and every accelerator returns what testing every triangle returns.
+TEST(WideBvh, AnEdgeValueThatUnderflowsIsDecidedExactlyInEveryKernel) {
+    const glm::vec3 a{0, 0, 0}, b{1, 0, 0}, c{0x1.99999ap-1f, 0x1.ccccccp+0f, 0x1.34p-142f},
+        d{0x1.333334p-1f, 1, 0x1.34p-142f}, e{0x1.0ba2e8p-1f, 0x1.fffffep+0f, 0x1.6ep-141f},
+        f{0.5f, 1, 0x1.8p-141f};
+    const std::vector<Triangle> tris = {{a, b, c}, {a, c, d}, {d, c, e}, {d, e, f}};
+    const Bvh scalar(tris);
+    const WideBvh wide(tris, {}, best_node_isa()), sse(tris, {}, NodeIsa::sse);
+    int hits = 0;
+    for (const float y : {0x1.fffffep-1f, 1.0f, 0x1.000002p+0f, 1.5f, 0x1.fffffcp+0f})
+        for (const float z : {0x1.8p-142f, 0x1.0p-141f, 0.0f}) {
+            const Ray ray{{0x1.7e3778p+2f, y, z}, {-1, 0, 0}};
+            const auto expected = nearest_by_brute_force(tris, ray);
+            hits += expected.has_value();
+            for (const Accelerator* accel :
+                 {static_cast<const Accelerator*>(&scalar), static_cast<const Accelerator*>(&wide),
+                  static_cast<const Accelerator*>(&sse)}) {
+                const auto got = accel->intersect(ray);
+                ASSERT_EQ(got.has_value(), expected.has_value()) << "y " << y << " z " << z;
+                if (!got) continue;
+                EXPECT_EQ(got->prim, expected->prim) << "y " << y << " z " << z;
+                EXPECT_EQ(got->t, expected->t) << "y " << y << " z " << z;
+                EXPECT_EQ(got->u, expected->u) << "y " << y << " z " << z;
+            }
+        }
+    // The fuzzer's ray passes just below the edge y = 1 of triangles 1 to 3, and misses them.
+    EXPECT_FALSE(wide.intersect(Ray{{0x1.7e3778p+2f, 0x1.fffffep-1f, 0x1.8p-142f}, {-1, 0, 0}}));
+    EXPECT_GT(hits, 3);
+}
+
 }  // namespace
 }  // namespace glint

@@ -189,6 +189,26 @@ TEST(Triangle, ARayLeavingItsOwnTriangleAtZeroIsNotHitThere) {
     EXPECT_EQ(from_one->t, 1.0f);
 }
 
+TEST(Triangle, AnEdgeValueThatUnderflowsDoesNotPutTheRayOnTheEdge) {
+    // Nearly flat, at z ~ 1e-43 (subnormal), seen edge-on along -x. Just below its edge y = 1
+    // the edge value's products are 2^-24 times a subnormal, which underflows to 0 in float:
+    // the ray read as on that (inclusive) edge and hit. Decided in double, it misses; just
+    // above the edge, inside, it still hits, between the corners' distances.
+    const Triangle t{{0x1.333334p-1f, 1, 0x1.34p-142f},
+                     {0x1.0ba2e8p-1f, 0x1.fffffep+0f, 0x1.6ep-141f},
+                     {0.5f, 1, 0x1.8p-141f}};
+    const float x = 0x1.7e3778p+2f, z = 0x1.8p-142f;
+    auto [ref, fast] = both(t, Ray{{x, 0x1.fffffep-1f, z}, {-1, 0, 0}});
+    EXPECT_FALSE(ref);
+    EXPECT_FALSE(fast);
+    const auto inside = intersect(t, Ray{{x, 0x1.000002p+0f, z}, {-1, 0, 0}});
+    ASSERT_TRUE(inside);
+    EXPECT_GE(inside->t, x - 0x1.333334p-1f);
+    EXPECT_LE(inside->t, x - 0.5f);
+    EXPECT_GE(inside->u, 0.0f);
+    EXPECT_GE(inside->v, 0.0f);
+}
+
 /// Distance of barycentrics from the triangle's boundary.
 double boundary_distance(const TriangleHit& h) {
     return std::min({double(h.u), double(h.v), 1.0 - double(h.u) - double(h.v)});
