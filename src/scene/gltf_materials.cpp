@@ -1,6 +1,7 @@
 #include "scene/gltf_materials.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -199,12 +200,22 @@ void read_specular_glossiness(TextureTable& textures, const tinygltf::Value& ext
 void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf::Material& m,
                      const std::string& who, Material& out) {
     UnitFactors factors(ctx, who);
-    const auto sg = m.extensions.find("KHR_materials_pbrSpecularGlossiness");
-    const bool spec_gloss = sg != m.extensions.end();
+    // The metallic-roughness extensions' "Exclusions": none may be used beside specular-
+    // glossiness (whose F0 is its own specular colour) or unlit (which reflects nothing). A
+    // file that does anyway gets the excluding extension's model, and one warning per ignored
+    // extension.
+    const char* excluding = m.extensions.count("KHR_materials_unlit") ? "KHR_materials_unlit"
+                            : m.extensions.count("KHR_materials_pbrSpecularGlossiness")
+                                ? "KHR_materials_pbrSpecularGlossiness"
+                                : nullptr;
+    static constexpr std::array<std::string_view, 8> excluded = {
+        "KHR_materials_clearcoat",    "KHR_materials_sheen", "KHR_materials_iridescence",
+        "KHR_materials_anisotropy",   "KHR_materials_ior",   "KHR_materials_specular",
+        "KHR_materials_transmission", "KHR_materials_volume"};
     for (const auto& [name, ext] : m.extensions) {
-        if (spec_gloss && (name == "KHR_materials_ior" || name == "KHR_materials_specular")) {
-            // Its own F0 is the specular colour: these would change it.
-            ctx.warn(who + ": " + name + " is ignored beside KHR_materials_pbrSpecularGlossiness");
+        if (excluding && std::find(excluded.begin(), excluded.end(), name) != excluded.end()) {
+            ctx.warn(who + ": " + name + " is ignored beside " + excluding +
+                     " (the extensions exclude each other)");
             continue;
         }
         if (name == "KHR_materials_pbrSpecularGlossiness") {

@@ -696,6 +696,32 @@ def specular_glossiness():
     g.write_datauri("specular_glossiness.gltf")
 
 
+def excluded_extensions():
+    # Metallic-roughness extensions beside the two models their specifications exclude them from.
+    g = Gltf()
+    sg, unlit = "KHR_materials_pbrSpecularGlossiness", "KHR_materials_unlit"
+    g.doc["extensionsUsed"] = [sg, unlit, "KHR_materials_clearcoat", "KHR_materials_sheen",
+                               "KHR_materials_transmission", "KHR_materials_ior"]
+    g.doc["materials"] = [
+        {"name": "unlit_coated",
+         "extensions": {unlit: {}, "KHR_materials_clearcoat": {"clearcoatFactor": 1},
+                        "KHR_materials_sheen": {"sheenColorFactor": [1, 1, 1]}}},
+        {"name": "spec_gloss_coated",
+         "extensions": {sg: {"diffuseFactor": [0.5, 0.5, 0.5, 1]},
+                        "KHR_materials_clearcoat": {"clearcoatFactor": 1},
+                        "KHR_materials_transmission": {"transmissionFactor": 1}}},
+        {"name": "unlit_spec_gloss",
+         "extensions": {unlit: {}, sg: {"diffuseFactor": [0.25, 0.5, 1, 1]},
+                        "KHR_materials_ior": {"ior": 2}}}]
+    prims = []
+    for m in range(3):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows)}, "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("excluded_extensions.gltf")
+
+
 def variants_document():
     """Variants 'red', 'blue' and an unnamed one over materials 0 'own', 1 'red', 2 'blue'.
     Primitive 0 (material 0): red -> 1, blue and variant 2 -> 2. Primitive 1 (no material): blue
@@ -1485,6 +1511,7 @@ def main():
     material_extensions()
     layered_materials()
     specular_glossiness()
+    excluded_extensions()
     variants()
     normal_map()
     checker()

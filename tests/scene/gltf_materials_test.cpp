@@ -333,10 +333,56 @@ TEST(GltfLoader, SpecularGlossiness) {
     const std::string file = fixture("specular_glossiness.gltf").string();
     EXPECT_EQ(s.warnings, (std::vector<std::string>{
                               file + ": material 0 'spec_gloss': KHR_materials_ior is ignored "
-                                     "beside KHR_materials_pbrSpecularGlossiness",
+                                     "beside KHR_materials_pbrSpecularGlossiness (the extensions "
+                                     "exclude each other)",
                               file + ": material 2 'out_of_range': diffuseFactor[3] 2 clamped "
                                      "to 1, glossinessFactor -1 clamped to 0 (the range is [0, "
                                      "1])"}));
+}
+
+// The metallic-roughness extensions' specifications exclude them beside specular-glossiness
+// and unlit: such a material keeps the excluding model, and each ignored extension is named.
+TEST(GltfMaterials, ExtensionsExcludedBesideUnlitOrSpecularGlossinessAreIgnoredWithAWarning) {
+    const Scene s = load_supported("excluded_extensions.gltf");
+    ASSERT_EQ(s.materials.size(), 4u);  // And the default material.
+    const Material& unlit = s.materials[0];
+    EXPECT_TRUE(unlit.unlit);
+    EXPECT_EQ(unlit.clearcoat_factor, 0.0f);
+    EXPECT_TRUE(near(unlit.sheen_color_factor, glm::vec3(0.0f)));
+    const Material& sg = s.materials[1];
+    ASSERT_TRUE(sg.specular_glossiness);
+    EXPECT_TRUE(near(sg.base_color_factor, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)));
+    EXPECT_EQ(sg.clearcoat_factor, 0.0f);
+    EXPECT_EQ(sg.transmission_factor, 0.0f);
+    const Material& both = s.materials[2];
+    EXPECT_TRUE(both.unlit);
+    ASSERT_TRUE(both.specular_glossiness);  // Not excluded by unlit: it gives the colour.
+    EXPECT_TRUE(near(both.base_color_factor, glm::vec4(0.25f, 0.5f, 1.0f, 1.0f)));
+    EXPECT_EQ(both.ior, 1.5f);
+    const std::string file = fixture("excluded_extensions.gltf").string();
+    const std::string tail = " (the extensions exclude each other)";
+    EXPECT_EQ(s.warnings,
+              (std::vector<std::string>{
+                  file +
+                      ": material 0 'unlit_coated': KHR_materials_clearcoat is ignored beside "
+                      "KHR_materials_unlit" +
+                      tail,
+                  file +
+                      ": material 0 'unlit_coated': KHR_materials_sheen is ignored beside "
+                      "KHR_materials_unlit" +
+                      tail,
+                  file +
+                      ": material 1 'spec_gloss_coated': KHR_materials_clearcoat is ignored "
+                      "beside KHR_materials_pbrSpecularGlossiness" +
+                      tail,
+                  file +
+                      ": material 1 'spec_gloss_coated': KHR_materials_transmission is "
+                      "ignored beside KHR_materials_pbrSpecularGlossiness" +
+                      tail,
+                  file +
+                      ": material 2 'unlit_spec_gloss': KHR_materials_ior is ignored beside "
+                      "KHR_materials_unlit" +
+                      tail}));
 }
 
 // --- Unreadable images: the texture is dropped, the geometry kept ---
