@@ -58,7 +58,12 @@ const CameraSpec& select_camera(const Scene& scene, const std::string& selector)
     }
     for (const CameraSpec& c : scene.cameras)
         if (c.name == selector) return c;
-    throw Error(scene.source + ": no camera named '" + selector + "'");
+    std::string known;
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i)
+        known += (i ? ", camera " : "camera ") + std::to_string(i) +
+                 (scene.cameras[i].name.empty() ? "" : " '" + scene.cameras[i].name + "'");
+    throw Error(scene.source + ": no camera named '" + selector + "' (" +
+                (known.empty() ? "the file has no cameras" : "the file has " + known) + ")");
 }
 
 glm::ivec2 default_resolution(const CameraSpec* camera) {

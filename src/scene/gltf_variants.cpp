@@ -66,7 +66,7 @@ void apply_variant(const Context& ctx, const std::vector<std::string>& names,
     std::optional<std::size_t> variant;
     if (!choice.empty()) {
         variant = pick(names, choice);
-        if (!variant) throw UsageError(ctx.file + ": " + no_such_item("variant", choice, names));
+        if (!variant) ctx.fail(no_such_item("variant", choice, names));
     }
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
         for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {

@@ -22,7 +22,7 @@ expect 2 'folder does not exist' -- render "$scene" -o missing/a.png
 expect 1 "^glint: error: .*nope.gltf: no such file$" -- render nope.gltf -o a.png
 expect 1 "bad/invalid_json.gltf: " -- render "$data/bad/invalid_json.gltf" -o a.png
 expect 1 "bad/index_out_of_range.gltf: accessor [0-9]+: index 3 exceeds vertex count 3" -- render "$data/bad/index_out_of_range.gltf" -o a.png
-expect 1 "no camera named 'nope'" -- render "$scene" -o a.png --camera nope
+expect 1 "no camera named 'nope' \(the file has camera 0" -- render "$scene" -o a.png --camera nope
 expect 1 "camera 7 does not exist" -- render "$scene" -o a.png --camera 7
 [ -e a.png ] && fail "a failed render left a.png behind" || pass
 
@@ -187,10 +187,10 @@ has "^  animations  4$"
   ! idiff -a -fail 0 -warn 0 still.exr t1.exr >/dev/null 2>&1 && pass ||
   fail "--anim-time 1.5 did not change the image"
 
-# Material variants (tests/data/gltf/variants.gltf): info lists them, an unknown one is a usage
-# error naming the file and listing them, and choosing one changes the materials.
+# Material variants (tests/data/gltf/variants.gltf): info lists them, an unknown one is an
+# error (exit 1, as an unknown camera or animation) naming the file and listing them, and choosing one changes the materials.
 var=$data/variants.gltf
-expect 2 "variants.gltf: variant 'green' does not exist \(the file has variant 0 'red', variant 1 'blue', variant 2\)" -- render "$var" -o v.png --variant green
+expect 1 "variants.gltf: variant 'green' does not exist \(the file has variant 0 'red', variant 1 'blue', variant 2\)" -- render "$var" -o v.png --variant green
 [ -e v.png ] && fail "a render of an unknown variant left v.png behind" || pass
 expect 0 "^  variants    3$" -- info "$var"
 has "^    1: 'blue'$"

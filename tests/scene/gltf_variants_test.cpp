@@ -39,19 +39,21 @@ TEST(GltfVariants, AVariantByNameOrIndexSwapsTheMappedMaterials) {
     EXPECT_EQ(materials_of(variant("2")), (std::vector<uint32_t>{2, 3}));  // Unnamed.
 }
 
-TEST(GltfVariants, AVariantThatDoesNotExistIsAUsageErrorListingThoseThatDo) {
+// An input error (exit 1), as an unknown camera or animation is.
+TEST(GltfVariants, AVariantThatDoesNotExistIsAnErrorListingThoseThatDo) {
     const std::string known = "(the file has variant 0 'red', variant 1 'blue', variant 2)";
     for (const std::string choice : {"green", "3", "-1"}) {
         SCOPED_TRACE(choice);
         try {
             load("variants.gltf", variant(choice));
             ADD_FAILURE() << "no exception";
-        } catch (const UsageError& e) {
+        } catch (const UsageError&) {
+            ADD_FAILURE() << "a usage error";
+        } catch (const Error& e) {
             EXPECT_EQ(std::string(e.what()), fixture("variants.gltf").string() + ": variant '" +
                                                  choice + "' does not exist " + known);
         }
     }
-    EXPECT_THROW(load("triangle_datauri.gltf", variant("red")), UsageError);
     expect_load_error("triangle_datauri.gltf",
                       "variant 'red' does not exist (the file has no variants)", variant("red"));
 }
