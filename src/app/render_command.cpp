@@ -293,6 +293,9 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
         steady_view = animation_view(animated, *times.front(), float(size.x) / float(size.y));
         warned = print_warnings(scene, warned);
     }
+    // One pose: the file's buffers and decoded meshes need not stay beside the BVH (they raised
+    // MetalRoughSpheres' peak from 304 to 329 MiB).
+    if (times.size() == 1) animated.forget_poses();
     for (std::size_t i = 0; i < times.size(); ++i) {
         if (i > 0) {
             stages.start("pose");

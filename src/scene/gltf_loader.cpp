@@ -533,6 +533,10 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
 
 AnimatedGltf::~AnimatedGltf() = default;
 
+void AnimatedGltf::forget_poses() {
+    state_.reset();
+}
+
 double AnimatedGltf::animation_duration() const {
     const State& st = *state_;
     std::vector<std::string> ignored;

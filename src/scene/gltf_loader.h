@@ -60,6 +60,10 @@ class AnimatedGltf {
     std::size_t instances_placed() const;
     /// The scene, moved out; the object is then spent.
     Scene release() && { return std::move(scene_); }
+    /// Frees what only later poses use (the parsed file with its buffers, the decoded meshes,
+    /// the placements), keeping the scene: a render of one pose calls it before it builds the
+    /// BVH. pose(), animation_duration() and instances_placed() must not be called after.
+    void forget_poses();
 
   private:
     struct State;

@@ -274,6 +274,24 @@ TEST(GltfAnimation, ReposingGivesExactlyTheSceneOfAFreshLoad) {
     }
 }
 
+// A render of one pose frees the file and the decoded meshes before building its BVH; the scene
+// it keeps is the pose's, whole.
+TEST(GltfAnimation, ForgettingLaterPosesKeepsTheScene) {
+    const auto file = std::filesystem::path(GLINT_SOURCE_DIR) / "scenes" / "animated.gltf";
+    AnimatedGltf animated(file, at(0.75));
+    animated.forget_poses();
+    const Scene fresh = load_gltf(file, at(0.75));
+    const Scene& kept = animated.scene();
+    EXPECT_EQ(kept.positions, fresh.positions);
+    EXPECT_EQ(kept.normals, fresh.normals);
+    EXPECT_EQ(kept.triangles, fresh.triangles);
+    EXPECT_EQ(kept.triangle_materials, fresh.triangle_materials);
+    EXPECT_EQ(kept.materials.size(), fresh.materials.size());
+    ASSERT_EQ(kept.lights.size(), 1u);
+    EXPECT_EQ(kept.lights[0].position, fresh.lights[0].position);
+    EXPECT_EQ(kept.warnings, fresh.warnings);
+}
+
 // Only what moves is placed again: of the floor, the column, the ball and the box, a pose
 // 0.1 s later moves the column (its joints) and the ball (its weight) but not the floor, nor
 // the box, whose STEP key holds from 0 to 0.5 s; the same time again moves nothing.
