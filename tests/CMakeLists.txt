@@ -36,7 +36,7 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/furnace_test.cpp
            render/scale_test.cpp render/nan_test.cpp render/region_test.cpp
            render/material_eval_test.cpp render/debug_integrator_test.cpp render/pixel_filter_test.cpp
-           render/film_render_test.cpp render/pixel_accumulator_test.cpp
+           render/film_render_test.cpp render/pixel_accumulator_test.cpp render/sampler_test.cpp
            render/loaded_scene_test.cpp render/framing_test.cpp render/studio_test.cpp
            render/anisotropic_ggx_test.cpp render/anisotropy_test.cpp
            render/specular_glossiness_test.cpp render/thin_film_test.cpp)

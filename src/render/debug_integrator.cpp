@@ -24,9 +24,10 @@ DebugIntegrator::DebugIntegrator(const Tracer& tracer, DebugView view, const Ray
     scene_size_ = std::isfinite(d) && d > 0.0f ? d : 1.0f;
 }
 
-SampleResult DebugIntegrator::li(const Ray& ray, Rng& rng) const {
+SampleResult DebugIntegrator::li(const Ray& ray, Sampler& sampler) const {
     SampleResult out;
     out.rays = 1;
+    Rng& rng = sampler.incidental();
     const std::optional<Hit> hit = tracer_.closest(ray, true, &rng);
     if (!hit) {
         out.depth = std::numeric_limits<float>::infinity();
@@ -52,8 +53,7 @@ SampleResult DebugIntegrator::li(const Ray& ray, Rng& rng) const {
             out.radiance = glm::vec3(hit->t * glm::length(ray.dir) / scene_size_);
             break;
         case DebugView::ao: {
-            const glm::vec3 wi =
-                Frame(ns).to_world(sample_cosine_hemisphere({rng.next_float(), rng.next_float()}));
+            const glm::vec3 wi = Frame(ns).to_world(sample_cosine_hemisphere(sampler.get_2d(0)));
             if (glm::dot(wi, ng) <= 0.0f) break;
             const glm::vec3 origin =
                 offset_ray_origin(s.shading_position, s.position_error, ng, wi);

@@ -21,7 +21,7 @@ class DebugIntegrator final : public Integrator {
   public:
     DebugIntegrator(const Tracer& tracer, DebugView view, const RayCone& camera_cone = {});
 
-    SampleResult li(const Ray& ray, Rng& rng) const override;
+    SampleResult li(const Ray& ray, Sampler& sampler) const override;
 
   private:
     const Tracer& tracer_;

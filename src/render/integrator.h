@@ -4,7 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/ray.h"
-#include "render/rng.h"
+#include "render/sampler.h"
 
 namespace glint {
 
@@ -24,7 +24,7 @@ struct SampleResult {
 class Integrator {
   public:
     virtual ~Integrator() = default;
-    virtual SampleResult li(const Ray& ray, Rng& rng) const = 0;
+    virtual SampleResult li(const Ray& ray, Sampler& sampler) const = 0;
 };
 
 }  // namespace glint

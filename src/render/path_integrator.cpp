@@ -50,9 +50,8 @@ struct Vertex {
 
 /// Light from one power-chosen point on an emissive triangle, MIS-weighted against BSDF sampling.
 glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, const Vertex& v,
-                            Rng& rng, uint32_t& rays) {
-    const AreaLightSample ls =
-        lights.sample(rng.next_float(), {rng.next_float(), rng.next_float()});
+                            float u_light, glm::vec2 u_point, Rng& rng, uint32_t& rays) {
+    const AreaLightSample ls = lights.sample(u_light, u_point);
     const glm::vec3 to_light = ls.position - v.s.position;
     const float d2 = glm::dot(to_light, to_light);
     if (!(d2 > 0.0f)) return glm::vec3(0.0f);
@@ -95,8 +94,8 @@ glm::vec3 sample_punctual_lights(const Tracer& tracer, const Vertex& v, Rng& rng
 
 /// Light from one environment direction drawn by the environment's own importance sampling.
 glm::vec3 sample_environment(const Tracer& tracer, const Environment& env, const Vertex& v,
-                             Rng& rng, uint32_t& rays) {
-    const EnvSample es = env.sample({rng.next_float(), rng.next_float()});
+                             glm::vec2 u, Rng& rng, uint32_t& rays) {
+    const EnvSample es = env.sample(u);
     if (!(es.pdf > 0.0f) || es.radiance == glm::vec3(0.0f) || !v.consistent(es.wi))
         return glm::vec3(0.0f);
     const glm::vec3 f = v.bsdf.eval(es.wi);
@@ -106,10 +105,15 @@ glm::vec3 sample_environment(const Tracer& tracer, const Environment& env, const
     return f * es.radiance * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
 }
 
+/// The sampler dimensions a bounce uses, 1D and 2D alike: 1D light choice, lobe choice and
+/// Russian roulette; 2D point on the light, environment direction and BSDF direction.
+constexpr uint32_t dimensions_per_bounce = 3;
+
 }  // namespace
 
-SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
+SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
     const Scene& scene = tracer_.scene();
+    Rng& rng = sampler.incidental();  // For stochastic transparency, drawn as often as it meets.
     SampleResult out;
     Ray ray = camera_ray;
     RayCone cone = options_.camera_cone;
@@ -119,6 +123,8 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
     float env_scale = 1.0f;    // The direct integrator's ambient occlusion, once known.
     glm::vec3 last_position(0.0f);
     for (int depth = 0;; ++depth) {
+        // Each bounce's decisions have dimensions of their own, whichever of them a path uses.
+        const uint32_t dim = uint32_t(depth) * dimensions_per_bounce;
         ++out.rays;
         const std::optional<Hit> hit = tracer_.closest(ray, depth == 0, &rng);
         if (!hit) {
@@ -170,17 +176,19 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         if (!bsdf.only_delta_lobes()) {
             glm::vec3 direct = sample_punctual_lights(tracer_, v, rng, out.rays);
             if (!area_lights_.empty())
-                direct += sample_area_light(tracer_, area_lights_, v, rng, out.rays);
+                direct += sample_area_light(tracer_, area_lights_, v, sampler.get_1d(dim),
+                                            sampler.get_2d(dim), rng, out.rays);
             if (!environment_.is_black())
-                direct += sample_environment(tracer_, environment_, v, rng, out.rays) * env_scale;
+                direct += sample_environment(tracer_, environment_, v, sampler.get_2d(dim + 1), rng,
+                                             out.rays) *
+                          env_scale;
             out.radiance += beta * direct;
         }
 
         // Continue, after the last vertex too: its BSDF sample carries the other half of the
         // MIS estimate of direct light, collected as emission one vertex later.
-        const float u_lobe = rng.next_float();
         const std::optional<BsdfSample> bs =
-            bsdf.sample(u_lobe, {rng.next_float(), rng.next_float()});
+            bsdf.sample(sampler.get_1d(dim + 1), sampler.get_2d(dim + 2));
         if (!bs || !v.consistent(bs->wi)) break;
         beta *= bs->weight;
         pdf_bsdf = bs->pdf;
@@ -189,7 +197,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Rng& rng) const {
         if (!delta_bounce) cone.spread = std::max(cone.spread, scattered_cone_spread);
         if (depth + 1 >= rr_depth) {
             const float survive = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
-            if (!(rng.next_float() < survive)) break;
+            if (!(sampler.get_1d(dim + 2) < survive)) break;
             beta /= survive;
         }
         last_position = s.position;

@@ -32,7 +32,7 @@ class PathIntegrator : public Integrator {
                    const RayCone& camera_cone = {})
         : PathIntegrator(tracer, environment, PathOptions{max_depth, false, camera_cone}) {}
 
-    SampleResult li(const Ray& ray, Rng& rng) const override;
+    SampleResult li(const Ray& ray, Sampler& sampler) const override;
 
   private:
     const Tracer& tracer_;

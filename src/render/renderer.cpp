@@ -51,8 +51,8 @@ void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAcc
         if (s % adaptive_batch == 0 && stop.stop_requested()) return;
         const FilterSample fs = c.filter.sample(pixel_sample_offset(s));
         const glm::vec2 film = glm::vec2(float(x), float(y)) + fs.offset;
-        Rng rng(c.options.seed, uint32_t(x), uint32_t(y), s);
-        const SampleResult r = c.integrator.li(c.camera.generate_ray(film), rng);
+        Sampler sampler(c.options.seed, uint32_t(x), uint32_t(y), s);
+        const SampleResult r = c.integrator.li(c.camera.generate_ray(film), sampler);
         counters.rays += r.rays;
         ++counters.samples;
         if (s == 0) {

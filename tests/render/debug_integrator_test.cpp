@@ -31,8 +31,8 @@ Scene floor_and_wall() {
 }
 
 SampleResult trace(const Integrator& integrator, const Ray& ray, uint32_t sample = 0) {
-    Rng rng(0, 1, 2, sample);
-    return integrator.li(ray, rng);
+    Sampler sampler(0, 1, 2, sample);
+    return integrator.li(ray, sampler);
 }
 
 TEST(DebugIntegrator, ViewsShowTheFirstHit) {

@@ -23,7 +23,7 @@ constexpr float flat_radiance = 0.5f, sky_radiance = 0.7f;
 /// The orthographic camera below maps film (fx, fy) to ray origin (fx - w/2, h/2 - fy).
 class SyntheticIntegrator final : public Integrator {
   public:
-    SampleResult li(const Ray& ray, Rng& rng) const override {
+    SampleResult li(const Ray& ray, Sampler& sampler) const override {
         const float fx = ray.origin.x + 0.5f * width, fy = 0.5f * height - ray.origin.y;
         const int x = int(std::floor(fx)), y = int(std::floor(fy));
         SampleResult r;
@@ -37,7 +37,7 @@ class SyntheticIntegrator final : public Integrator {
         } else if (x < width / 2) {
             r.radiance = glm::vec3(flat_radiance);
         } else {
-            const float u = rng.next_float();
+            const float u = sampler.get_1d(0);
             r.radiance = {2.0f * u, u, 0.0f};
         }
         r.albedo = r.hit ? glm::vec3(0.25f) : glm::vec3(0.0f);
@@ -92,8 +92,8 @@ TEST(FilmRender, VarianceAovIsTheVarianceOfThePixelMean) {
             // The same stream values, two-pass: unbiased sample variance / n.
             double sum = 0.0, sum_sq = 0.0;
             for (int s = 0; s < spp; ++s) {
-                Rng rng(3, uint32_t(x), uint32_t(y), uint32_t(s));
-                const double v = 2.0 * rng.next_float();
+                Sampler sampler(3, uint32_t(x), uint32_t(y), uint32_t(s));
+                const double v = 2.0 * sampler.get_1d(0);
                 sum += v;
                 sum_sq += v * v;
             }
@@ -162,9 +162,9 @@ TEST(FilmRender, BoxFilterGivesThePlainAverageBitForBit) {
     for (auto [x, y] : {std::pair{12, 6}, std::pair{3, 1}, std::pair{15, 9}}) {
         glm::vec3 sum(0.0f);
         for (int s = 0; s < spp; ++s) {
-            Rng rng(3, uint32_t(x), uint32_t(y), uint32_t(s));
+            Sampler sampler(3, uint32_t(x), uint32_t(y), uint32_t(s));
             const glm::vec2 f = glm::vec2(float(x), float(y)) + pixel_sample_offset(uint32_t(s));
-            sum += integrator.li(camera.generate_ray(f), rng).radiance;
+            sum += integrator.li(camera.generate_ray(f), sampler).radiance;
         }
         EXPECT_EQ(film.at(x, y).rgb, sum / float(spp));
     }

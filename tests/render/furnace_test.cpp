@@ -133,17 +133,17 @@ TEST(Furnace, RoughWhiteMetalIsNotNoisy) {
     EXPECT_LT(s.stddev, 0.16);
 }
 
-TEST(Furnace, ErrorFallsAsOneOverTheSquareRootOfTheSampleCount) {
-    // Quadrupling the samples must halve the RMS error of a pixel, as an unbiased Monte Carlo
-    // estimator's does; a biased one stops improving.
+TEST(Furnace, ErrorFallsAtLeastAsOneOverTheSquareRootOfTheSampleCount) {
+    // Quadrupling the samples must at least halve the RMS error of a pixel, as an unbiased
+    // Monte Carlo estimator's does (a biased one stops improving); the stratified first bounces
+    // (render/sampler.h) let it fall faster.
     const Material m = white(0.0f, 0.5f, 1.0f);
     double last = 0;
     for (int spp : {4, 16, 64}) {
         const double e = stats(furnace(m, spp, 12, 5)).rms_error;
         std::printf("%d spp: RMS error %.5f\n", spp, e);
         if (last > 0) {
-            EXPECT_GT(last / e, 1.6) << spp << " spp";
-            EXPECT_LT(last / e, 2.5) << spp << " spp";
+            EXPECT_GT(last / e, 1.8) << spp << " spp";
         }
         last = e;
     }

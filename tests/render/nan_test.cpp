@@ -33,7 +33,7 @@ bool partly_poisoned(int x, int y) {
 /// x in [-width/2, width/2] and y in [-height/2, height/2], one unit per pixel.
 class PoisonedIntegrator final : public Integrator {
   public:
-    SampleResult li(const Ray& ray, Rng& rng) const override {
+    SampleResult li(const Ray& ray, Sampler& sampler) const override {
         const float fx = ray.origin.x + 0.5f * width, fy = 0.5f * height - ray.origin.y;
         const int x = int(std::floor(fx)), y = int(std::floor(fy));
         const bool centre = std::abs(fx - x - 0.5f) < 1e-3f && std::abs(fy - y - 0.5f) < 1e-3f;
@@ -44,7 +44,7 @@ class PoisonedIntegrator final : public Integrator {
         r.albedo = finite_albedo;
         r.rays = 1;
         r.radiance = finite_radiance;
-        const float u = rng.next_float();
+        const float u = sampler.get_1d(0);
         if (all_poisoned(x, y) || (partly_poisoned(x, y) && !centre && u < 0.5f)) {
             constexpr float inf = std::numeric_limits<float>::infinity();
             const float bad = u < 0.3f   ? std::numeric_limits<float>::quiet_NaN()

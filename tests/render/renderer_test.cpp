@@ -160,8 +160,8 @@ TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
     const Ray down{{1.5f, 5, 1.5f}, {0, -1, 0}};
     for (const Integrator* integrator :
          {static_cast<const Integrator*>(&direct), static_cast<const Integrator*>(&path)}) {
-        Rng rng(0, 0, 0, 0);
-        const SampleResult r = integrator->li(down, rng);
+        Sampler sampler(0, 0, 0, 0);
+        const SampleResult r = integrator->li(down, sampler);
         EXPECT_EQ(r.radiance, glm::vec3(0.25f, 0.5f, 0.75f));
     }
 }
@@ -172,7 +172,7 @@ TEST(DirectIntegrator, PointLightAndItsShadow) {
     const Tracer tracer(scene, bvh);
     const Environment black;
     const DirectIntegrator integrator(tracer, black);
-    Rng rng(0, 0, 0, 0);
+    Sampler sampler(0, 0, 0, 0);
 
     // Lit floor point: L = f(wo, wi) cos(theta) I / d^2, with glTF's default material (white,
     // metallic 1, roughness 1) seen from straight above.
@@ -183,7 +183,7 @@ TEST(DirectIntegrator, PointLightAndItsShadow) {
     const glm::vec3 up(0, 1, 0);
     const float expected = Bsdf(white_metal, up, up).eval(glm::normalize(to_light)).r * 10.0f / d2;
     EXPECT_GT(expected, 0.05f);
-    const SampleResult lit = integrator.li(Ray{p + glm::vec3(0, 5, 0), {0, -1, 0}}, rng);
+    const SampleResult lit = integrator.li(Ray{p + glm::vec3(0, 5, 0), {0, -1, 0}}, sampler);
     ASSERT_TRUE(lit.hit);
     EXPECT_NEAR(lit.radiance.r, expected, 1e-5f);
     EXPECT_NEAR(lit.depth, 5.0f, 1e-5f);
@@ -194,12 +194,12 @@ TEST(DirectIntegrator, PointLightAndItsShadow) {
     const glm::vec3 dir = centroid - scene.lights[0].position;
     const glm::vec3 shadow = scene.lights[0].position + dir * (scene.lights[0].position.y / -dir.y);
     const SampleResult dark =
-        integrator.li(Ray{shadow + glm::vec3(0.0f, 0.5f, 0.0f), {0, -1, 0}}, rng);
+        integrator.li(Ray{shadow + glm::vec3(0.0f, 0.5f, 0.0f), {0, -1, 0}}, sampler);
     ASSERT_TRUE(dark.hit);
     EXPECT_EQ(dark.radiance, glm::vec3(0.0f));
 
     // A miss sees the environment, with infinite depth.
-    const SampleResult miss = integrator.li(Ray{{0, 5, 0}, {0, 1, 0}}, rng);
+    const SampleResult miss = integrator.li(Ray{{0, 5, 0}, {0, 1, 0}}, sampler);
     EXPECT_FALSE(miss.hit);
     EXPECT_TRUE(std::isinf(miss.depth));
 }
