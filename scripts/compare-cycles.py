@@ -21,6 +21,7 @@ to [0, 1]), and writes OUT/NAME.png: glint | Cycles | FLIP map.
 
 import argparse
 import json
+import math
 import struct
 import subprocess
 import sys
@@ -114,6 +115,7 @@ def render_cycles(model, out, attributes, args):
     give_default_material()
     add_thin_film(model)
     match_anisotropy(model)
+    match_absorption()
     if args.variant:
         set_variant(args.variant)
     place_camera(attributes)
@@ -252,6 +254,25 @@ def add_thin_film(model):
         links.new(node.outputs["Color"], separate.inputs["Color"])
         links.new(separate.outputs["Green"], to_thickness.inputs["Value"])
         links.new(to_thickness.outputs["Result"], principled.inputs["Thin Film Thickness"])
+
+
+def match_absorption():
+    """KHR_materials_volume's absorption in Cycles' terms. The extension's Beer-Lambert
+    coefficient is -ln(attenuationColor) / attenuationDistance; Blender's importer makes a Volume
+    Absorption node of colour attenuationColor and density 1 / attenuationDistance, which Cycles
+    reads as (1 - colour) density, absorbing less. The same coefficient comes from colour
+    1 + ln(c) / k and density k / distance, with k the largest -ln(c) (keeping colour in [0, 1])."""
+    for material in bpy.data.materials:
+        if not material.node_tree:
+            continue
+        for node in material.node_tree.nodes:
+            if node.bl_idname != "ShaderNodeVolumeAbsorption":
+                continue
+            color = [max(float(c), 1e-30) for c in node.inputs["Color"].default_value[:3]]
+            k = max(-math.log(c) for c in color)
+            if k > 0.0:
+                node.inputs["Color"].default_value = [*(1.0 + math.log(c) / k for c in color), 1.0]
+                node.inputs["Density"].default_value *= k
 
 
 def match_anisotropy(model):

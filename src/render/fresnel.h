@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <glm/vec3.hpp>
 
 namespace glint {
@@ -21,6 +22,19 @@ inline glm::vec3 schlick_fresnel(const glm::vec3& f0, float c) {
 inline float dielectric_f0(float ior) {
     const float r = (ior - 1.0f) / (ior + 1.0f);
     return r * r;
+}
+
+/// The exact Fresnel reflectance of unpolarized light at a smooth dielectric interface: light
+/// arrives at cos(theta_i) = cos_i > 0 on one side, and `eta` is the index of refraction on the
+/// far side over the index on its own. 1 beyond the critical angle (total internal reflection).
+inline float fresnel_dielectric(float cos_i, float eta) {
+    cos_i = std::clamp(cos_i, 0.0f, 1.0f);
+    const float sin2_t = (1.0f - cos_i * cos_i) / (eta * eta);
+    if (sin2_t >= 1.0f) return 1.0f;
+    const float cos_t = std::sqrt(1.0f - sin2_t);
+    const float parallel = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    const float perpendicular = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+    return 0.5f * (parallel * parallel + perpendicular * perpendicular);
 }
 
 }  // namespace glint

@@ -96,6 +96,7 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float fo
     p.transmission =
         m.transmission_factor * lookup(scene, m.transmission_texture, s, one, footprint).r;
     p.thin_walled = m.thin_walled();
+    p.relative_ior = s.front_face ? m.ior : 1.0f / m.ior;
     if (m.specular_glossiness) {
         // RGB = specular (decoded from sRGB), A = glossiness (linear), times the factors.
         const SpecularGlossiness& sg = *m.specular_glossiness;

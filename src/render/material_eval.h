@@ -24,6 +24,11 @@ struct ShadingParams {
     /// Transmission through an infinitely thin wall (no refraction): true unless the material
     /// has KHR_materials_volume with thicknessFactor > 0 (Material has thickness and attenuation).
     bool thin_walled = true;
+    /// For a volume: the index of refraction on the far side of the surface over the index on
+    /// the viewer's side. shading_params() assumes air outside (ior entering through the front
+    /// face, 1 / ior leaving through the back); the path integrator sets it from the media the
+    /// path is in, so that glass holding water refracts by their ratio.
+    float relative_ior = 1.5f;
     /// Unit world-space shading normal after normal mapping, on the same side as
     /// SurfacePoint::shading_normal (the integrator flips both for back faces).
     glm::vec3 normal{0.0f, 0.0f, 1.0f};

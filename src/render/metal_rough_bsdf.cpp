@@ -67,7 +67,17 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
       film_ior_(p.iridescence_ior),
       film_thickness_(p.iridescence_thickness) {
     dielectric_f0_ = glm::min(dielectric_f0(p.ior) * glm::max(p.specular_color, 0.0f), 1.0f);
+    // A volume's transmission is glass beside the opaque dielectric, not a lobe beneath it.
+    const bool volume = !p.thin_walled && transmission_ > 0.0f;
+    dielectric_weight_ = (1.0f - metallic_) * (volume ? 1.0f - transmission_ : 1.0f);
+    if (volume) {
+        glass_weight_ = (1.0f - metallic_) * transmission_;
+        transmission_ = 0.0f;
+    }
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
+    if (volume)
+        glass_ = DielectricInterface(wo_, p.relative_ior, alpha_, delta_, specular_weight_,
+                                     p.specular_color, base_color_);
 
     const float c = wo_.z;
     float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
@@ -82,24 +92,26 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
     const float lost = std::max(0.0f, 1.0f - single);
     const float under =
-        (1.0f - metallic_) *
+        dielectric_weight_ *
         std::max(0.0f, 1.0f - specular_weight_ * max_component(dielectric_fresnel(c)) -
                            max_component(multiple_dielectric_) * lost) *
         average(base_color_);
     const float spec =
-        single * average((1.0f - metallic_) * specular_weight_ * dielectric_fresnel(c) +
+        single * average(dielectric_weight_ * specular_weight_ * dielectric_fresnel(c) +
                          metallic_ * metal_fresnel(c));
     const float multiple =
-        lost * average((1.0f - metallic_) * multiple_dielectric_ + metallic_ * multiple_metal_);
+        lost * average(dielectric_weight_ * multiple_dielectric_ + metallic_ * multiple_metal_);
     const float diffuse = under * (1.0f - transmission_);
     const float transmitted = under * transmission_;
-    const float total = spec + multiple + diffuse + transmitted;
+    const float glass = glass_weight_ * glass_.albedo_estimate();
+    const float total = spec + multiple + diffuse + transmitted + glass;
     if (!(total > 0.0f)) return;
     albedo_estimate_ = total;
     p_specular_ = spec / total;
     p_multiple_ = multiple / total;
     p_diffuse_ = diffuse / total;
     p_transmission_ = transmitted / total;
+    p_glass_ = glass / total;
 }
 
 glm::vec3 MetalRoughBsdf::iridescent_fresnel(const glm::vec3& f0, float c) const {
@@ -120,11 +132,13 @@ float MetalRoughBsdf::under_weight(float c, float ms) const {
     // wo and wi symmetrically, so the BSDF stays reciprocal.
     const float layer = specular_weight_ * max_component(dielectric_fresnel(c)) +
                         max_component(multiple_dielectric_) * ms;
-    return (1.0f - metallic_) * std::max(0.0f, 1.0f - layer);
+    return dielectric_weight_ * std::max(0.0f, 1.0f - layer);
 }
 
 glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
+    const glm::vec3 glass = refracts() ? glass_weight_ * glass_.eval(wi) : glm::vec3(0.0f);
+    if (!reflected && refracts()) return glass;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);  // On wo's side.
     if (!(wr.z > 0.0f)) return glm::vec3(0.0f);
     const glm::vec3 h = glm::normalize(wo_ + wr);
@@ -139,15 +153,17 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     if (!reflected) return under * transmission_ * base_color_ * ggx;
     const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);
     const glm::vec3 single =
-        ((1.0f - metallic_) * specular_weight_ * fr + metallic_ * metal_fresnel(c)) * ggx;
+        (dielectric_weight_ * specular_weight_ * fr + metallic_ * metal_fresnel(c)) * ggx;
     const glm::vec3 multiple =
-        ((1.0f - metallic_) * multiple_dielectric_ + metallic_ * multiple_metal_) *
+        (dielectric_weight_ * multiple_dielectric_ + metallic_ * multiple_metal_) *
         (ms * wr.z / pi);
-    return diffuse + single + multiple;
+    return diffuse + single + multiple + glass;
 }
 
 float MetalRoughBsdf::pdf_local(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
+    const float glass = refracts() ? p_glass_ * glass_.pdf(wi) : 0.0f;
+    if (!reflected && refracts()) return glass;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);
     if (!(wr.z > 0.0f)) return 0.0f;
     float pdf = reflected ? (p_diffuse_ + p_multiple_) * wr.z / pi : 0.0f;  // Cosine lobes.
@@ -157,13 +173,22 @@ float MetalRoughBsdf::pdf_local(const glm::vec3& wi) const {
         const float lobe = ggx::pdf_visible_normal(wo_, h, alpha_) / (4.0f * glm::dot(wo_, h));
         pdf += (reflected ? p_specular_ : p_transmission_) * lobe;
     }
-    return pdf;
+    return pdf + glass;
 }
 
 std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) const {
     if (is_black()) return std::nullopt;
     glm::vec3 wi;
-    if (u_lobe < p_diffuse_ + p_multiple_) {
+    if (p_glass_ > 0.0f && u_lobe >= 1.0f - p_glass_) {
+        // The glass reuses what is left of u_lobe to choose between reflection and refraction.
+        const float u_glass = std::min((u_lobe - (1.0f - p_glass_)) / p_glass_, 0x1.fffffep-1f);
+        const std::optional<BsdfSample> bs = glass_.sample(u_glass, u);
+        if (!bs) return std::nullopt;
+        if (bs->delta)
+            return BsdfSample{frame_.to_world(bs->wi), bs->weight * (glass_weight_ / p_glass_),
+                              p_glass_ * bs->pdf, true};
+        wi = bs->wi;
+    } else if (u_lobe < p_diffuse_ + p_multiple_) {
         wi = sample_cosine_hemisphere(u);  // Diffuse or multiple scattering: both cosine lobes.
     } else {
         // The probabilities may sum to just under 1: a lobe that does not exist is never picked.
@@ -184,7 +209,7 @@ std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) cons
             } else {
                 wi = {-wo_.x, -wo_.y, wo_.z};
                 p = p_specular_;
-                weight = (1.0f - metallic_) * specular_weight_ * fr + metallic_ * metal_fresnel(c);
+                weight = dielectric_weight_ * specular_weight_ * fr + metallic_ * metal_fresnel(c);
             }
             return BsdfSample{frame_.to_world(wi), weight / p, p, true};
         }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "render/bsdf_sample.h"
+#include "render/dielectric.h"
 #include "render/fresnel.h"
 #include "render/material_eval.h"
 #include "render/sampling.h"
@@ -29,7 +30,11 @@ namespace glint {
 /// Roughness near 0 becomes a delta (mirror) lobe. KHR_materials_anisotropy stretches the GGX
 /// lobes along its direction (the frame's +X), widening alpha there to mix(alpha, 1, s^2).
 /// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
-/// other side without bending, spread by the GGX lobe mirrored through the surface.
+/// other side without bending, spread by the GGX lobe mirrored through the surface. A volume
+/// (KHR_materials_volume) refracts instead: its dielectric is then
+///   mix(specular over diffuse, DielectricInterface, transmission),
+/// the glass reflecting and refracting by the exact Fresnel term of ShadingParams::relative_ior
+/// (as Cycles' Principled BSDF and Blender's glTF importer read the same material).
 class MetalRoughBsdf {
   public:
     /// `normal` is the shading normal turned to the side wo is on; wo points away from the
@@ -51,8 +56,10 @@ class MetalRoughBsdf {
     bool only_delta_lobes() const { return p_diffuse_ == 0.0f && delta_; }
     /// Whether the BSDF reflects or transmits anything at all.
     bool is_black() const {
-        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ == 0.0f;
+        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ + p_glass_ == 0.0f;
     }
+    /// Whether a direction below the surface crosses into (or out of) a volume, refracted.
+    bool refracts() const { return glass_weight_ > 0.0f; }
     /// An estimate of the directional albedo seen from wo (exact for the multiple-scattering
     /// lobe), by which the lobes are chosen; layers above use it to choose between themselves.
     float albedo_estimate() const { return albedo_estimate_; }
@@ -78,6 +85,10 @@ class MetalRoughBsdf {
     glm::vec3 wo_;  ///< Local.
     glm::vec3 base_color_;
     float metallic_, transmission_, specular_weight_;
+    /// The weights of the opaque dielectric (specular over diffuse) and of the glass lobe: 1 -
+    /// metallic and 0 unless the material is a volume, which gives the glass its transmission.
+    float dielectric_weight_, glass_weight_ = 0.0f;
+    DielectricInterface glass_;
     glm::vec3 dielectric_f0_;
     glm::vec2 alpha_;  ///< GGX widths along the frame's +X and +Y (equal unless anisotropic).
     bool delta_;       ///< The GGX lobes are mirrors.
@@ -86,8 +97,10 @@ class MetalRoughBsdf {
     /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the
     /// specular weight.
     glm::vec3 multiple_dielectric_{0.0f}, multiple_metal_{0.0f};
-    /// Lobe probabilities (diffuse, multiple scattering, GGX reflection, GGX transmission).
-    float p_diffuse_ = 0.0f, p_multiple_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f;
+    /// Lobe probabilities (diffuse, multiple scattering, GGX reflection, thin GGX transmission,
+    /// glass).
+    float p_diffuse_ = 0.0f, p_multiple_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f,
+          p_glass_ = 0.0f;
     float albedo_estimate_ = 0.0f;
 };
 

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "geometry/ray_offset.h"
 #include "render/bsdf.h"
 #include "render/material_eval.h"
+#include "render/media.h"
 #include "render/punctual_light.h"
 #include "render/sampling.h"
 #include "render/surface.h"
@@ -32,6 +34,9 @@ struct Vertex {
     glm::vec3 ng;  ///< Geometric normal on the side the ray arrived from.
     glm::vec3 ns;  ///< Shading normal on the same side.
     const Bsdf& bsdf;
+    /// The absorption of the media on the ray's side of the surface and across it.
+    const glm::vec3& absorption_above;
+    const glm::vec3& absorption_below;
 
     /// wi leaves on the same side of both normals, so shading normals cannot leak light through
     /// the geometry.
@@ -45,6 +50,11 @@ struct Vertex {
         return glm::dot(ng, wi) > 0.0f
                    ? offset_ray_origin(s.shading_position, s.position_error, ng, wi)
                    : offset_ray_origin(s.position, s.position_error, ng, wi);
+    }
+    /// What the medium towards wi lets through over `distance` (Beer-Lambert).
+    glm::vec3 transmittance(const glm::vec3& wi, float distance) const {
+        return beer_lambert(glm::dot(ng, wi) > 0.0f ? absorption_above : absorption_below,
+                            distance);
     }
 };
 
@@ -74,7 +84,8 @@ glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, cons
     if (tracer.occluded(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng))
         return glm::vec3(0.0f);
     const float pdf_light = ls.pdf_area * d2 / cos_light;
-    return f * le * (power_heuristic(pdf_light, v.bsdf.pdf(wi)) / pdf_light);
+    return f * le * v.transmittance(wi, d) *
+           (power_heuristic(pdf_light, v.bsdf.pdf(wi)) / pdf_light);
 }
 
 /// Light from every punctual light (delta lights: no MIS, BSDF sampling can never hit them).
@@ -87,7 +98,7 @@ glm::vec3 sample_punctual_lights(const Tracer& tracer, const Vertex& v, Rng& rng
         if (f == glm::vec3(0.0f)) continue;
         ++rays;
         if (!tracer.occluded(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng))
-            sum += f * ls->irradiance;
+            sum += f * ls->irradiance * v.transmittance(ls->wi, ls->distance);
     }
     return sum;
 }
@@ -101,8 +112,10 @@ glm::vec3 sample_environment(const Tracer& tracer, const Environment& env, const
     const glm::vec3 f = v.bsdf.eval(es.wi);
     if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
     ++rays;
+    const glm::vec3 through = v.transmittance(es.wi, std::numeric_limits<float>::infinity());
+    if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
     if (tracer.occluded(Ray{v.origin_towards(es.wi), es.wi}, &rng)) return glm::vec3(0.0f);
-    return f * es.radiance * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
+    return f * es.radiance * through * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
 }
 
 /// The sampler dimensions a bounce uses, 1D and 2D alike: 1D light choice, lobe choice and
@@ -118,6 +131,11 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
     Ray ray = camera_ray;
     RayCone cone = options_.camera_cone;
     glm::vec3 beta(1.0f);
+    // The product of the eta^2 factors refraction has divided beta by: Russian roulette judges
+    // beta without them, so that a path does not die inside glass for the radiance it will get
+    // back on leaving.
+    float eta_scale = 1.0f;
+    MediumStack media;         // The volumes the path is inside.
     float pdf_bsdf = 0.0f;     // Solid-angle pdf of the last BSDF sample.
     bool delta_bounce = true;  // The last bounce could not have been light-sampled (or none yet).
     float env_scale = 1.0f;    // The direct integrator's ambient occlusion, once known.
@@ -127,6 +145,14 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         const uint32_t dim = uint32_t(depth) * dimensions_per_bounce;
         ++out.rays;
         const std::optional<Hit> hit = tracer_.closest(ray, depth == 0, &rng);
+        if (!media.empty()) {
+            // Absorption along the segment; none of the environment's light gets through a
+            // medium without end (a volume whose mesh is not closed).
+            const float distance =
+                hit ? hit->t * glm::length(ray.dir) : std::numeric_limits<float>::infinity();
+            beta *= beer_lambert(media.absorption(), distance);
+            if (beta == glm::vec3(0.0f)) break;
+        }
         if (!hit) {
             if (!environment_.is_black()) {
                 const float weight =
@@ -137,7 +163,14 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
             break;
         }
         const SurfacePoint s = surface_at(scene, ray, *hit);
-        const ShadingParams params = shading_params(scene, s, cone.width_at(hit->t));
+        ShadingParams params = shading_params(scene, s, cone.width_at(hit->t));
+        // A volume's surface leads into or out of its medium, refracting by the ratio of the
+        // indices on its two sides.
+        const bool volume = !params.thin_walled && params.transmission > 0.0f;
+        const Material& material = scene.materials[s.material];
+        const MediumStack across =
+            volume ? media.crossed(s.material, material, s.front_face) : media;
+        if (volume) params.relative_ior = media.relative_ior(across, material, s.front_face);
         const auto [ng, ns] = facing_normals(s, params.normal, ray);
         if (depth == 0) {
             out.hit = true;
@@ -172,7 +205,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         const Bsdf bsdf = bsdf_at(s, params, ns, ray);
         if (depth == 0) out.albedo = bsdf.albedo(params.base_color);
         if (bsdf.is_black()) break;
-        const Vertex v{s, ng, ns, bsdf};
+        const Vertex v{s, ng, ns, bsdf, media.absorption(), across.absorption()};
         if (!bsdf.only_delta_lobes()) {
             glm::vec3 direct = sample_punctual_lights(tracer_, v, rng, out.rays);
             if (!area_lights_.empty())
@@ -191,12 +224,17 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
             bsdf.sample(sampler.get_1d(dim + 1), sampler.get_2d(dim + 2));
         if (!bs || !v.consistent(bs->wi)) break;
         beta *= bs->weight;
+        if (volume && glm::dot(ng, bs->wi) < 0.0f) {
+            media = across;
+            eta_scale *= params.relative_ior * params.relative_ior;
+        }
         pdf_bsdf = bs->pdf;
         delta_bounce = bs->delta;
         cone.width = cone.width_at(hit->t);  // The footprint here, before the cone widens.
         if (!delta_bounce) cone.spread = std::max(cone.spread, scattered_cone_spread);
         if (depth + 1 >= rr_depth) {
-            const float survive = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
+            const glm::vec3 judged = beta * eta_scale;
+            const float survive = std::min(0.95f, std::max(judged.r, std::max(judged.g, judged.b)));
             if (!(sampler.get_1d(dim + 2) < survive)) break;
             beta /= survive;
         }

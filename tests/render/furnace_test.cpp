@@ -149,5 +149,52 @@ TEST(Furnace, ErrorFallsAtLeastAsOneOverTheSquareRootOfTheSampleCount) {
     }
 }
 
+Material glass(float roughness, float ior) {
+    Material m;
+    m.metallic_factor = 0.0f;
+    m.roughness_factor = roughness;
+    m.transmission_factor = 1.0f;
+    m.thickness_factor = 1.0f;  // A volume: rays refract into the sphere and out again.
+    m.ior = ior;
+    return m;
+}
+
+TEST(Furnace, SmoothGlassSphereIsAsBrightAsTheSky) {
+    // Reflection and refraction split the light by the exact Fresnel term at every crossing;
+    // inside, total internal reflection keeps what cannot leave. Nothing is absorbed, so every
+    // pixel converges to the sky's 1, whatever the path (the eta^2 of entering and of leaving
+    // cancel).
+    const Stats s = stats(furnace(glass(0.0f, 1.5f), 64));
+    std::printf("smooth glass: mean %.4f, min %.4f, max %.4f\n", s.mean, s.min, s.max);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_GT(s.min, 0.8);
+    EXPECT_LT(s.max, 1.2);
+}
+
+TEST(Furnace, AbsorbingVolumeFollowsBeerLambert) {
+    // An index-matched (ior 1) smooth volume neither reflects nor bends light, so each camera
+    // ray crosses the sphere along its chord, 2 sqrt(1 - r^2), and comes out darkened by
+    // exp(-sigma chord) per channel, sigma = -ln(attenuationColor) / attenuationDistance.
+    Material m = glass(0.0f, 1.0f);
+    m.attenuation_color = {0.5f, 0.8f, 1.0f};
+    m.attenuation_distance = 1.5f;
+    const int size = 16;
+    const Film film = furnace(m, 1, size);
+    const float pixel = 2.0f * 0.65f / float(size);
+    for (int y = 0; y < size; y += 3)
+        for (int x = 0; x < size; x += 3) {
+            const float px = (float(x) + 0.5f) * pixel - 0.65f,
+                        py = 0.65f - (float(y) + 0.5f) * pixel;
+            const float chord = 2.0f * std::sqrt(1.0f - px * px - py * py);
+            for (int c = 0; c < 3; ++c) {
+                const float expected = std::exp(std::log(m.attenuation_color[c]) * chord / 1.5f);
+                // One sample per pixel goes through its centre (pixel_sample_offset(0)); the
+                // tessellated sphere's chords are a little shorter than the round one's.
+                EXPECT_NEAR(film.at(x, y).rgb[c], expected, 1e-3f * expected)
+                    << x << "," << y << " channel " << c;
+            }
+        }
+}
+
 }  // namespace
 }  // namespace glint

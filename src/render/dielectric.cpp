@@ -1,0 +1,127 @@
+#include "render/dielectric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "render/fresnel.h"
+#include "render/microfacet.h"
+
+namespace glint {
+namespace {
+
+float average(const glm::vec3& v) {
+    return (v.x + v.y + v.z) / 3.0f;
+}
+
+/// The microfacet normal that takes wo to wi, on wo's side: the half vector for reflection, the
+/// generalized half vector eta wi + wo (Walter et al., eq. 16) for refraction. None when wi is
+/// not reachable from wo through any facet seen from its front.
+std::optional<glm::vec3> facet_normal(const glm::vec3& wo, const glm::vec3& wi, float eta) {
+    const bool reflect = wi.z > 0.0f;
+    glm::vec3 h = reflect ? wo + wi : eta * wi + wo;
+    const float len2 = glm::dot(h, h);
+    if (!(len2 > 0.0f)) return std::nullopt;
+    h /= std::sqrt(len2);
+    if (h.z < 0.0f) h = -h;
+    const float cos_oh = glm::dot(wo, h), cos_ih = glm::dot(wi, h);
+    if (!(cos_oh > 0.0f) || (reflect ? !(cos_ih > 0.0f) : !(cos_ih < 0.0f))) return std::nullopt;
+    return h;
+}
+
+}  // namespace
+
+std::optional<glm::vec3> refract(const glm::vec3& w, const glm::vec3& h, float eta) {
+    const float cos_i = glm::dot(w, h);
+    const float sin2_t = (1.0f - cos_i * cos_i) / (eta * eta);
+    if (sin2_t >= 1.0f) return std::nullopt;
+    const float cos_t = std::sqrt(1.0f - sin2_t);
+    return -w / eta + (cos_i / eta - cos_t) * h;
+}
+
+DielectricInterface::DielectricInterface(const glm::vec3& wo, float eta, glm::vec2 alpha,
+                                         bool smooth, float specular,
+                                         const glm::vec3& specular_color,
+                                         const glm::vec3& base_color)
+    : wo_(wo),
+      eta_(eta),
+      alpha_(alpha),
+      // Between equal indices every microfacet passes light straight on: a delta however rough.
+      smooth_(smooth || std::abs(eta - 1.0f) < 1e-3f),
+      specular_(std::clamp(specular, 0.0f, 1.0f)),
+      specular_color_(glm::clamp(specular_color, 0.0f, 1.0f)),
+      base_color_(glm::clamp(base_color, 0.0f, 1.0f)) {
+    const Split s = split(wo_.z);
+    albedo_estimate_ = average(s.reflected) + average(s.transmitted);
+}
+
+DielectricInterface::Split DielectricInterface::split(float cos_oh) const {
+    const float f = fresnel_dielectric(cos_oh, eta_);
+    Split s;
+    s.reflected = specular_ * f * specular_color_;
+    // F = 1 exactly only where no refracted direction exists (or at grazing incidence).
+    s.transmitted = f < 1.0f ? (1.0f - specular_ * f) * base_color_ : glm::vec3(0.0f);
+    const float r = average(s.reflected), t = average(s.transmitted);
+    s.p_reflect = r + t > 0.0f ? r / (r + t) : 1.0f;
+    return s;
+}
+
+glm::vec3 DielectricInterface::eval(const glm::vec3& wi) const {
+    if (smooth_ || wi.z == 0.0f) return glm::vec3(0.0f);
+    const std::optional<glm::vec3> h = facet_normal(wo_, wi, eta_);
+    if (!h) return glm::vec3(0.0f);
+    const float cos_oh = glm::dot(wo_, *h);
+    const Split s = split(cos_oh);
+    const float dg = ggx::distribution(*h, alpha_) * ggx::masking_shadowing(wo_, wi, alpha_);
+    if (wi.z > 0.0f) return s.reflected * (dg / (4.0f * wo_.z));
+    // Walter et al. eq. 21 times |cos theta_i|, with the radiance's 1 / eta^2.
+    const float cos_ih = glm::dot(wi, *h);
+    const float denom = eta_ * cos_ih + cos_oh;
+    return s.transmitted * (dg * std::abs(cos_ih) * cos_oh / (wo_.z * denom * denom));
+}
+
+float DielectricInterface::pdf(const glm::vec3& wi) const {
+    if (smooth_ || wi.z == 0.0f) return 0.0f;
+    const std::optional<glm::vec3> h = facet_normal(wo_, wi, eta_);
+    if (!h) return 0.0f;
+    const float cos_oh = glm::dot(wo_, *h);
+    const Split s = split(cos_oh);
+    const float facet = ggx::pdf_visible_normal(wo_, *h, alpha_);
+    if (wi.z > 0.0f) return s.p_reflect * facet / (4.0f * cos_oh);
+    // The Jacobian from facet normals to refracted directions (Walter et al. eq. 17).
+    const float cos_ih = glm::dot(wi, *h);
+    const float denom = eta_ * cos_ih + cos_oh;
+    return (1.0f - s.p_reflect) * facet * eta_ * eta_ * std::abs(cos_ih) / (denom * denom);
+}
+
+std::optional<BsdfSample> DielectricInterface::sample(float u_lobe, glm::vec2 u) const {
+    if (smooth_) {
+        const Split s = split(wo_.z);
+        if (u_lobe < s.p_reflect) {
+            if (s.reflected == glm::vec3(0.0f)) return std::nullopt;
+            return BsdfSample{
+                {-wo_.x, -wo_.y, wo_.z}, s.reflected / s.p_reflect, s.p_reflect, true};
+        }
+        const std::optional<glm::vec3> wi = refract(wo_, {0.0f, 0.0f, 1.0f}, eta_);
+        if (!wi || s.transmitted == glm::vec3(0.0f)) return std::nullopt;
+        const float p = 1.0f - s.p_reflect;
+        return BsdfSample{*wi, s.transmitted / (eta_ * eta_ * p), p, true};
+    }
+    const glm::vec3 h = ggx::sample_visible_normal(wo_, alpha_, u);
+    const float cos_oh = glm::dot(wo_, h);
+    if (!(cos_oh > 0.0f)) return std::nullopt;
+    glm::vec3 wi;
+    if (u_lobe < split(cos_oh).p_reflect) {
+        wi = 2.0f * cos_oh * h - wo_;
+        if (!(wi.z > 0.0f)) return std::nullopt;
+    } else {
+        const std::optional<glm::vec3> t = refract(wo_, h, eta_);
+        if (!t || !(t->z < 0.0f)) return std::nullopt;
+        wi = *t;
+    }
+    const float p = pdf(wi);
+    if (!(p > 0.0f)) return std::nullopt;
+    return BsdfSample{wi, eval(wi) / p, p, false};
+}
+
+}  // namespace glint

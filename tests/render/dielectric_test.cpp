@@ -1,0 +1,239 @@
+// The glass lobe of volumes: the exact Fresnel term, Snell's law, total internal reflection, the
+// rough dielectric's sampling against its density and value, and its reciprocity.
+#include "render/dielectric.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "bsdf_test_helpers.h"
+#include "render/fresnel.h"
+#include "render/media.h"
+
+namespace glint {
+namespace {
+
+TEST(Fresnel, DielectricMatchesKnownValues) {
+    EXPECT_NEAR(fresnel_dielectric(1.0f, 1.5f), 0.04f, 1e-6f);  // ((1.5 - 1) / 2.5)^2.
+    EXPECT_NEAR(fresnel_dielectric(1.0f, 1.0f / 1.5f), 0.04f, 1e-6f);
+    // At Brewster's angle, tan(theta) = eta, only the perpendicular polarization reflects:
+    // R = 0.5 ((cos_i - eta cos_t) / (cos_i + eta cos_t))^2.
+    const double theta = std::atan(1.5), t = std::asin(std::sin(theta) / 1.5);
+    const double rs = (std::cos(theta) - 1.5 * std::cos(t)) / (std::cos(theta) + 1.5 * std::cos(t));
+    EXPECT_NEAR(fresnel_dielectric(float(std::cos(theta)), 1.5f), 0.5 * rs * rs, 1e-6);
+    // Total internal reflection beyond the critical angle asin(1 / 1.5) = 41.8 degrees.
+    EXPECT_EQ(fresnel_dielectric(std::cos(0.75f), 1.0f / 1.5f), 1.0f);
+    EXPECT_LT(fresnel_dielectric(std::cos(0.72f), 1.0f / 1.5f), 1.0f);
+    EXPECT_EQ(fresnel_dielectric(0.0f, 1.5f), 1.0f);  // Grazing.
+}
+
+TEST(Refract, FollowsSnellsLaw) {
+    for (float eta : {1.33f, 1.5f, 2.4f, 1.0f / 1.5f})
+        for (float c : {1.0f, 0.8f, 0.5f, 0.2f}) {
+            const glm::vec3 w = direction(c);
+            const std::optional<glm::vec3> t = refract(w, {0, 0, 1}, eta);
+            const float sin_i = std::sqrt(1.0f - c * c);
+            if (sin_i / eta >= 1.0f) {
+                EXPECT_FALSE(t) << "eta " << eta << " cos " << c;
+                continue;
+            }
+            ASSERT_TRUE(t);
+            EXPECT_NEAR(glm::length(*t), 1.0f, 1e-6f);
+            EXPECT_LT(t->z, 0.0f);
+            EXPECT_NEAR(std::sqrt(1.0f - t->z * t->z), sin_i / eta, 1e-5f);
+            // In the plane of incidence, on the far side of the normal.
+            EXPECT_NEAR(t->x * w.y - t->y * w.x, 0.0f, 1e-6f);
+            EXPECT_LE(t->x * w.x + t->y * w.y, 0.0f);
+        }
+}
+
+TEST(DielectricInterface, SmoothGlassSplitsByTheExactFresnelTerm) {
+    const glm::vec3 wo = direction(0.6f);
+    const float f = fresnel_dielectric(0.6f, 1.5f);
+    const DielectricInterface glass(wo, 1.5f, glm::vec2(0.0f), true, 1.0f, glm::vec3(1.0f),
+                                    glm::vec3(1.0f));
+    const auto r = glass.sample(0.5f * f, {0.3f, 0.3f});  // Below F: reflection.
+    ASSERT_TRUE(r);
+    EXPECT_TRUE(r->delta);
+    EXPECT_NEAR(r->pdf, f, 1e-6f);
+    EXPECT_NEAR(r->weight.g * r->pdf, f, 1e-6f);
+    EXPECT_NEAR(r->wi.z, wo.z, 1e-6f);
+    const auto t = glass.sample(0.5f + 0.5f * f, {0.3f, 0.3f});
+    ASSERT_TRUE(t);
+    EXPECT_TRUE(t->delta);
+    EXPECT_NEAR(t->pdf, 1.0f - f, 1e-6f);
+    // The radiance entering a denser medium is concentrated by eta^2 into a narrower cone.
+    EXPECT_NEAR(t->weight.g * t->pdf, (1.0f - f) / (1.5f * 1.5f), 1e-6f);
+    EXPECT_NEAR(glm::length(*refract(wo, {0, 0, 1}, 1.5f) - t->wi), 0.0f, 1e-6f);
+}
+
+TEST(DielectricInterface, TotalInternalReflectionReflectsEverything) {
+    const DielectricInterface glass(direction(0.3f), 1.0f / 1.5f, glm::vec2(0.0f), true, 1.0f,
+                                    glm::vec3(1.0f), glm::vec3(1.0f));
+    for (float u : {0.0f, 0.5f, 0.999f}) {
+        const auto s = glass.sample(u, {0.5f, 0.5f});
+        ASSERT_TRUE(s);
+        EXPECT_GT(s->wi.z, 0.0f);
+        EXPECT_NEAR(s->weight.r, 1.0f, 1e-6f);
+    }
+}
+
+TEST(DielectricInterface, TintsReflectionBySpecularAndTransmissionByBaseColour) {
+    const glm::vec3 wo = direction(0.8f);
+    const float f = fresnel_dielectric(0.8f, 1.5f);
+    const DielectricInterface glass(wo, 1.5f, glm::vec2(0.0f), true, 0.5f, {1.0f, 0.5f, 0.0f},
+                                    {0.2f, 0.4f, 0.8f});
+    const glm::vec3 reflected = 0.5f * f * glm::vec3(1.0f, 0.5f, 0.0f);
+    const glm::vec3 transmitted = (1.0f - 0.5f * f) * glm::vec3(0.2f, 0.4f, 0.8f);
+    const float p =
+        (reflected.x + reflected.y + reflected.z) /
+        (reflected.x + reflected.y + reflected.z + transmitted.x + transmitted.y + transmitted.z);
+    const auto r = glass.sample(0.0f, {0.5f, 0.5f});
+    const auto t = glass.sample(0.9999f, {0.5f, 0.5f});
+    ASSERT_TRUE(r && t);
+    EXPECT_NEAR(r->pdf, p, 1e-6f);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(r->weight[k] * r->pdf, reflected[k], 1e-6f);
+        EXPECT_NEAR(t->weight[k] * t->pdf * 2.25f, transmitted[k], 1e-6f);
+    }
+}
+
+ShadingParams glass_params(float roughness, float relative_ior) {
+    ShadingParams p;
+    p.metallic = 0.0f;
+    p.roughness = roughness;
+    p.transmission = 1.0f;
+    p.thin_walled = false;
+    p.relative_ior = relative_ior;
+    return p;
+}
+
+/// The integrals of pdf() and of eval() over the sphere by the midpoint rule on a fine
+/// (cos theta, phi) grid: deterministic, where uniform Monte Carlo is too noisy for the narrow
+/// refracted lobes.
+struct GridIntegral {
+    double pdf = 0.0;
+    glm::dvec3 eval{0.0};
+};
+GridIntegral grid_integral(const Bsdf& bsdf, int n = 700) {
+    GridIntegral g;
+    const double cell = (2.0 / n) * (M_PI / n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < 2 * n; ++j) {
+            const double z = -1.0 + 2.0 * (i + 0.5) / n, phi = M_PI * (j + 0.5) / n;
+            const double r = std::sqrt(1.0 - z * z);
+            const glm::vec3 w(float(r * std::cos(phi)), float(r * std::sin(phi)), float(z));
+            g.pdf += bsdf.pdf(w) * cell;
+            g.eval += glm::dvec3(bsdf.eval(w)) * cell;
+        }
+    return g;
+}
+
+TEST(DielectricInterface, RoughGlassSamplesWhatItEvaluates) {
+    // From outside (eta 1.5, 1.33) and from inside (1 / 1.5, where the eta^2 of radiance
+    // leaving the denser medium lets the albedo exceed 1, and total internal reflection takes
+    // over at grazing angles), at several roughnesses and angles, through the material's BSDF:
+    // the mean sample weight is the integral of eval(), and pdf() integrates to the fraction of
+    // samples drawn.
+    const glm::vec3 n(0.0f, 0.0f, 1.0f);
+    for (float eta : {1.5f, 1.0f / 1.5f, 1.33f})
+        for (float roughness : {0.3f, 1.0f})
+            for (float c : {0.9f, 0.2f}) {
+                SCOPED_TRACE(testing::Message()
+                             << "eta " << eta << " roughness " << roughness << " cos " << c);
+                const Bsdf bsdf(glass_params(roughness, eta), n, direction(c));
+                const GridIntegral g = grid_integral(bsdf);
+                const Albedo a = albedo(bsdf, 100000);
+                EXPECT_NEAR(g.pdf, a.accepted, 0.01);
+                EXPECT_NEAR(a.sampled.g, g.eval.g, 0.015 * g.eval.g);
+                EXPECT_LE(a.sampled.g, eta < 1.0f ? 1.0f / (eta * eta) : 1.0f);
+            }
+}
+
+TEST(DielectricInterface, RoughGlassIsReciprocalUpToTheSquaredIndices) {
+    // For radiance, f(wo, wi) / eta_o^2 = f(wi, wo) / eta_i^2 with eta_o, eta_i the indices on
+    // each direction's side (Veach 1997, 5.2). The interface seen from inside is the one seen
+    // from outside turned over: (x, y, z) -> (x, -y, -z).
+    const auto turn = [](const glm::vec3& w) { return glm::vec3(w.x, -w.y, -w.z); };
+    const float eta = 1.5f;
+    for (float roughness : {0.3f, 0.8f})
+        for (float co : {0.9f, 0.4f})
+            for (float ci : {0.8f, 0.6f}) {
+                const glm::vec3 wo = direction(co, 0.2f);
+                const glm::vec3 wi = -direction(ci, 0.6f);  // Below, near the refracted wo.
+                const float alpha = roughness * roughness;
+                const DielectricInterface outside(wo, eta, glm::vec2(alpha), false, 1.0f,
+                                                  glm::vec3(1.0f), glm::vec3(1.0f));
+                const DielectricInterface inside(turn(wi), 1.0f / eta, glm::vec2(alpha), false,
+                                                 1.0f, glm::vec3(1.0f), glm::vec3(1.0f));
+                const float f_out = outside.eval(wi).g / std::abs(wi.z);
+                const float f_in = inside.eval(turn(wo)).g / std::abs(wo.z);
+                ASSERT_GT(f_out, 0.0f);
+                EXPECT_NEAR(f_out * eta * eta, f_in, 1e-4f * f_in)
+                    << "roughness " << roughness << " cos " << co << " " << ci;
+            }
+}
+
+TEST(DielectricInterface, EqualIndicesPassLightStraightOnHoweverRough) {
+    const glm::vec3 wo = direction(0.7f);
+    const DielectricInterface matched(wo, 1.0f, glm::vec2(0.5f), false, 1.0f, glm::vec3(1.0f),
+                                      glm::vec3(1.0f));
+    EXPECT_TRUE(matched.smooth());
+    const auto s = matched.sample(0.5f, {0.2f, 0.7f});
+    ASSERT_TRUE(s);
+    EXPECT_NEAR(glm::length(s->wi + wo), 0.0f, 1e-6f);
+    EXPECT_NEAR(s->weight.g * s->pdf, 1.0f, 1e-6f);
+}
+
+TEST(MediumStack, TracksNestedVolumesAndTheirIndices) {
+    Material glass, water;
+    glass.ior = 1.5f;
+    water.ior = 1.33f;
+    water.attenuation_distance = 2.0f;
+    water.attenuation_color = {0.5f, 1.0f, 0.25f};
+    const MediumStack air;
+    EXPECT_EQ(air.ior(), 1.0f);
+    const MediumStack in_glass = air.crossed(0, glass, true);
+    EXPECT_FLOAT_EQ(air.relative_ior(in_glass, glass, true), 1.5f);
+    const MediumStack in_water = in_glass.crossed(1, water, true);
+    EXPECT_FLOAT_EQ(in_glass.relative_ior(in_water, water, true), 1.33f / 1.5f);
+    EXPECT_NEAR(in_water.absorption().r, std::log(2.0f) / 2.0f, 1e-6f);
+    EXPECT_EQ(in_water.absorption().g, 0.0f);
+    EXPECT_NEAR(in_water.absorption().b, std::log(4.0f) / 2.0f, 1e-6f);
+    // Leaving the water returns to the glass, leaving the glass to air.
+    const MediumStack back = in_water.crossed(1, water, false);
+    EXPECT_FLOAT_EQ(in_water.relative_ior(back, water, false), 1.5f / 1.33f);
+    EXPECT_EQ(back.absorption(), glm::vec3(0.0f));
+    const MediumStack out = back.crossed(0, glass, false);
+    EXPECT_TRUE(out.empty());
+    EXPECT_FLOAT_EQ(back.relative_ior(out, glass, false), 1.0f / 1.5f);
+    // Leaving a volume the path was never in: taken to have been inside it.
+    const MediumStack still = air.crossed(0, glass, false);
+    EXPECT_TRUE(still.empty());
+    EXPECT_FLOAT_EQ(air.relative_ior(still, glass, false), 1.0f / 1.5f);
+}
+
+TEST(MediumStack, ForgetsTheOutermostVolumeWhenFull) {
+    Material m[MediumStack::capacity + 1];
+    MediumStack s;
+    for (int i = 0; i <= MediumStack::capacity; ++i) {
+        m[i].ior = 1.1f + 0.1f * float(i);
+        s = s.crossed(uint32_t(i), m[i], true);
+    }
+    EXPECT_FLOAT_EQ(s.ior(), m[MediumStack::capacity].ior);
+    for (int i = MediumStack::capacity; i >= 1; --i) s = s.crossed(uint32_t(i), m[i], false);
+    EXPECT_TRUE(s.empty());  // Volume 0 was forgotten.
+}
+
+TEST(BeerLambert, AbsorbsExponentiallyPerChannel) {
+    const glm::vec3 t = beer_lambert({std::log(2.0f), 0.0f, 1.0f}, 3.0f);
+    EXPECT_NEAR(t.r, 0.125f, 1e-6f);
+    EXPECT_EQ(t.g, 1.0f);
+    EXPECT_NEAR(t.b, std::exp(-3.0f), 1e-6f);
+    const glm::vec3 forever = beer_lambert({1.0f, 0.0f, 0.0f}, INFINITY);
+    EXPECT_EQ(forever, glm::vec3(0.0f, 1.0f, 1.0f));
+}
+
+}  // namespace
+}  // namespace glint
