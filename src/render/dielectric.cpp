@@ -1,10 +1,12 @@
 #include "render/dielectric.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 
 #include "render/fresnel.h"
+#include "render/lookup_table.h"
 #include "render/microfacet.h"
 
 namespace glint {
@@ -29,7 +31,70 @@ std::optional<glm::vec3> facet_normal(const glm::vec3& wo, const glm::vec3& wi, 
     return h;
 }
 
+/// E(mu, alpha, eta) for eta above 1 (into the denser side) and below (out of it, where total
+/// internal reflection keeps what cannot leave), on grids of table_size over mu, alpha in
+/// [0, 1] and eta in [1, 3] (or its inverse). With visible-normal sampling the weight of a
+/// facet h is exactly F(wo.h) G2 / G1(wo) for the reflected direction plus (1 - F) G2 / G1 for
+/// the refracted one, where each exists; both are averaged over stratified facets.
+struct DielectricAlbedoTables {
+    static constexpr int table_size = 16;
+    static constexpr float max_eta = 3.0f;
+    std::array<LookupTable2D<table_size>, table_size> entering, leaving;
+
+    static float eta_at(int k) { return 1.0f + (max_eta - 1.0f) * float(k) / (table_size - 1); }
+
+    DielectricAlbedoTables() {
+        for (int k = 0; k < table_size; ++k) {
+            fill(entering[std::size_t(k)], eta_at(k));
+            fill(leaving[std::size_t(k)], 1.0f / eta_at(k));
+        }
+    }
+
+    static void fill(LookupTable2D<table_size>& table, float eta) {
+        constexpr int strata = 16;
+        for (int j = 0; j < table_size; ++j) {
+            const float alpha = std::max(1e-3f, table.coordinate(j));
+            for (int i = 0; i < table_size; ++i) {
+                const float mu = std::max(1e-3f, table.coordinate(i));
+                const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+                const float g1 = ggx::masking(wo, alpha);
+                double sum = 0.0;
+                for (int a = 0; a < strata; ++a)
+                    for (int b = 0; b < strata; ++b) {
+                        const glm::vec2 u((float(a) + 0.5f) / strata, (float(b) + 0.5f) / strata);
+                        const glm::vec3 h = ggx::sample_visible_normal(wo, alpha, u);
+                        const float cos_oh = glm::dot(wo, h);
+                        if (!(cos_oh > 0.0f)) continue;
+                        const float f = fresnel_dielectric(cos_oh, eta);
+                        const glm::vec3 wr = 2.0f * cos_oh * h - wo;
+                        if (wr.z > 0.0f) sum += f * ggx::masking_shadowing(wo, wr, alpha) / g1;
+                        const std::optional<glm::vec3> wt = refract(wo, h, eta);
+                        if (wt && wt->z < 0.0f)
+                            sum += (1.0f - f) * ggx::masking_shadowing(wo, *wt, alpha) / g1;
+                    }
+                table(i, j) = float(sum / double(strata * strata));
+            }
+        }
+    }
+
+    float lookup(float mu, float alpha, float eta) const {
+        const bool in = eta >= 1.0f;
+        const auto& side = in ? entering : leaving;
+        const float e = std::clamp(in ? eta : 1.0f / eta, 1.0f, max_eta);
+        const float x = (e - 1.0f) / (max_eta - 1.0f) * float(table_size - 1);
+        const int k = std::min(int(x), table_size - 2);
+        const float fx = x - float(k);
+        return (1.0f - fx) * side[std::size_t(k)].lookup(mu, alpha) +
+               fx * side[std::size_t(k + 1)].lookup(mu, alpha);
+    }
+};
+
 }  // namespace
+
+float dielectric_albedo(float mu, float alpha, float eta) {
+    static const DielectricAlbedoTables tables;  // Immutable once built; thread-safe first use.
+    return tables.lookup(mu, alpha, eta);
+}
 
 std::optional<glm::vec3> refract(const glm::vec3& w, const glm::vec3& h, float eta) {
     const float cos_i = glm::dot(w, h);
@@ -53,6 +118,10 @@ DielectricInterface::DielectricInterface(const glm::vec3& wo, float eta, glm::ve
       base_color_(glm::clamp(base_color, 0.0f, 1.0f)) {
     const Split s = split(wo_.z);
     albedo_estimate_ = average(s.reflected) + average(s.transmitted);
+    if (!smooth_) {
+        const float e = dielectric_albedo(wo_.z, std::sqrt(alpha_.x * alpha_.y), eta_);
+        compensation_ = e > 0.0f ? 1.0f / e : 1.0f;
+    }
 }
 
 DielectricInterface::Split DielectricInterface::split(float cos_oh) const {
@@ -73,11 +142,12 @@ glm::vec3 DielectricInterface::eval(const glm::vec3& wi) const {
     const float cos_oh = glm::dot(wo_, *h);
     const Split s = split(cos_oh);
     const float dg = ggx::distribution(*h, alpha_) * ggx::masking_shadowing(wo_, wi, alpha_);
-    if (wi.z > 0.0f) return s.reflected * (dg / (4.0f * wo_.z));
+    if (wi.z > 0.0f) return s.reflected * (compensation_ * dg / (4.0f * wo_.z));
     // Walter et al. eq. 21 times |cos theta_i|, with the radiance's 1 / eta^2.
     const float cos_ih = glm::dot(wi, *h);
     const float denom = eta_ * cos_ih + cos_oh;
-    return s.transmitted * (dg * std::abs(cos_ih) * cos_oh / (wo_.z * denom * denom));
+    return s.transmitted *
+           (compensation_ * dg * std::abs(cos_ih) * cos_oh / (wo_.z * denom * denom));
 }
 
 float DielectricInterface::pdf(const glm::vec3& wi) const {

@@ -16,8 +16,10 @@ namespace glint {
 ///   reflection   = specular F specular_color                (KHR_materials_specular),
 ///   transmission = (1 - specular F) base_color               (none beyond the critical angle).
 /// The transmitted radiance is divided by eta^2, as radiance is when it crosses into a denser
-/// medium; a path that enters and leaves again gets the factors back. Multiple scattering between
-/// the microfacets is not modelled: very rough glass is a little darker than it should be.
+/// medium; a path that enters and leaves again gets the factors back. The energy that single
+/// scattering loses between microfacets (a third at roughness 1) is given back by scaling both
+/// rough lobes by 1 / E(mu_o), E the interface's own directional albedo (Turquin 2019): white
+/// rough glass then neither loses nor gains energy, at the price of exact reciprocity.
 /// Everything is in the local shading frame: +Z is the normal on wo's side, and eta is the index
 /// of refraction across the surface (below it) over the index on wo's side (above it).
 class DielectricInterface {
@@ -58,8 +60,15 @@ class DielectricInterface {
     bool smooth_ = false;
     float specular_ = 1.0f;
     glm::vec3 specular_color_{1.0f}, base_color_{1.0f};
+    float compensation_ = 1.0f;  ///< 1 / E(mu_o) of the rough interface.
     float albedo_estimate_ = 0.0f;
 };
+
+/// E(mu, alpha, eta): the fraction of light arriving at cos(theta) = mu that a white rough
+/// dielectric interface of GGX width alpha and relative index eta reflects or transmits by
+/// single scattering (transmitted light counted without the 1 / eta^2 of radiance), from a table
+/// over mu, alpha and eta in [1/3, 3] integrated once on first use.
+float dielectric_albedo(float mu, float alpha, float eta);
 
 /// The direction refracted from w (unit, pointing away from the surface on h's side, w.h > 0)
 /// through a surface with normal h, with eta the index across over the index on w's side; none

@@ -147,14 +147,38 @@ TEST(DielectricInterface, RoughGlassSamplesWhatItEvaluates) {
                 const Albedo a = albedo(bsdf, 100000);
                 EXPECT_NEAR(g.pdf, a.accepted, 0.01);
                 EXPECT_NEAR(a.sampled.g, g.eval.g, 0.015 * g.eval.g);
-                EXPECT_LE(a.sampled.g, eta < 1.0f ? 1.0f / (eta * eta) : 1.0f);
+                EXPECT_LE(a.sampled.g, 1.01f * (eta < 1.0f ? 1.0f / (eta * eta) : 1.0f));
+            }
+}
+
+TEST(DielectricInterface, RoughGlassNeitherLosesNorGainsEnergy) {
+    // Counting transmitted light without the eta^2 of radiance, white glass passes on all that
+    // arrives: single scattering alone loses up to a third at roughness 1, and the compensation
+    // gives it back (except where the table's interpolation errs).
+    EXPECT_NEAR(dielectric_albedo(0.7f, 0.0f, 1.5f), 1.0f, 2e-3f);
+    EXPECT_LT(dielectric_albedo(0.2f, 1.0f, 1.5f), 0.85f);
+    EXPECT_LT(dielectric_albedo(0.2f, 1.0f, 1.0f / 1.5f), 0.85f);
+    for (float eta : {1.5f, 1.0f / 1.5f, 2.4f})
+        for (float roughness : {0.4f, 0.7f, 1.0f})
+            for (float c : {0.95f, 0.6f, 0.2f}) {
+                const Bsdf bsdf(glass_params(roughness, eta), {0, 0, 1}, direction(c));
+                Rng rng(3, 1, 4, 1);
+                double energy = 0.0;
+                constexpr int n = 100000;
+                for (int i = 0; i < n; ++i)
+                    if (auto bs =
+                            bsdf.sample(rng.next_float(), {rng.next_float(), rng.next_float()}))
+                        energy += bs->weight.g * (bs->wi.z < 0.0f ? eta * eta : 1.0f) / n;
+                EXPECT_NEAR(energy, 1.0, 0.02)
+                    << "eta " << eta << " roughness " << roughness << " cos " << c;
             }
 }
 
 TEST(DielectricInterface, RoughGlassIsReciprocalUpToTheSquaredIndices) {
     // For radiance, f(wo, wi) / eta_o^2 = f(wi, wo) / eta_i^2 with eta_o, eta_i the indices on
     // each direction's side (Veach 1997, 5.2). The interface seen from inside is the one seen
-    // from outside turned over: (x, y, z) -> (x, -y, -z).
+    // from outside turned over: (x, y, z) -> (x, -y, -z). The energy compensation, 1 / E(mu_o),
+    // is the one factor that is not reciprocal; it is divided out.
     const auto turn = [](const glm::vec3& w) { return glm::vec3(w.x, -w.y, -w.z); };
     const float eta = 1.5f;
     for (float roughness : {0.3f, 0.8f})
@@ -167,8 +191,10 @@ TEST(DielectricInterface, RoughGlassIsReciprocalUpToTheSquaredIndices) {
                                                   glm::vec3(1.0f), glm::vec3(1.0f));
                 const DielectricInterface inside(turn(wi), 1.0f / eta, glm::vec2(alpha), false,
                                                  1.0f, glm::vec3(1.0f), glm::vec3(1.0f));
-                const float f_out = outside.eval(wi).g / std::abs(wi.z);
-                const float f_in = inside.eval(turn(wo)).g / std::abs(wo.z);
+                const float f_out =
+                    outside.eval(wi).g / std::abs(wi.z) * dielectric_albedo(wo.z, alpha, eta);
+                const float f_in = inside.eval(turn(wo)).g / std::abs(wo.z) *
+                                   dielectric_albedo(std::abs(wi.z), alpha, 1.0f / eta);
                 ASSERT_GT(f_out, 0.0f);
                 EXPECT_NEAR(f_out * eta * eta, f_in, 1e-4f * f_in)
                     << "roughness " << roughness << " cos " << co << " " << ci;

@@ -171,6 +171,17 @@ TEST(Furnace, SmoothGlassSphereIsAsBrightAsTheSky) {
     EXPECT_LT(s.max, 1.2);
 }
 
+TEST(Furnace, RoughGlassSphereKeepsItsEnergy) {
+    // Single-scattering rough glass would lose light at each of its many crossings; the
+    // compensated interface does not.
+    for (float roughness : {0.5f, 1.0f}) {
+        const Stats s = stats(furnace(glass(roughness, 1.5f), 64));
+        std::printf("rough glass, roughness %.1f: mean %.4f, min %.4f, max %.4f\n", roughness,
+                    s.mean, s.min, s.max);
+        EXPECT_NEAR(s.mean, 1.0, 0.03) << "roughness " << roughness;
+    }
+}
+
 TEST(Furnace, AbsorbingVolumeFollowsBeerLambert) {
     // An index-matched (ior 1) smooth volume neither reflects nor bends light, so each camera
     // ray crosses the sphere along its chord, 2 sqrt(1 - r^2), and comes out darkened by
