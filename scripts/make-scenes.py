@@ -219,6 +219,26 @@ def uv_sphere(radius=1.0, segments=32, rings=16):
     return Mesh(positions, normals, uvs, indices, tangents=tangents)
 
 
+def dome(radius=1.0, segments=48, rings=12):
+    """The upper half of uv_sphere(): an open hemisphere over the XZ plane, outward-facing."""
+    positions, normals, uvs, indices = [], [], [], []
+    for i in range(rings + 1):
+        theta = 0.5 * math.pi * i / rings
+        for j in range(segments + 1):
+            n = ring_point(math.sin(theta), 2 * math.pi * j / segments, math.cos(theta))
+            positions.append(scale(n, radius))
+            normals.append(n)
+            uvs.append((j / segments, i / rings))
+    for i in range(rings):
+        for j in range(segments):
+            a = i * (segments + 1) + j
+            b, c, d = a + segments + 1, a + segments + 2, a + 1
+            indices += [a, b, c]
+            if i != 0:
+                indices += [a, c, d]
+    return Mesh(positions, normals, uvs, indices)
+
+
 def disc(radius=1.0, segments=32, y=0.0):
     """A TRIANGLE_FAN disc in the plane at height y, facing +Y: the centre, then the rim
     counter-clockwise seen from above, closed by repeating the first rim vertex."""
@@ -760,6 +780,60 @@ def layers():
     return g
 
 
+def glass():
+    """Light through matter, for the noise and appearance of transmission: on a tiled floor, a
+    smooth glass sphere tinted green by absorption (KHR_materials_volume), a rough one, an amber
+    cube, a thin window pane (transmission without a volume) in front of a red sphere, and a
+    thin glass dome over two small gold spheres. No lights: `--env` (the sky, a map) or the
+    studio lights it."""
+    g = Gltf("glint's glass: refraction, absorption and thin walls")
+    floor = rect((0, 0, 0), Y, (0, 0, -1), 160, 160, uv_max=(20, 20))
+    nodes = [g.node("floor", mesh=g.mesh("floor", (g.geometry(floor, textured=True),
+                                                   g.material("floor", (1, 1, 1),
+                                                              texture=g.texture(
+                                                                  "textures/tiles.png")))))]
+    sphere, cube = g.geometry(uv_sphere(1.0, 64, 32)), g.geometry(box())
+
+    def transmissive(name, color, roughness, volume=None, ior=1.5, double_sided=False):
+        extensions = {"transmission": {"transmissionFactor": 1.0}, "ior": {"ior": ior}}
+        if volume:
+            extensions["volume"] = volume
+        index = g.layered_material(name, color, 0.0, roughness, **extensions)
+        if double_sided:
+            g.doc["materials"][index]["doubleSided"] = True
+        return index
+
+    green_glass = transmissive("green-glass", (1, 1, 1), 0.0,
+                               {"thicknessFactor": 1.0, "attenuationColor": [0.6, 0.9, 0.7],
+                                "attenuationDistance": 1.5})
+    frosted = transmissive("frosted-glass", (1, 1, 1), 0.3, {"thicknessFactor": 1.0})
+    amber = transmissive("amber", (1, 1, 1), 0.05,
+                         {"thicknessFactor": 0.6, "attenuationColor": [0.95, 0.55, 0.1],
+                          "attenuationDistance": 0.4}, ior=1.55)
+    pane = transmissive("window", (0.95, 1.0, 0.97), 0.0, double_sided=True)
+    shapes = [("glass-sphere", sphere, green_glass, (-1.6, 0.8, 0.4), 0.8),
+              ("frosted-sphere", sphere, frosted, (0.4, 0.7, -0.6), 0.7),
+              ("amber-cube", cube, amber, (2.3, 0.4, 1.0), 0.4)]
+    for name, geometry, material, at, size in shapes:
+        nodes.append(g.node(name, at, scaling=(size,) * 3, mesh=g.mesh(name, (geometry, material))))
+    window = rect((0, 0.9, 0), (0, 0, 1), Y, 1.6, 1.8)
+    nodes.append(g.node("window", (2.4, 0, -1.4), axis_angle(Y, -25),
+                        mesh=g.mesh("window", (g.geometry(window), pane))))
+    nodes.append(g.node("red-sphere", (2.9, 0.5, -2.4), scaling=(0.5,) * 3,
+                        mesh=g.mesh("red-sphere", (sphere, g.material("red", (0.8, 0.1, 0.08))))))
+    nodes.append(g.node("dome", (-0.6, 0, 2.0), scaling=(0.75,) * 3,
+                        mesh=g.mesh("dome", (g.geometry(dome()), pane))))
+    gold = g.material("gold-olive", (0.75, 0.55, 0.1))
+    for k, at in enumerate([(-0.85, 0.22, 2.05), (-0.35, 0.22, 1.9)]):
+        nodes.append(g.node(f"olive-{k}", at, scaling=(0.22,) * 3,
+                            mesh=g.mesh(f"olive-{k}", (sphere, gold))))
+    camera_at = (0.0, 3.0, 7.5)
+    nodes.append(g.node("camera", camera_at, look_at(camera_at, (0.2, 0.6, 0.0)),
+                        camera=g.perspective("camera", 0.62, 16 / 9)))
+    g.scene("Glass", nodes)
+    return g
+
+
 def column(radius, height, rings, segments):
     """A capped cylinder on y in [0, height] with `rings` rows of quads up its side (so that a
     skin can bend it smoothly) and a flat cap on top, as one TRIANGLES mesh."""
@@ -857,7 +931,7 @@ def animated():
 
 SCENES = {"cornell_box.gltf": cornell_box, "textured.gltf": textured,
           "multi_camera.gltf": multi_camera, "default.gltf": default, "layers.gltf": layers,
-          "animated.gltf": animated}
+          "animated.gltf": animated, "glass.gltf": glass}
 
 
 def main():

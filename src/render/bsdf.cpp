@@ -55,7 +55,7 @@ std::optional<BsdfSample> Bsdf::layered_sample(float u_lobe, glm::vec2 u) const 
         bs = base_.sample(u_base, u);
         if (bs && bs->delta)
             return BsdfSample{bs->wi, bs->weight * (base_transmittance(bs->wi) / p_base_),
-                              p_base_ * bs->pdf, true};
+                              p_base_ * bs->pdf, true, bs->straight};
     }
     if (!bs) return std::nullopt;
     const float p = pdf(bs->wi);

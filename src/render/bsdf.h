@@ -45,6 +45,13 @@ class Bsdf {
         return layered() ? layered_sample(u_lobe, u) : base_.sample(u_lobe, u);
     }
 
+    /// What passes straight on through a smooth thin wall towards wi = -wo, through the layers
+    /// above it: f cos of that delta direction, which is what a shadow ray along it carries.
+    glm::vec3 straight_through(const glm::vec3& wi) const {
+        const glm::vec3 t = base_.straight_through();
+        return layered() && t != glm::vec3(0.0f) ? t * base_transmittance(wi) : t;
+    }
+
     /// Whether every lobe is a delta, so that light sampling cannot contribute.
     bool only_delta_lobes() const {
         return !sheen_.present() && (!coat_.present() || coat_.delta()) &&

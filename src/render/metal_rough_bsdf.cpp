@@ -211,7 +211,7 @@ std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) cons
                 p = p_specular_;
                 weight = dielectric_weight_ * specular_weight_ * fr + metallic_ * metal_fresnel(c);
             }
-            return BsdfSample{frame_.to_world(wi), weight / p, p, true};
+            return BsdfSample{frame_.to_world(wi), weight / p, p, true, transmit};
         }
         const glm::vec3 h = ggx::sample_visible_normal(wo_, alpha_, u);
         wi = -glm::reflect(wo_, h);  // wo mirrored about h: 2 (wo . h) h - wo.

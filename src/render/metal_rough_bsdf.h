@@ -58,6 +58,13 @@ class MetalRoughBsdf {
     bool is_black() const {
         return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ + p_glass_ == 0.0f;
     }
+    /// What a smooth thin wall lets straight through from wo to -wo (f cos over that delta
+    /// direction); zero unless the material has such a lobe.
+    glm::vec3 straight_through() const {
+        return delta_ && p_transmission_ > 0.0f
+                   ? under_weight(wo_.z, 0.0f) * transmission_ * base_color_
+                   : glm::vec3(0.0f);
+    }
     /// Whether a direction below the surface crosses into (or out of) a volume, refracted.
     bool refracts() const { return glass_weight_ > 0.0f; }
     /// An estimate of the directional albedo seen from wo (exact for the multiple-scattering

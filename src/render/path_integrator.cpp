@@ -10,6 +10,7 @@
 #include "render/media.h"
 #include "render/punctual_light.h"
 #include "render/sampling.h"
+#include "render/shadow_rays.h"
 #include "render/surface.h"
 
 namespace glint {
@@ -30,6 +31,7 @@ float power_heuristic(float pdf_a, float pdf_b) {
 
 /// A scattering point as the light sampling routines need it.
 struct Vertex {
+    const Scene& scene;
     const SurfacePoint& s;
     glm::vec3 ng;  ///< Geometric normal on the side the ray arrived from.
     glm::vec3 ns;  ///< Shading normal on the same side.
@@ -59,7 +61,7 @@ struct Vertex {
 };
 
 /// Light from one power-chosen point on an emissive triangle, MIS-weighted against BSDF sampling.
-glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, const Vertex& v,
+glm::vec3 sample_area_light(const ShadowRays& shadows, const AreaLights& lights, const Vertex& v,
                             float u_light, glm::vec2 u_point, Rng& rng, uint32_t& rays) {
     const AreaLightSample ls = lights.sample(u_light, u_point);
     const glm::vec3 to_light = ls.position - v.s.position;
@@ -70,7 +72,7 @@ glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, cons
     if (!v.consistent(wi)) return glm::vec3(0.0f);
     const glm::vec3 f = v.bsdf.eval(wi);
     if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
-    const Scene& scene = tracer.scene();
+    const Scene& scene = v.scene;
     const SurfacePoint light_point =
         surface_at(scene, Ray{v.s.position, wi}, Hit{d, ls.u, ls.v, ls.prim});
     const glm::vec3 le = emission(scene, light_point);
@@ -81,30 +83,33 @@ glm::vec3 sample_area_light(const Tracer& tracer, const AreaLights& lights, cons
     const glm::vec3 origin = v.origin_towards(wi);
     const glm::vec3 target = offset_ray_origin(ls.position, ls.position_error, ls.normal, -wi);
     ++rays;
-    if (tracer.occluded(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng))
-        return glm::vec3(0.0f);
+    const glm::vec3 through =
+        shadows.transmittance(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng);
+    if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
     const float pdf_light = ls.pdf_area * d2 / cos_light;
-    return f * le * v.transmittance(wi, d) *
+    return f * le * through * v.transmittance(wi, d) *
            (power_heuristic(pdf_light, v.bsdf.pdf(wi)) / pdf_light);
 }
 
 /// Light from every punctual light (delta lights: no MIS, BSDF sampling can never hit them).
-glm::vec3 sample_punctual_lights(const Tracer& tracer, const Vertex& v, Rng& rng, uint32_t& rays) {
+glm::vec3 sample_punctual_lights(const ShadowRays& shadows, const Vertex& v, Rng& rng,
+                                 uint32_t& rays) {
     glm::vec3 sum(0.0f);
-    for (const Light& light : tracer.scene().lights) {
+    for (const Light& light : v.scene.lights) {
         const std::optional<LightSample> ls = illuminate(light, v.s.position);
         if (!ls || !v.consistent(ls->wi)) continue;
         const glm::vec3 f = v.bsdf.eval(ls->wi);
         if (f == glm::vec3(0.0f)) continue;
         ++rays;
-        if (!tracer.occluded(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng))
-            sum += f * ls->irradiance * v.transmittance(ls->wi, ls->distance);
+        const glm::vec3 through =
+            shadows.transmittance(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng);
+        sum += f * ls->irradiance * through * v.transmittance(ls->wi, ls->distance);
     }
     return sum;
 }
 
 /// Light from one environment direction drawn by the environment's own importance sampling.
-glm::vec3 sample_environment(const Tracer& tracer, const Environment& env, const Vertex& v,
+glm::vec3 sample_environment(const ShadowRays& shadows, const Environment& env, const Vertex& v,
                              glm::vec2 u, Rng& rng, uint32_t& rays) {
     const EnvSample es = env.sample(u);
     if (!(es.pdf > 0.0f) || es.radiance == glm::vec3(0.0f) || !v.consistent(es.wi))
@@ -112,10 +117,12 @@ glm::vec3 sample_environment(const Tracer& tracer, const Environment& env, const
     const glm::vec3 f = v.bsdf.eval(es.wi);
     if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
     ++rays;
-    const glm::vec3 through = v.transmittance(es.wi, std::numeric_limits<float>::infinity());
+    const glm::vec3 absorbed = v.transmittance(es.wi, std::numeric_limits<float>::infinity());
+    if (absorbed == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    const glm::vec3 through = shadows.transmittance(Ray{v.origin_towards(es.wi), es.wi}, &rng);
     if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
-    if (tracer.occluded(Ray{v.origin_towards(es.wi), es.wi}, &rng)) return glm::vec3(0.0f);
-    return f * es.radiance * through * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
+    return f * es.radiance * absorbed * through *
+           (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
 }
 
 /// The sampler dimensions a bounce uses, 1D and 2D alike: 1D light choice, lobe choice and
@@ -139,7 +146,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
     float pdf_bsdf = 0.0f;     // Solid-angle pdf of the last BSDF sample.
     bool delta_bounce = true;  // The last bounce could not have been light-sampled (or none yet).
     float env_scale = 1.0f;    // The direct integrator's ambient occlusion, once known.
-    glm::vec3 last_position(0.0f);
+    glm::vec3 last_position(0.0f);  // Of the vertex the last BSDF sample left from.
     for (int depth = 0;; ++depth) {
         // Each bounce's decisions have dimensions of their own, whichever of them a path uses.
         const uint32_t dim = uint32_t(depth) * dimensions_per_bounce;
@@ -205,15 +212,15 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         const Bsdf bsdf = bsdf_at(s, params, ns, ray);
         if (depth == 0) out.albedo = bsdf.albedo(params.base_color);
         if (bsdf.is_black()) break;
-        const Vertex v{s, ng, ns, bsdf, media.absorption(), across.absorption()};
+        const Vertex v{scene, s, ng, ns, bsdf, media.absorption(), across.absorption()};
         if (!bsdf.only_delta_lobes()) {
-            glm::vec3 direct = sample_punctual_lights(tracer_, v, rng, out.rays);
+            glm::vec3 direct = sample_punctual_lights(shadow_rays_, v, rng, out.rays);
             if (!area_lights_.empty())
-                direct += sample_area_light(tracer_, area_lights_, v, sampler.get_1d(dim),
+                direct += sample_area_light(shadow_rays_, area_lights_, v, sampler.get_1d(dim),
                                             sampler.get_2d(dim), rng, out.rays);
             if (!environment_.is_black())
-                direct += sample_environment(tracer_, environment_, v, sampler.get_2d(dim + 1), rng,
-                                             out.rays) *
+                direct += sample_environment(shadow_rays_, environment_, v, sampler.get_2d(dim + 1),
+                                             rng, out.rays) *
                           env_scale;
             out.radiance += beta * direct;
         }
@@ -228,8 +235,14 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
             media = across;
             eta_scale *= params.relative_ior * params.relative_ior;
         }
-        pdf_bsdf = bs->pdf;
-        delta_bounce = bs->delta;
+        if (!bs->straight) {
+            // Straight through a thin wall the path continues the previous vertex's sample:
+            // light sampling there saw through the wall, so what this path finds is weighted
+            // against it as if the wall were not there.
+            pdf_bsdf = bs->pdf;
+            delta_bounce = bs->delta;
+            last_position = s.position;
+        }
         cone.width = cone.width_at(hit->t);  // The footprint here, before the cone widens.
         if (!delta_bounce) cone.spread = std::max(cone.spread, scattered_cone_spread);
         if (depth + 1 >= rr_depth) {
@@ -238,7 +251,6 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
             if (!(sampler.get_1d(dim + 2) < survive)) break;
             beta /= survive;
         }
-        last_position = s.position;
         ray = Ray{v.origin_towards(bs->wi), bs->wi};
     }
     return out;

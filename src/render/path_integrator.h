@@ -4,6 +4,7 @@
 #include "render/camera.h"
 #include "render/environment.h"
 #include "render/integrator.h"
+#include "render/shadow_rays.h"
 #include "render/tracer.h"
 
 namespace glint {
@@ -25,6 +26,7 @@ class PathIntegrator : public Integrator {
   public:
     PathIntegrator(const Tracer& tracer, const Environment& environment, const PathOptions& options)
         : tracer_(tracer),
+          shadow_rays_(tracer),
           area_lights_(tracer.scene()),
           environment_(environment),
           options_(options) {}
@@ -36,6 +38,7 @@ class PathIntegrator : public Integrator {
 
   private:
     const Tracer& tracer_;
+    const ShadowRays shadow_rays_;   ///< Light sampling's visibility, through thin walls.
     const AreaLights area_lights_;   ///< The scene's emissive triangles, sampled by power.
     const Environment environment_;  ///< A copy, so that a temporary passed in cannot dangle.
     PathOptions options_;

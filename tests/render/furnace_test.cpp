@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <utility>
+#include <vector>
 
 #include "accel/bvh.h"
 #include "render/path_integrator.h"
@@ -13,39 +15,48 @@
 namespace glint {
 namespace {
 
-/// A finely tessellated, smooth-shaded unit sphere at the origin with one material.
-Scene sphere(const Material& material) {
+/// Finely tessellated, smooth-shaded concentric spheres at the origin, one material each.
+Scene spheres(const std::vector<std::pair<float, Material>>& shells) {
     Scene s;
     s.source = "furnace sphere";
     constexpr int rings = 96, segments = 192;
-    for (int i = 0; i <= rings; ++i)
-        for (int j = 0; j <= segments; ++j) {
-            const float theta = float(M_PI) * float(i) / rings;
-            const float phi = 2.0f * float(M_PI) * float(j) / segments;
-            const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
-                              std::sin(theta) * std::sin(phi));
-            s.positions.push_back(p);
-            s.normals.push_back(p);
-        }
-    for (int i = 0; i < rings; ++i)
-        for (int j = 0; j < segments; ++j) {
-            const uint32_t a = uint32_t(i * (segments + 1) + j), b = a + segments + 1;
-            // Counter-clockwise seen from outside.
-            s.triangles.push_back({a, a + 1, b});
-            s.triangles.push_back({a + 1, b + 1, b});
-        }
+    for (std::size_t k = 0; k < shells.size(); ++k) {
+        const uint32_t first = uint32_t(s.positions.size());
+        for (int i = 0; i <= rings; ++i)
+            for (int j = 0; j <= segments; ++j) {
+                const float theta = float(M_PI) * float(i) / rings;
+                const float phi = 2.0f * float(M_PI) * float(j) / segments;
+                const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                  std::sin(theta) * std::sin(phi));
+                s.positions.push_back(shells[k].first * n);
+                s.normals.push_back(n);
+            }
+        for (int i = 0; i < rings; ++i)
+            for (int j = 0; j < segments; ++j) {
+                const uint32_t a = first + uint32_t(i * (segments + 1) + j), b = a + segments + 1;
+                // Counter-clockwise seen from outside.
+                s.triangles.push_back({a, a + 1, b});
+                s.triangles.push_back({a + 1, b + 1, b});
+                s.triangle_materials.push_back(uint32_t(k));
+                s.triangle_materials.push_back(uint32_t(k));
+            }
+        s.materials.push_back(shells[k].second);
+    }
     s.texcoords0.assign(s.positions.size(), glm::vec2(0));
     s.texcoords1 = s.texcoords0;
     s.colors.assign(s.positions.size(), glm::vec4(1));
-    s.triangle_materials.assign(s.triangles.size(), 0);
-    s.materials = {material};
     for (const glm::vec3& p : s.positions) s.bounds.extend(p);
     return s;
 }
 
-/// Renders the sphere filling a square orthographic view, every pixel on the sphere.
-Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0) {
-    const Scene scene = sphere(material);
+/// A unit sphere of one material.
+Scene sphere(const Material& material) {
+    return spheres({{1.0f, material}});
+}
+
+/// Renders the unit sphere filling a square orthographic view, every pixel on it (through any
+/// larger shells).
+Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0) {
     const Bvh bvh(scene_triangles(scene));
     const Tracer tracer(scene, bvh);
     const PathIntegrator integrator(tracer, Environment{glm::vec3(1.0f)},
@@ -59,6 +70,10 @@ Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0
     options.spp = spp;
     options.seed = seed;
     return render(Camera(spec, size, size), integrator, options);
+}
+
+Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0) {
+    return furnace(sphere(material), spp, size, seed);
 }
 
 struct Stats {
@@ -180,6 +195,24 @@ TEST(Furnace, RoughGlassSphereKeepsItsEnergy) {
                     s.mean, s.min, s.max);
         EXPECT_NEAR(s.mean, 1.0, 0.03) << "roughness " << roughness;
     }
+}
+
+TEST(Furnace, ThinGlassShellLetsLightSamplingThroughWithoutCountingItTwice) {
+    // A white Lambertian sphere inside a smooth thin glass shell, which reflects F and passes
+    // the rest straight on: nothing is lost, so the furnace stays at 1. Shadow rays from the
+    // inner sphere see the sky through the shell, and BSDF samples through it must be weighted
+    // against them as if the shell were not there; counting both fully would pass 1, ignoring
+    // the shadow rays' share would fall below it.
+    Material shell;
+    shell.metallic_factor = 0.0f;
+    shell.roughness_factor = 0.0f;
+    shell.transmission_factor = 1.0f;
+    shell.double_sided = true;
+    const Stats s = stats(furnace(spheres({{1.0f, white(0.0f, 1.0f, 0.0f)}, {1.4f, shell}}), 64));
+    std::printf("Lambertian sphere in a thin glass shell: mean %.4f, min %.4f, stddev %.4f\n",
+                s.mean, s.min, s.stddev);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+    EXPECT_GT(s.min, 0.85);  // Lit by shadow rays through the shell, not by rare BSDF samples.
 }
 
 TEST(Furnace, AbsorbingVolumeFollowsBeerLambert) {
