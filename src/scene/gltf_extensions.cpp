@@ -11,7 +11,7 @@ namespace {
 
 /// Sorted, for binary search. Of KHR_texture_basisu only the textures' fallback sources are
 /// used (gltf_textures.cpp): no Debian library decodes KTX2.
-constexpr std::array<std::string_view, 22> supported = {
+constexpr std::array<std::string_view, 24> supported = {
     "EXT_mesh_gpu_instancing",
     "EXT_meshopt_compression",
     "EXT_texture_avif",
@@ -21,6 +21,8 @@ constexpr std::array<std::string_view, 22> supported = {
     "KHR_lights_punctual",
     "KHR_materials_anisotropy",
     "KHR_materials_clearcoat",
+    "KHR_materials_diffuse_transmission",
+    "KHR_materials_dispersion",
     "KHR_materials_emissive_strength",
     "KHR_materials_ior",
     "KHR_materials_iridescence",

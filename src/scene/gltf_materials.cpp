@@ -138,6 +138,36 @@ void read_sheen(TextureTable& textures, const tinygltf::Value& ext, const std::s
     out.sheen_roughness_texture = texture_ref(textures, ext, "sheenRoughnessTexture", false, who);
 }
 
+/// KHR_materials_diffuse_transmission: the share of the diffuse lobe transmitted (A of its
+/// linear texture) and the transmitted colour (RGB of its sRGB texture), factors in [0, 1].
+void read_diffuse_transmission(TextureTable& textures, const tinygltf::Value& ext,
+                               const std::string& who, UnitFactors& factors, Material& out) {
+    out.diffuse_transmission_factor = factors.get(ext, "diffuseTransmissionFactor", 0.0f);
+    out.diffuse_transmission_texture =
+        texture_ref(textures, ext, "diffuseTransmissionTexture", false, who);
+    out.diffuse_transmission_color_factor =
+        factors.get(ext, "diffuseTransmissionColorFactor", glm::vec3(1.0f));
+    out.diffuse_transmission_color_texture =
+        texture_ref(textures, ext, "diffuseTransmissionColorTexture", true, who);
+}
+
+/// KHR_materials_dispersion: 20 / Abbe number, any finite value >= 0 (0 = none); anything else
+/// warns and leaves 0.
+void read_dispersion(const Context& ctx, const tinygltf::Value& ext, const std::string& who,
+                     Material& out) {
+    const tinygltf::Value& v = member(ext, "dispersion");
+    if (v.Type() == tinygltf::NULL_TYPE) return;
+    const double d = v.IsNumber() ? v.GetNumberAsDouble() : std::nan("");
+    const float f = float(d);
+    if (f >= 0.0f && std::isfinite(f)) {
+        out.dispersion = f;
+        return;
+    }
+    ctx.warn(who + ": KHR_materials_dispersion dispersion " +
+             (v.IsNumber() ? number(d) + " is not a finite number >= 0" : "must be a number >= 0") +
+             "; 0 used");
+}
+
 /// KHR_materials_anisotropy: strength in [0, 1], a rotation in radians (any finite number) and
 /// a linear texture of direction (RG) and strength (B).
 void read_anisotropy(const Context& ctx, TextureTable& textures, const tinygltf::Value& ext,
@@ -208,10 +238,11 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
                             : m.extensions.count("KHR_materials_pbrSpecularGlossiness")
                                 ? "KHR_materials_pbrSpecularGlossiness"
                                 : nullptr;
-    static constexpr std::array<std::string_view, 8> excluded = {
-        "KHR_materials_clearcoat",    "KHR_materials_sheen", "KHR_materials_iridescence",
-        "KHR_materials_anisotropy",   "KHR_materials_ior",   "KHR_materials_specular",
-        "KHR_materials_transmission", "KHR_materials_volume"};
+    static constexpr std::array<std::string_view, 10> excluded = {
+        "KHR_materials_clearcoat",    "KHR_materials_sheen",  "KHR_materials_iridescence",
+        "KHR_materials_anisotropy",   "KHR_materials_ior",    "KHR_materials_specular",
+        "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_diffuse_transmission",
+        "KHR_materials_dispersion"};
     for (const auto& [name, ext] : m.extensions) {
         if (excluding && std::find(excluded.begin(), excluded.end(), name) != excluded.end()) {
             ctx.warn(who + ": " + name + " is ignored beside " + excluding +
@@ -254,6 +285,10 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
             out.transmission_factor = checked_factor(ctx, ext, "transmissionFactor", 0.0f, who);
             out.transmission_texture =
                 texture_ref(textures, ext, "transmissionTexture", false, who);
+        } else if (name == "KHR_materials_diffuse_transmission") {
+            read_diffuse_transmission(textures, ext, who, factors, out);
+        } else if (name == "KHR_materials_dispersion") {
+            read_dispersion(ctx, ext, who, out);
         } else if (name == "KHR_materials_volume") {
             out.thickness_factor = checked_factor(ctx, ext, "thicknessFactor", 0.0f, who);
             out.attenuation_distance = checked_factor(ctx, ext, "attenuationDistance", 0.0f, who);
@@ -320,9 +355,11 @@ void load_materials(const Context& ctx, Scene& scene, TextureTable* kept) {
         for (const TextureRef* t : std::initializer_list<const TextureRef*>{
                  &out.base_color_texture, &out.emissive_texture, &out.metallic_roughness_texture,
                  &out.normal_texture, &out.occlusion_texture, &out.specular_texture,
-                 &out.specular_color_texture, &out.transmission_texture, &out.clearcoat_texture,
-                 &out.clearcoat_roughness_texture, &out.clearcoat_normal_texture,
-                 &out.sheen_color_texture, &out.sheen_roughness_texture, &specular_glossiness})
+                 &out.specular_color_texture, &out.transmission_texture,
+                 &out.diffuse_transmission_texture, &out.diffuse_transmission_color_texture,
+                 &out.clearcoat_texture, &out.clearcoat_roughness_texture,
+                 &out.clearcoat_normal_texture, &out.sheen_color_texture,
+                 &out.sheen_roughness_texture, &specular_glossiness})
             if (t->texture >= 0 && (t->texcoord < 0 || t->texcoord > 1))
                 ctx.warn(who + ": TEXCOORD_" + std::to_string(t->texcoord) +
                          " is not supported; TEXCOORD_0 used");

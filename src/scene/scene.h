@@ -83,6 +83,13 @@ struct Material {
     float transmission_factor = 0.0f;
     TextureRef transmission_texture;  ///< Linear; R = transmission.
 
+    // KHR_materials_diffuse_transmission: a Lambertian BTDF that takes this share of the
+    // diffuse lobe (thin: leaves, paper; or a volume's boundary); 0 = none.
+    float diffuse_transmission_factor = 0.0f;
+    TextureRef diffuse_transmission_texture;  ///< Linear; A = diffuse transmission.
+    glm::vec3 diffuse_transmission_color_factor{1.0f};
+    TextureRef diffuse_transmission_color_texture;  ///< sRGB, decoded to linear; RGB = colour.
+
     // KHR_materials_volume (only what tells a thin wall from a solid; no thickness texture).
     float thickness_factor = 0.0f;      ///< Mesh-space thickness; 0 = thin-walled.
     float attenuation_distance = 0.0f;  ///< 0 = infinite (no absorption).
@@ -90,6 +97,10 @@ struct Material {
     /// True unless KHR_materials_volume gives a thickness above 0: transmission then passes
     /// through an infinitely thin wall, with no refraction of the ray.
     bool thin_walled() const { return !(thickness_factor > 0.0f); }
+
+    /// KHR_materials_dispersion: 20 / Abbe number (>= 0; 0 = none). Only a volume (not a thin
+    /// wall) disperses.
+    float dispersion = 0.0f;
 
     // KHR_materials_clearcoat: a smooth-to-rough dielectric coat (IOR 1.5) over everything.
     float clearcoat_factor = 0.0f;
