@@ -96,6 +96,15 @@ ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float fo
     p.transmission =
         m.transmission_factor * lookup(scene, m.transmission_texture, s, one, footprint).r;
     p.thin_walled = m.thin_walled();
+    if (m.diffuse_transmission_factor > 0.0f) {
+        // Strength in A of its (linear) texture, colour in RGB of its sRGB one.
+        p.diffuse_transmission = m.diffuse_transmission_factor *
+                                 lookup(scene, m.diffuse_transmission_texture, s, one, footprint).a;
+        p.diffuse_transmission_color =
+            m.diffuse_transmission_color_factor *
+            glm::vec3(lookup(scene, m.diffuse_transmission_color_texture, s, one, footprint));
+    }
+    p.dispersion = m.dispersion;
     if (m.specular_glossiness) {
         // RGB = specular (decoded from sRGB), A = glossiness (linear), times the factors.
         const SpecularGlossiness& sg = *m.specular_glossiness;

@@ -21,6 +21,12 @@ struct ShadingParams {
     float specular = 1.0f;   ///< KHR_materials_specular: strength of the dielectric F0.
     glm::vec3 specular_color{1.0f};
     float transmission = 0.0f;  ///< KHR_materials_transmission.
+    // KHR_materials_diffuse_transmission: the share of the diffuse lobe that a Lambertian BTDF
+    // takes (0 = none), and that BTDF's colour (linear).
+    float diffuse_transmission = 0.0f;
+    glm::vec3 diffuse_transmission_color{1.0f};
+    /// KHR_materials_dispersion: 20 / Abbe number (0 = none); only a volume disperses.
+    float dispersion = 0.0f;
     /// Transmission through an infinitely thin wall (no refraction): true unless the material
     /// has KHR_materials_volume with thicknessFactor > 0 (Material has thickness and attenuation).
     bool thin_walled = true;
