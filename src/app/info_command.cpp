@@ -60,7 +60,14 @@ std::string material_features(const Material& m) {
         add("transmission %g%s (%s)", m.transmission_factor,
             m.transmission_texture.texture >= 0 ? " tex" : "",
             m.thin_walled() ? "thin-walled" : "volume");
+    if (m.diffuse_transmission_factor > 0.0f)
+        add("diffuse transmission %g%s, colour (%g, %g, %g)%s", m.diffuse_transmission_factor,
+            m.diffuse_transmission_texture.texture >= 0 ? " tex" : "",
+            m.diffuse_transmission_color_factor.r, m.diffuse_transmission_color_factor.g,
+            m.diffuse_transmission_color_factor.b,
+            m.diffuse_transmission_color_texture.texture >= 0 ? " tex" : "");
     if (!m.thin_walled()) add("thickness %g", m.thickness_factor);
+    if (m.dispersion > 0.0f) add("dispersion %g", m.dispersion);
     if (m.clearcoat_factor > 0.0f)
         add("clearcoat %g%s, coat roughness %g%s%s", m.clearcoat_factor,
             m.clearcoat_texture.texture >= 0 ? " tex" : "", m.clearcoat_roughness_factor,
