@@ -104,6 +104,8 @@ expect 0 "^    1: 'thin_glass' .*transmission 1 \(thin-walled\)$" -- info "$data
 expect 0 '^  extensions  \(none\)$' -- info "$data/triangle_datauri.gltf"
 expect 0 "^    0: 'oil' .*iridescence 0.8 tex, film ior 1.45, thickness 150-650 nm tex$" -- info "$data/iridescence.gltf"
 expect 0 "^    0: 'brushed' .*anisotropy 0.6 tex, rotation 1.25 rad$" -- info "$data/anisotropy.gltf"
+expect 0 "^    0: 'leaf' .*diffuse transmission 0.75 tex, colour \(1, 0.5, 0.25\) tex$" -- info "$data/diffuse_transmission_dispersion.gltf"
+expect 0 "^    3: 'prism' .*thickness 1, dispersion 0.5$" -- info "$data/diffuse_transmission_dispersion.gltf"
 
 # The bad-input corpus (tests/data/gltf/bad/), a representative subset; the GoogleTest suite
 # GltfBadInput covers every file. A fatal case exits 1 with exactly one line, "glint: error:

@@ -665,6 +665,46 @@ def layered_materials():
         g.write_datauri(bad(name))
 
 
+def diffuse_transmission_dispersion():
+    # KHR_materials_diffuse_transmission on material_ext_2x2.png (its A read as data, its RGB as
+    # sRGB) and KHR_materials_dispersion: full, defaults and clamped diffuse transmission; a
+    # dispersion that is valid, negative, past float's range and not a number; and both beside
+    # unlit, which excludes them. Corner 0 of each triangle reads texel (0, 0) at its centre.
+    dt, disp = "KHR_materials_diffuse_transmission", "KHR_materials_dispersion"
+    g = Gltf()
+    g.doc["extensionsUsed"] = [dt, disp, "KHR_materials_volume", "KHR_materials_unlit"]
+    g.doc["images"] = [{"uri": "material_ext_2x2.png"}]
+    g.doc["textures"] = [{"source": 0}]
+    tex = {"index": 0}
+    g.doc["materials"] = [
+        {"name": "leaf",
+         "extensions": {dt: {"diffuseTransmissionFactor": 0.75, "diffuseTransmissionTexture": tex,
+                             "diffuseTransmissionColorFactor": [1, 0.5, 0.25],
+                             "diffuseTransmissionColorTexture": tex}}},
+        {"name": "paper", "extensions": {dt: {"diffuseTransmissionFactor": 1}}},
+        {"name": "out_of_range",
+         "extensions": {dt: {"diffuseTransmissionFactor": 1.5,
+                             "diffuseTransmissionColorFactor": [2, 0.5, -1]}}},
+        {"name": "prism",
+         "extensions": {disp: {"dispersion": 0.5}, "KHR_materials_volume": {"thicknessFactor": 1}}},
+        {"name": "negative", "extensions": {disp: {"dispersion": -0.25}}},
+        {"name": "huge", "extensions": {disp: {"dispersion": 1e39}}},
+        {"name": "word", "extensions": {disp: {"dispersion": "strong"}}},
+        {"name": "unlit_translucent",
+         "extensions": {"KHR_materials_unlit": {}, dt: {"diffuseTransmissionFactor": 1},
+                        disp: {"dispersion": 1}}}]
+    uv = g.data(FLOAT, "VEC2", [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75]])
+    prims = []
+    for m in range(len(g.doc["materials"])):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows),
+                                     "NORMAL": g.data(FLOAT, "VEC3", UP), "TEXCOORD_0": uv},
+                      "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("diffuse_transmission_dispersion.gltf")
+
+
 def specular_glossiness():
     # KHR_materials_pbrSpecularGlossiness on material_ext_2x2.png, read as sRGB by both slots.
     g = Gltf()
@@ -1510,6 +1550,7 @@ def main():
     materials()
     material_extensions()
     layered_materials()
+    diffuse_transmission_dispersion()
     specular_glossiness()
     excluded_extensions()
     variants()

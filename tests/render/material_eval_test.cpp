@@ -75,6 +75,29 @@ TEST(ShadingParams, EveryTextureSlot) {
     EXPECT_TRUE(near(thin.normal, glm::vec3(0, 0, 1), 0));  // No normal map.
 }
 
+TEST(ShadingParams, DiffuseTransmissionAndDispersion) {
+    const Scene s = load("diffuse_transmission_dispersion.gltf");
+    // Corner 0 of each triangle reads texel (0, 0) = (51, 102, 153, 204) / 255.
+    const ShadingParams leaf = shading_params(s, hit(s, 0, 0, 0));
+    EXPECT_NEAR(leaf.diffuse_transmission, 0.75f * 0.8f, 1e-6f);  // Factor x A (linear).
+    EXPECT_TRUE(near(leaf.diffuse_transmission_color,
+                     glm::vec3(1, 0.5f, 0.25f) *
+                         glm::vec3(srgb_to_linear(51), srgb_to_linear(102), srgb_to_linear(153)),
+                     1e-5f));  // Factor x RGB (sRGB).
+    EXPECT_EQ(leaf.dispersion, 0.0f);
+
+    const ShadingParams paper = shading_params(s, hit(s, 1, 0, 0));
+    EXPECT_EQ(paper.diffuse_transmission, 1.0f);
+    EXPECT_TRUE(near(paper.diffuse_transmission_color, glm::vec3(1), 0));
+
+    const ShadingParams prism = shading_params(s, hit(s, 3, 0, 0));
+    EXPECT_EQ(prism.dispersion, 0.5f);
+    EXPECT_FALSE(prism.thin_walled);
+    EXPECT_EQ(prism.diffuse_transmission, 0.0f);
+    EXPECT_EQ(shading_params(s, hit(s, 4, 0, 0)).dispersion, 0.0f);            // Negative: 0 used.
+    EXPECT_EQ(shading_params(s, hit(s, 7, 0, 0)).diffuse_transmission, 0.0f);  // Beside unlit.
+}
+
 /// The fixture's tilted texel in tangent space: (2 tex - 1) x (0.8, 0.8, 1).
 glm::vec3 tilted_texel() {
     return (2.0f * glm::vec3(204, 166, 230) / 255.0f - 1.0f) * glm::vec3(0.8f, 0.8f, 1.0f);

@@ -293,6 +293,75 @@ TEST(GltfLoader, Anisotropy) {
     for (const glm::vec4& t : s.tangents) EXPECT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-5f);
 }
 
+TEST(GltfLoader, DiffuseTransmissionAndDispersion) {
+    const Scene s = load_supported("diffuse_transmission_dispersion.gltf");
+    ASSERT_EQ(s.materials.size(), 9u);  // And the default material.
+
+    const Material& leaf = s.materials[0];
+    EXPECT_EQ(leaf.diffuse_transmission_factor, 0.75f);
+    EXPECT_EQ(leaf.diffuse_transmission_color_factor, glm::vec3(1.0f, 0.5f, 0.25f));
+    // The strength texture is data (linear), the colour texture sRGB: two decodings.
+    EXPECT_EQ(leaf.diffuse_transmission_texture.texture, 0);
+    EXPECT_EQ(leaf.diffuse_transmission_color_texture.texture, 1);
+    ASSERT_EQ(s.textures.size(), 2u);
+    EXPECT_TRUE(near(s.images[s.textures[0].image].at(0, 0), glm::vec4(0.2f, 0.4f, 0.6f, 0.8f)));
+    EXPECT_TRUE(near(s.images[s.textures[1].image].at(0, 0),
+                     glm::vec4(srgb_to_linear(51), srgb_to_linear(102), srgb_to_linear(153), 0.8f),
+                     1e-5f));
+    EXPECT_EQ(leaf.dispersion, 0.0f);
+    EXPECT_EQ(leaf.extensions, std::vector<std::string>{"KHR_materials_diffuse_transmission"});
+
+    // Defaults: white, no textures.
+    const Material& paper = s.materials[1];
+    EXPECT_EQ(paper.diffuse_transmission_factor, 1.0f);
+    EXPECT_EQ(paper.diffuse_transmission_color_factor, glm::vec3(1.0f));
+    EXPECT_EQ(paper.diffuse_transmission_texture.texture, -1);
+    EXPECT_EQ(paper.diffuse_transmission_color_texture.texture, -1);
+
+    // Out of [0, 1]: clamped, named in one warning (below).
+    const Material& clamped = s.materials[2];
+    EXPECT_EQ(clamped.diffuse_transmission_factor, 1.0f);
+    EXPECT_EQ(clamped.diffuse_transmission_color_factor, glm::vec3(1.0f, 0.5f, 0.0f));
+
+    const Material& prism = s.materials[3];
+    EXPECT_EQ(prism.dispersion, 0.5f);
+    EXPECT_FALSE(prism.thin_walled());
+    EXPECT_EQ(prism.diffuse_transmission_factor, 0.0f);
+    EXPECT_EQ(prism.extensions,
+              (std::vector<std::string>{"KHR_materials_dispersion", "KHR_materials_volume"}));
+    // Negative, past float's range, not a number: 0, each with a warning.
+    for (std::size_t i : {4u, 5u, 6u}) EXPECT_EQ(s.materials[i].dispersion, 0.0f) << i;
+
+    // Both are excluded beside unlit.
+    const Material& unlit = s.materials[7];
+    EXPECT_TRUE(unlit.unlit);
+    EXPECT_EQ(unlit.diffuse_transmission_factor, 0.0f);
+    EXPECT_EQ(unlit.dispersion, 0.0f);
+    EXPECT_EQ(unlit.extensions, std::vector<std::string>{"KHR_materials_unlit"});
+
+    const Material& fallback = s.materials[8];
+    EXPECT_EQ(fallback.diffuse_transmission_factor, 0.0f);
+    EXPECT_EQ(fallback.diffuse_transmission_color_factor, glm::vec3(1.0f));
+    EXPECT_EQ(fallback.dispersion, 0.0f);
+
+    const std::string file = fixture("diffuse_transmission_dispersion.gltf").string();
+    const std::string dispersion = ": KHR_materials_dispersion dispersion ";
+    EXPECT_EQ(
+        s.warnings,
+        (std::vector<std::string>{
+            file + ": material 2 'out_of_range': diffuseTransmissionFactor 1.5 clamped to "
+                   "1, diffuseTransmissionColorFactor[0] 2 clamped to 1, "
+                   "diffuseTransmissionColorFactor[2] -1 clamped to 0 (the range is [0, 1])",
+            file + ": material 4 'negative'" + dispersion +
+                "-0.25 is not a finite number >= 0; 0 used",
+            file + ": material 5 'huge'" + dispersion + "1e+39 is not a finite number >= 0; 0 used",
+            file + ": material 6 'word'" + dispersion + "must be a number >= 0; 0 used",
+            file + ": material 7 'unlit_translucent': KHR_materials_diffuse_transmission is "
+                   "ignored beside KHR_materials_unlit (the extensions exclude each other)",
+            file + ": material 7 'unlit_translucent': KHR_materials_dispersion is ignored "
+                   "beside KHR_materials_unlit (the extensions exclude each other)"}));
+}
+
 TEST(GltfLoader, SpecularGlossiness) {
     const Scene s = load_supported("specular_glossiness.gltf");
     ASSERT_EQ(s.materials.size(), 4u);
