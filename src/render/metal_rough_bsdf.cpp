@@ -60,6 +60,8 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
       base_color_(glm::clamp(p.base_color, 0.0f, 1.0f)),
       metallic_(std::clamp(p.metallic, 0.0f, 1.0f)),
       transmission_(std::clamp(p.transmission, 0.0f, 1.0f)),
+      diffuse_transmission_(std::clamp(p.diffuse_transmission, 0.0f, 1.0f)),
+      diffuse_transmission_color_(glm::clamp(p.diffuse_transmission_color, 0.0f, 1.0f)),
       specular_weight_(std::clamp(p.specular, 0.0f, 1.0f)),
       alpha_(ggx_widths(p)),
       delta_(std::max(alpha_.x, alpha_.y) < delta_alpha),
@@ -91,26 +93,29 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
     // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
     const float lost = std::max(0.0f, 1.0f - single);
-    const float under =
+    const float under =  // What the specular layer leaves for the lobes beneath, uncoloured.
         dielectric_weight_ *
         std::max(0.0f, 1.0f - specular_weight_ * max_component(dielectric_fresnel(c)) -
-                           max_component(multiple_dielectric_) * lost) *
-        average(base_color_);
+                           max_component(multiple_dielectric_) * lost);
     const float spec =
         single * average(dielectric_weight_ * specular_weight_ * dielectric_fresnel(c) +
                          metallic_ * metal_fresnel(c));
     const float multiple =
         lost * average(dielectric_weight_ * multiple_dielectric_ + metallic_ * multiple_metal_);
-    const float diffuse = under * (1.0f - transmission_);
-    const float transmitted = under * transmission_;
+    const float diffuse =
+        under * (1.0f - transmission_) * (1.0f - diffuse_transmission_) * average(base_color_);
+    const float transmitted = under * transmission_ * average(base_color_);
+    const float diffuse_transmitted = under * (1.0f - transmission_) * diffuse_transmission_ *
+                                      average(diffuse_transmission_color_);
     const float glass = glass_weight_ * glass_.albedo_estimate();
-    const float total = spec + multiple + diffuse + transmitted + glass;
+    const float total = spec + multiple + diffuse + transmitted + diffuse_transmitted + glass;
     if (!(total > 0.0f)) return;
     albedo_estimate_ = total;
     p_specular_ = spec / total;
     p_multiple_ = multiple / total;
     p_diffuse_ = diffuse / total;
     p_transmission_ = transmitted / total;
+    p_diffuse_transmission_ = diffuse_transmitted / total;
     p_glass_ = glass / total;
 }
 
@@ -138,9 +143,9 @@ float MetalRoughBsdf::under_weight(float c, float ms) const {
 glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
     const glm::vec3 glass = refracts() ? glass_weight_ * glass_.eval(wi) : glm::vec3(0.0f);
-    if (!reflected && refracts()) return glass;
+    if (!reflected && refracts() && !(diffuse_transmission_ > 0.0f)) return glass;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);  // On wo's side.
-    if (!(wr.z > 0.0f)) return glm::vec3(0.0f);
+    if (!(wr.z > 0.0f)) return glass;
     const glm::vec3 h = glm::normalize(wo_ + wr);
     const float c = std::abs(glm::dot(wo_, h));
     const glm::vec3 fr = dielectric_fresnel(c);
@@ -150,8 +155,13 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
                                    ggx::masking_shadowing(wo_, wr, alpha_) / (4.0f * wo_.z);
     const float ms = delta_ ? 0.0f : ggx::multiple_scattering(wo_, wr, alpha_);
     const float under = under_weight(c, ms);
-    if (!reflected) return under * transmission_ * base_color_ * ggx;
-    const glm::vec3 diffuse = under * (1.0f - transmission_) * base_color_ * (wr.z / pi);
+    // Lambert's lobe under the specular layer: base colour above, the diffuse transmission's
+    // colour below (KHR_materials_diffuse_transmission).
+    const float lambert = under * (1.0f - transmission_) * (wr.z / pi);
+    if (!reflected)
+        return glass + under * transmission_ * base_color_ * ggx +
+               lambert * diffuse_transmission_ * diffuse_transmission_color_;
+    const glm::vec3 diffuse = lambert * (1.0f - diffuse_transmission_) * base_color_;
     const glm::vec3 single =
         (dielectric_weight_ * specular_weight_ * fr + metallic_ * metal_fresnel(c)) * ggx;
     const glm::vec3 multiple =
@@ -163,11 +173,12 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
 float MetalRoughBsdf::pdf_local(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
     const float glass = refracts() ? p_glass_ * glass_.pdf(wi) : 0.0f;
-    if (!reflected && refracts()) return glass;
+    if (!reflected && refracts() && !(p_diffuse_transmission_ > 0.0f)) return glass;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);
-    if (!(wr.z > 0.0f)) return 0.0f;
-    float pdf = reflected ? (p_diffuse_ + p_multiple_) * wr.z / pi : 0.0f;  // Cosine lobes.
-    if (!delta_) {
+    if (!(wr.z > 0.0f)) return glass;
+    // The cosine lobes: diffuse and multiple scattering above, diffuse transmission below.
+    float pdf = (reflected ? p_diffuse_ + p_multiple_ : p_diffuse_transmission_) * wr.z / pi;
+    if (!delta_ && !(refracts() && !reflected)) {
         // Visible-normal sampling then reflection: pdf(wi) = pdf(h) / (4 |wo.h|).
         const glm::vec3 h = glm::normalize(wo_ + wr);
         const float lobe = ggx::pdf_visible_normal(wo_, h, alpha_) / (4.0f * glm::dot(wo_, h));
@@ -190,11 +201,13 @@ std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) cons
         wi = bs->wi;
     } else if (u_lobe < p_diffuse_ + p_multiple_) {
         wi = sample_cosine_hemisphere(u);  // Diffuse or multiple scattering: both cosine lobes.
+    } else if (u_lobe < p_diffuse_ + p_multiple_ + p_diffuse_transmission_) {
+        wi = mirror_through_surface(sample_cosine_hemisphere(u));  // Diffuse transmission.
     } else {
         // The probabilities may sum to just under 1: a lobe that does not exist is never picked.
+        const float below = p_diffuse_ + p_multiple_ + p_diffuse_transmission_;
         const bool transmit =
-            p_transmission_ > 0.0f &&
-            (u_lobe >= p_diffuse_ + p_multiple_ + p_specular_ || !(p_specular_ > 0.0f));
+            p_transmission_ > 0.0f && (u_lobe >= below + p_specular_ || !(p_specular_ > 0.0f));
         if (!transmit && !(p_specular_ > 0.0f)) return std::nullopt;
         if (delta_) {
             // A mirror reflects about the normal; a smooth thin surface passes light straight on.

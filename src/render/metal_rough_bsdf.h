@@ -29,6 +29,8 @@ namespace glint {
 /// iridescence) (thin_film.h); the multiple-scattering lobes keep Schlick's average.
 /// Roughness near 0 becomes a delta (mirror) lobe. KHR_materials_anisotropy stretches the GGX
 /// lobes along its direction (the frame's +X), widening alpha there to mix(alpha, 1, s^2).
+/// KHR_materials_diffuse_transmission sends part of the Lambertian lobe to the other side, in its
+/// own colour, as a Lambertian BTDF under the same specular layer.
 /// Transmission is thin-walled (glTF's model without KHR_materials_volume): light passes to the
 /// other side without bending, spread by the GGX lobe mirrored through the surface. A volume
 /// (KHR_materials_volume) refracts instead: its dielectric is then
@@ -53,10 +55,14 @@ class MetalRoughBsdf {
     std::optional<BsdfSample> sample(float u_lobe, glm::vec2 u) const;
 
     /// Whether every lobe is a delta, so that light sampling cannot contribute.
-    bool only_delta_lobes() const { return p_diffuse_ == 0.0f && delta_; }
+    bool only_delta_lobes() const {
+        return p_diffuse_ == 0.0f && p_diffuse_transmission_ == 0.0f && delta_;
+    }
     /// Whether the BSDF reflects or transmits anything at all.
     bool is_black() const {
-        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ + p_glass_ == 0.0f;
+        return p_diffuse_ + p_multiple_ + p_specular_ + p_transmission_ + p_diffuse_transmission_ +
+                   p_glass_ ==
+               0.0f;
     }
     /// What a smooth thin wall lets straight through from wo to -wo (f cos over that delta
     /// direction); zero unless the material has such a lobe.
@@ -91,7 +97,12 @@ class MetalRoughBsdf {
     Frame frame_;
     glm::vec3 wo_;  ///< Local.
     glm::vec3 base_color_;
-    float metallic_, transmission_, specular_weight_;
+    float metallic_, transmission_;
+    /// KHR_materials_diffuse_transmission: the share of the Lambertian lobe sent through to the
+    /// other side, and the colour it takes there.
+    float diffuse_transmission_;
+    glm::vec3 diffuse_transmission_color_;
+    float specular_weight_;
     /// The weights of the opaque dielectric (specular over diffuse) and of the glass lobe: 1 -
     /// metallic and 0 unless the material is a volume, which gives the glass its transmission.
     float dielectric_weight_, glass_weight_ = 0.0f;
@@ -107,7 +118,7 @@ class MetalRoughBsdf {
     /// Lobe probabilities (diffuse, multiple scattering, GGX reflection, thin GGX transmission,
     /// glass).
     float p_diffuse_ = 0.0f, p_multiple_ = 0.0f, p_specular_ = 0.0f, p_transmission_ = 0.0f,
-          p_glass_ = 0.0f;
+          p_diffuse_transmission_ = 0.0f, p_glass_ = 0.0f;
     float albedo_estimate_ = 0.0f;
 };
 

@@ -173,7 +173,8 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         ShadingParams params = shading_params(scene, s, cone.width_at(hit->t));
         // A volume's surface leads into or out of its medium, refracting by the ratio of the
         // indices on its two sides.
-        const bool volume = !params.thin_walled && params.transmission > 0.0f;
+        const bool volume = !params.thin_walled &&
+                            (params.transmission > 0.0f || params.diffuse_transmission > 0.0f);
         const Material& material = scene.materials[s.material];
         const MediumStack across =
             volume ? media.crossed(s.material, material, s.front_face) : media;

@@ -215,6 +215,15 @@ TEST(Furnace, ThinGlassShellLetsLightSamplingThroughWithoutCountingItTwice) {
     EXPECT_GT(s.min, 0.85);  // Lit by shadow rays through the shell, not by rare BSDF samples.
 }
 
+TEST(Furnace, TranslucentWhiteSphereIsAsBrightAsTheSky) {
+    // Half the Lambertian lobe through the thin wall to the inside and out again: lossless.
+    Material m = white(0.0f, 1.0f, 0.0f);
+    m.diffuse_transmission_factor = 0.5f;
+    const Stats s = stats(furnace(m, 64));
+    std::printf("translucent white sphere: mean %.4f, min %.4f\n", s.mean, s.min);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+}
+
 TEST(Furnace, AbsorbingVolumeFollowsBeerLambert) {
     // An index-matched (ior 1) smooth volume neither reflects nor bends light, so each camera
     // ray crosses the sphere along its chord, 2 sqrt(1 - r^2), and comes out darkened by
