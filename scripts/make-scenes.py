@@ -185,6 +185,22 @@ def box(size=(2, 2, 2), face_colors=None, uv_min=(0, 0), uv_max=(1, 1)):
     return merge(*faces)
 
 
+def prism(side=1.0, length=1.0):
+    """A triangular prism along Z: an equilateral triangle of `side` in the XY plane, apex up
+    and its base on y = 0, extruded over z in [-length / 2, length / 2]. Flat faces, outward."""
+    h = side * math.sqrt(3) / 2
+    tri = [(-side / 2, 0.0), (side / 2, 0.0), (0.0, h)]
+    z0, z1 = -length / 2, length / 2
+    faces = [Mesh([(x, y, z1) for x, y in tri], [(0, 0, 1)] * 3, [(0, 0)] * 3, [0, 1, 2]),
+             Mesh([(x, y, z0) for x, y in tri], [(0, 0, -1)] * 3, [(0, 0)] * 3, [0, 2, 1])]
+    for k in range(3):
+        (ax, ay), (bx, by) = tri[k], tri[(k + 1) % 3]
+        n = normalize((by - ay, ax - bx, 0.0))
+        quad = [(ax, ay, z1), (ax, ay, z0), (bx, by, z0), (bx, by, z1)]
+        faces.append(Mesh(quad, [n] * 4, [(0, 0)] * 4, [0, 1, 2, 0, 2, 3]))
+    return merge(*faces)
+
+
 def ring_point(radius, angle, y=0.0):
     """The point at `angle` on a circle about +Y, counter-clockwise seen from above (from +X
     towards -Z)."""
@@ -783,8 +799,9 @@ def layers():
 def glass():
     """Light through matter, for the noise and appearance of transmission: on a tiled floor, a
     smooth glass sphere tinted green by absorption (KHR_materials_volume), a rough one, an amber
-    cube, a thin window pane (transmission without a volume) in front of a red sphere, and a
-    thin glass dome over two small gold spheres. No lights: `--env` (the sky, a map) or the
+    cube, a thin window pane (transmission without a volume) in front of a red sphere, a thin
+    glass dome over two small gold spheres, a dispersive flint prism and a translucent leaf
+    panel (KHR_materials_diffuse_transmission). No lights: `--env` (the sky, a map) or the
     studio lights it."""
     g = Gltf("glint's glass: refraction, absorption and thin walls")
     floor = rect((0, 0, 0), Y, (0, 0, -1), 160, 160, uv_max=(20, 20))
@@ -827,6 +844,19 @@ def glass():
     for k, at in enumerate([(-0.85, 0.22, 2.05), (-0.35, 0.22, 1.9)]):
         nodes.append(g.node(f"olive-{k}", at, scaling=(0.22,) * 3,
                             mesh=g.mesh(f"olive-{k}", (sphere, gold))))
+    # Dispersion: a flint-glass prism (KHR_materials_dispersion 1, an Abbe number of 20).
+    flint = transmissive("flint", (1, 1, 1), 0.0, {"thicknessFactor": 1.0}, ior=1.65)
+    g.doc["materials"][flint]["extensions"]["KHR_materials_dispersion"] = {"dispersion": 1.0}
+    g.use("KHR_materials_dispersion")
+    nodes.append(g.node("prism", (0.9, 0, 1.9), axis_angle(Y, 70),
+                        mesh=g.mesh("prism", (g.geometry(prism(0.8, 1.0)), flint))))
+    # Diffuse transmission: a leaf-green panel lit through from the sky behind it.
+    leaf = g.layered_material("leaf", (0.25, 0.45, 0.1), 0.0, 0.6, diffuse_transmission={
+        "diffuseTransmissionFactor": 0.5, "diffuseTransmissionColorFactor": [0.5, 0.9, 0.2]})
+    g.doc["materials"][leaf]["doubleSided"] = True
+    panel = rect((0, 0.7, 0), (0, 0, 1), Y, 1.0, 1.4)
+    nodes.append(g.node("leaf", (-3.2, 0, -1.2), axis_angle(Y, 30),
+                        mesh=g.mesh("leaf", (g.geometry(panel), leaf))))
     camera_at = (0.0, 3.0, 7.5)
     nodes.append(g.node("camera", camera_at, look_at(camera_at, (0.2, 0.6, 0.0)),
                         camera=g.perspective("camera", 0.62, 16 / 9)))

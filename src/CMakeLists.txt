@@ -42,7 +42,7 @@ target_link_libraries(glint_scene PUBLIC glint_geometry glint_image
 add_library(glint_render
   render/camera.cpp render/surface.cpp render/material_eval.cpp render/tracer.cpp
   render/punctual_light.cpp render/area_lights.cpp render/path_integrator.cpp
-  render/debug_integrator.cpp render/bsdf.cpp render/metal_rough_bsdf.cpp render/dielectric.cpp render/shadow_rays.cpp render/coat_layer.cpp
+  render/debug_integrator.cpp render/bsdf.cpp render/metal_rough_bsdf.cpp render/dielectric.cpp render/shadow_rays.cpp render/dispersion.cpp render/coat_layer.cpp
   render/sheen_layer.cpp render/sheen.cpp render/microfacet.cpp render/anisotropic_albedo.cpp render/parallel.cpp
   render/renderer.cpp render/sampler.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
   render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp

@@ -49,17 +49,18 @@ class MediumStack {
     }
     bool empty() const { return size_ == 0; }
 
-    /// The stack after crossing the surface of volume `material` (m): entering through the front
-    /// face, leaving through the back. Leaving a volume the path was never in (the camera inside
-    /// it, or an open mesh) leaves the stack as it is, with the path taken to have been in m.
-    MediumStack crossed(uint32_t material, const Material& m, bool front_face) const {
+    /// The stack after crossing the surface of volume `material` (m, of index `ior` at the
+    /// path's wavelength): entering through the front face, leaving through the back. Leaving a
+    /// volume the path was never in (the camera inside it, or an open mesh) leaves the stack as
+    /// it is, with the path taken to have been in m.
+    MediumStack crossed(uint32_t material, const Material& m, float ior, bool front_face) const {
         MediumStack next = *this;
         if (front_face) {
             if (next.size_ == capacity) {
                 std::copy(next.entries_.begin() + 1, next.entries_.end(), next.entries_.begin());
                 --next.size_;
             }
-            next.entries_[next.size_++] = Entry{material, m.ior, absorption_coefficients(m)};
+            next.entries_[next.size_++] = Entry{material, ior, absorption_coefficients(m)};
             return next;
         }
         for (int i = next.size_ - 1; i >= 0; --i) {
@@ -72,11 +73,11 @@ class MediumStack {
         return next;
     }
 
-    /// The relative index of refraction of that crossing: the index after it over the index
-    /// before it (ShadingParams::relative_ior).
-    float relative_ior(const MediumStack& after, const Material& m, bool front_face) const {
-        const bool was_inside = front_face || after.size_ < size_;
-        return after.ior() / (was_inside ? ior() : m.ior);
+    /// The relative index of refraction of that crossing, into or out of a volume of index
+    /// `ior`: the index after it over the index before it (ShadingParams::relative_ior).
+    float relative_ior(const MediumStack& after, float ior, bool front_face) const {
+        const bool tracked = front_face || after.size_ < size_;
+        return after.ior() / (tracked ? this->ior() : ior);
     }
 
   private:

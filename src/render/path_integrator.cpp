@@ -6,6 +6,7 @@
 
 #include "geometry/ray_offset.h"
 #include "render/bsdf.h"
+#include "render/dispersion.h"
 #include "render/material_eval.h"
 #include "render/media.h"
 #include "render/punctual_light.h"
@@ -143,6 +144,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
     // back on leaving.
     float eta_scale = 1.0f;
     MediumStack media;         // The volumes the path is inside.
+    float wavelength = 0.0f;   // In nm, once a dispersive volume has chosen one (else 0).
     float pdf_bsdf = 0.0f;     // Solid-angle pdf of the last BSDF sample.
     bool delta_bounce = true;  // The last bounce could not have been light-sampled (or none yet).
     float env_scale = 1.0f;    // The direct integrator's ambient occlusion, once known.
@@ -176,9 +178,20 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         const bool volume = !params.thin_walled &&
                             (params.transmission > 0.0f || params.diffuse_transmission > 0.0f);
         const Material& material = scene.materials[s.material];
+        if (volume && params.dispersion > 0.0f && params.transmission > 0.0f &&
+            wavelength == 0.0f) {
+            // The first dispersive glass: from here on the path follows one wavelength, drawn
+            // from the (stratified) Russian roulette dimension of the bounces roulette skips.
+            const float u = depth + 1 < rr_depth ? sampler.get_1d(dim + 2) : rng.next_float();
+            wavelength = shortest_wavelength + (longest_wavelength - shortest_wavelength) * u;
+            beta *= wavelength_weight(wavelength);
+        }
+        const float ior = wavelength > 0.0f
+                              ? dispersive_ior(params.ior, params.dispersion, wavelength)
+                              : params.ior;
         const MediumStack across =
-            volume ? media.crossed(s.material, material, s.front_face) : media;
-        if (volume) params.relative_ior = media.relative_ior(across, material, s.front_face);
+            volume ? media.crossed(s.material, material, ior, s.front_face) : media;
+        if (volume) params.relative_ior = media.relative_ior(across, ior, s.front_face);
         const auto [ng, ns] = facing_normals(s, params.normal, ray);
         if (depth == 0) {
             out.hit = true;

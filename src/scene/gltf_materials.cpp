@@ -291,15 +291,20 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
             read_dispersion(ctx, ext, who, out);
         } else if (name == "KHR_materials_volume") {
             out.thickness_factor = checked_factor(ctx, ext, "thicknessFactor", 0.0f, who);
-            out.attenuation_distance = checked_factor(ctx, ext, "attenuationDistance", 0.0f, who);
-            const tinygltf::Value& c = member(ext, "attenuationColor");
-            if (c.IsArray() && c.ArrayLen() == 3)
-                out.attenuation_color = {number_or(c.Get(0), 1.0f), number_or(c.Get(1), 1.0f),
-                                         number_or(c.Get(2), 1.0f)};
-            if (member(ext, "thicknessTexture").IsObject())
-                ctx.warn(who +
-                         ": KHR_materials_volume thicknessTexture is not supported; "
-                         "thicknessFactor used");
+            // The schema wants a distance > 0; without one there is no absorption (infinity).
+            const tinygltf::Value& d = member(ext, "attenuationDistance");
+            if (d.Type() != tinygltf::NULL_TYPE) {
+                const float distance = number_or(d, -1.0f);
+                if (distance > 0.0f && std::isfinite(distance))
+                    out.attenuation_distance = distance;
+                else
+                    ctx.warn(who + ": KHR_materials_volume attenuationDistance " +
+                             (d.IsNumber() ? number(distance) + " is not > 0" : "is not a number") +
+                             "; no absorption");
+            }
+            out.attenuation_color = factors.get<3>(ext, "attenuationColor", glm::vec3(1.0f));
+            // thicknessTexture stands in for the geometry a rasterizer does not trace; glint
+            // follows the real mesh, so it is not needed (materials.md).
         } else {
             continue;  // Unsupported: the file-level extensionsUsed check warns once.
         }

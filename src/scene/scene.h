@@ -90,10 +90,11 @@ struct Material {
     glm::vec3 diffuse_transmission_color_factor{1.0f};
     TextureRef diffuse_transmission_color_texture;  ///< sRGB, decoded to linear; RGB = colour.
 
-    // KHR_materials_volume (only what tells a thin wall from a solid; no thickness texture).
+    // KHR_materials_volume: the mesh bounds a medium that refracts and absorbs (the renderer
+    // follows the real geometry, so the thickness only tells a thin wall from a solid).
     float thickness_factor = 0.0f;      ///< Mesh-space thickness; 0 = thin-walled.
-    float attenuation_distance = 0.0f;  ///< 0 = infinite (no absorption).
-    glm::vec3 attenuation_color{1.0f};
+    float attenuation_distance = 0.0f;  ///< World units; 0 = infinite (no absorption).
+    glm::vec3 attenuation_color{1.0f};  ///< What white light turns into after that distance.
     /// True unless KHR_materials_volume gives a thickness above 0: transmission then passes
     /// through an infinitely thin wall, with no refraction of the ray.
     bool thin_walled() const { return !(thickness_factor > 0.0f); }

@@ -762,6 +762,33 @@ def excluded_extensions():
     g.write_datauri("excluded_extensions.gltf")
 
 
+def bad_volumes():
+    # KHR_materials_volume values its schema does not allow: a negative and a zero
+    # attenuationDistance (it must be > 0), an attenuationColor outside [0, 1], and a valid one.
+    g = Gltf()
+    vol = "KHR_materials_volume"
+    g.doc["extensionsUsed"] = ["KHR_materials_transmission", vol]
+    t = {"KHR_materials_transmission": {"transmissionFactor": 1}}
+    g.doc["materials"] = [
+        {"name": "negative", "extensions": {**t, vol: {"thicknessFactor": 1,
+                                                       "attenuationDistance": -2}}},
+        {"name": "zero", "extensions": {**t, vol: {"thicknessFactor": 1,
+                                                   "attenuationDistance": 0}}},
+        {"name": "bright", "extensions": {**t, vol: {"thicknessFactor": 1,
+                                                     "attenuationDistance": 1,
+                                                     "attenuationColor": [1.5, 0.5, -0.5]}}},
+        {"name": "valid", "extensions": {**t, vol: {"thicknessFactor": 1,
+                                                    "attenuationDistance": 0.5,
+                                                    "attenuationColor": [0.25, 0.5, 1]}}}]
+    prims = []
+    for m in range(4):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        prims.append({"attributes": {"POSITION": g.positions(rows)}, "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("bad_volumes.gltf")
+
+
 def variants_document():
     """Variants 'red', 'blue' and an unnamed one over materials 0 'own', 1 'red', 2 'blue'.
     Primitive 0 (material 0): red -> 1, blue and variant 2 -> 2. Primitive 1 (no material): blue
@@ -1553,6 +1580,7 @@ def main():
     diffuse_transmission_dispersion()
     specular_glossiness()
     excluded_extensions()
+    bad_volumes()
     variants()
     normal_map()
     checker()

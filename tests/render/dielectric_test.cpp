@@ -220,24 +220,24 @@ TEST(MediumStack, TracksNestedVolumesAndTheirIndices) {
     water.attenuation_color = {0.5f, 1.0f, 0.25f};
     const MediumStack air;
     EXPECT_EQ(air.ior(), 1.0f);
-    const MediumStack in_glass = air.crossed(0, glass, true);
-    EXPECT_FLOAT_EQ(air.relative_ior(in_glass, glass, true), 1.5f);
-    const MediumStack in_water = in_glass.crossed(1, water, true);
-    EXPECT_FLOAT_EQ(in_glass.relative_ior(in_water, water, true), 1.33f / 1.5f);
+    const MediumStack in_glass = air.crossed(0, glass, 1.5f, true);
+    EXPECT_FLOAT_EQ(air.relative_ior(in_glass, 1.5f, true), 1.5f);
+    const MediumStack in_water = in_glass.crossed(1, water, 1.33f, true);
+    EXPECT_FLOAT_EQ(in_glass.relative_ior(in_water, 1.33f, true), 1.33f / 1.5f);
     EXPECT_NEAR(in_water.absorption().r, std::log(2.0f) / 2.0f, 1e-6f);
     EXPECT_EQ(in_water.absorption().g, 0.0f);
     EXPECT_NEAR(in_water.absorption().b, std::log(4.0f) / 2.0f, 1e-6f);
     // Leaving the water returns to the glass, leaving the glass to air.
-    const MediumStack back = in_water.crossed(1, water, false);
-    EXPECT_FLOAT_EQ(in_water.relative_ior(back, water, false), 1.5f / 1.33f);
+    const MediumStack back = in_water.crossed(1, water, 1.33f, false);
+    EXPECT_FLOAT_EQ(in_water.relative_ior(back, 1.33f, false), 1.5f / 1.33f);
     EXPECT_EQ(back.absorption(), glm::vec3(0.0f));
-    const MediumStack out = back.crossed(0, glass, false);
+    const MediumStack out = back.crossed(0, glass, 1.5f, false);
     EXPECT_TRUE(out.empty());
-    EXPECT_FLOAT_EQ(back.relative_ior(out, glass, false), 1.0f / 1.5f);
+    EXPECT_FLOAT_EQ(back.relative_ior(out, 1.5f, false), 1.0f / 1.5f);
     // Leaving a volume the path was never in: taken to have been inside it.
-    const MediumStack still = air.crossed(0, glass, false);
+    const MediumStack still = air.crossed(0, glass, 1.5f, false);
     EXPECT_TRUE(still.empty());
-    EXPECT_FLOAT_EQ(air.relative_ior(still, glass, false), 1.0f / 1.5f);
+    EXPECT_FLOAT_EQ(air.relative_ior(still, 1.5f, false), 1.0f / 1.5f);
 }
 
 TEST(MediumStack, ForgetsTheOutermostVolumeWhenFull) {
@@ -245,10 +245,11 @@ TEST(MediumStack, ForgetsTheOutermostVolumeWhenFull) {
     MediumStack s;
     for (int i = 0; i <= MediumStack::capacity; ++i) {
         m[i].ior = 1.1f + 0.1f * float(i);
-        s = s.crossed(uint32_t(i), m[i], true);
+        s = s.crossed(uint32_t(i), m[i], m[i].ior, true);
     }
     EXPECT_FLOAT_EQ(s.ior(), m[MediumStack::capacity].ior);
-    for (int i = MediumStack::capacity; i >= 1; --i) s = s.crossed(uint32_t(i), m[i], false);
+    for (int i = MediumStack::capacity; i >= 1; --i)
+        s = s.crossed(uint32_t(i), m[i], m[i].ior, false);
     EXPECT_TRUE(s.empty());  // Volume 0 was forgotten.
 }
 

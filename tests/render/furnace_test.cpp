@@ -186,6 +186,24 @@ TEST(Furnace, SmoothGlassSphereIsAsBrightAsTheSky) {
     EXPECT_LT(s.max, 1.2);
 }
 
+TEST(Furnace, DispersiveGlassSphereHasNoColourCast) {
+    // Each path through the glass follows one wavelength and carries its colour; in the white
+    // furnace their mean is white in every channel. Dispersion 0 is no dispersion, bit for bit.
+    Material m = glass(0.0f, 1.5f);
+    m.dispersion = 1.0f;
+    const Film film = furnace(m, 256, 12);
+    glm::dvec3 mean(0.0);
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x)
+            mean += glm::dvec3(film.at(x, y).rgb) / double(film.width() * film.height());
+    std::printf("dispersive glass: mean %.4f %.4f %.4f\n", mean.r, mean.g, mean.b);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(mean[k], 1.0, 0.03) << "channel " << k;
+    m.dispersion = 0.0f;
+    const Film none = furnace(m, 4), plain = furnace(glass(0.0f, 1.5f), 4);
+    for (int y = 0; y < none.height(); ++y)
+        for (int x = 0; x < none.width(); ++x) ASSERT_EQ(none.at(x, y).rgb, plain.at(x, y).rgb);
+}
+
 TEST(Furnace, RoughGlassSphereKeepsItsEnergy) {
     // Single-scattering rough glass would lose light at each of its many crossings; the
     // compensated interface does not.

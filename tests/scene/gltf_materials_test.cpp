@@ -362,6 +362,26 @@ TEST(GltfLoader, DiffuseTransmissionAndDispersion) {
                    "beside KHR_materials_unlit (the extensions exclude each other)"}));
 }
 
+TEST(GltfLoader, VolumeValuesOutsideTheSchemaWarnAndFallBack) {
+    const Scene s = load_supported("bad_volumes.gltf");
+    ASSERT_EQ(s.materials.size(), 5u);                     // And the default material.
+    EXPECT_EQ(s.materials[0].attenuation_distance, 0.0f);  // No absorption.
+    EXPECT_EQ(s.materials[1].attenuation_distance, 0.0f);
+    EXPECT_EQ(s.materials[2].attenuation_color, glm::vec3(1.0f, 0.5f, 0.0f));
+    EXPECT_FLOAT_EQ(s.materials[3].attenuation_distance, 0.5f);
+    EXPECT_EQ(s.materials[3].attenuation_color, glm::vec3(0.25f, 0.5f, 1.0f));
+    for (int i = 0; i < 4; ++i) EXPECT_FALSE(s.materials[std::size_t(i)].thin_walled());
+    const std::string file = fixture("bad_volumes.gltf").string();
+    EXPECT_EQ(s.warnings,
+              (std::vector<std::string>{
+                  file + ": material 0 'negative': KHR_materials_volume attenuationDistance -2 "
+                         "is not > 0; no absorption",
+                  file + ": material 1 'zero': KHR_materials_volume attenuationDistance 0 is "
+                         "not > 0; no absorption",
+                  file + ": material 2 'bright': attenuationColor[0] 1.5 clamped to 1, "
+                         "attenuationColor[2] -0.5 clamped to 0 (the range is [0, 1])"}));
+}
+
 TEST(GltfLoader, SpecularGlossiness) {
     const Scene s = load_supported("specular_glossiness.gltf");
     ASSERT_EQ(s.materials.size(), 4u);
