@@ -78,8 +78,8 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     }
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
     if (volume)
-        glass_ = DielectricInterface(wo_, p.relative_ior, alpha_, delta_, specular_weight_,
-                                     p.specular_color, base_color_);
+        glass_.emplace(wo_, p.relative_ior, alpha_, delta_, specular_weight_, p.specular_color,
+                       base_color_);
 
     const float c = wo_.z;
     float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
@@ -105,9 +105,11 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     const float diffuse =
         under * (1.0f - transmission_) * (1.0f - diffuse_transmission_) * average(base_color_);
     const float transmitted = under * transmission_ * average(base_color_);
-    const float diffuse_transmitted = under * (1.0f - transmission_) * diffuse_transmission_ *
-                                      average(diffuse_transmission_color_);
-    const float glass = glass_weight_ * glass_.albedo_estimate();
+    const float diffuse_transmitted = diffuse_transmission_ > 0.0f
+                                          ? under * (1.0f - transmission_) * diffuse_transmission_ *
+                                                average(diffuse_transmission_color_)
+                                          : 0.0f;
+    const float glass = glass_weight_ * glass_->albedo_estimate();
     const float total = spec + multiple + diffuse + transmitted + diffuse_transmitted + glass;
     if (!(total > 0.0f)) return;
     albedo_estimate_ = total;
@@ -140,12 +142,15 @@ float MetalRoughBsdf::under_weight(float c, float ms) const {
     return dielectric_weight_ * std::max(0.0f, 1.0f - layer);
 }
 
-glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
+glm::vec3 MetalRoughBsdf::eval_volume(const glm::vec3& wi) const {
+    const glm::vec3 glass = glass_weight_ * glass_->eval(wi);
+    return wi.z > 0.0f || diffuse_transmission_ > 0.0f ? glass + eval_surface(wi) : glass;
+}
+
+glm::vec3 MetalRoughBsdf::eval_surface(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
-    const glm::vec3 glass = refracts() ? glass_weight_ * glass_.eval(wi) : glm::vec3(0.0f);
-    if (!reflected && refracts() && !(diffuse_transmission_ > 0.0f)) return glass;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);  // On wo's side.
-    if (!(wr.z > 0.0f)) return glass;
+    if (!(wr.z > 0.0f)) return glm::vec3(0.0f);
     const glm::vec3 h = glm::normalize(wo_ + wr);
     const float c = std::abs(glm::dot(wo_, h));
     const glm::vec3 fr = dielectric_fresnel(c);
@@ -159,7 +164,7 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     // colour below (KHR_materials_diffuse_transmission).
     const float lambert = under * (1.0f - transmission_) * (wr.z / pi);
     if (!reflected)
-        return glass + under * transmission_ * base_color_ * ggx +
+        return under * transmission_ * base_color_ * ggx +
                lambert * diffuse_transmission_ * diffuse_transmission_color_;
     const glm::vec3 diffuse = lambert * (1.0f - diffuse_transmission_) * base_color_;
     const glm::vec3 single =
@@ -167,12 +172,12 @@ glm::vec3 MetalRoughBsdf::eval_local(const glm::vec3& wi) const {
     const glm::vec3 multiple =
         (dielectric_weight_ * multiple_dielectric_ + metallic_ * multiple_metal_) *
         (ms * wr.z / pi);
-    return diffuse + single + multiple + glass;
+    return diffuse + single + multiple;
 }
 
 float MetalRoughBsdf::pdf_local(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
-    const float glass = refracts() ? p_glass_ * glass_.pdf(wi) : 0.0f;
+    const float glass = refracts() ? p_glass_ * glass_->pdf(wi) : 0.0f;
     if (!reflected && refracts() && !(p_diffuse_transmission_ > 0.0f)) return glass;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);
     if (!(wr.z > 0.0f)) return glass;
@@ -193,7 +198,7 @@ std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) cons
     if (p_glass_ > 0.0f && u_lobe >= 1.0f - p_glass_) {
         // The glass reuses what is left of u_lobe to choose between reflection and refraction.
         const float u_glass = std::min((u_lobe - (1.0f - p_glass_)) / p_glass_, 0x1.fffffep-1f);
-        const std::optional<BsdfSample> bs = glass_.sample(u_glass, u);
+        const std::optional<BsdfSample> bs = glass_->sample(u_glass, u);
         if (!bs) return std::nullopt;
         if (bs->delta)
             return BsdfSample{frame_.to_world(bs->wi), bs->weight * (glass_weight_ / p_glass_),

@@ -91,7 +91,12 @@ class MetalRoughBsdf {
     /// the half-vector cosine c, for directions whose multiple scattering (times pi) is `ms`.
     float under_weight(float c, float ms) const;
     /// f cos for a reflected local direction (wi.z > 0) or a transmitted one (wi.z < 0).
-    glm::vec3 eval_local(const glm::vec3& wi) const;
+    glm::vec3 eval_local(const glm::vec3& wi) const {
+        return refracts() ? eval_volume(wi) : eval_surface(wi);
+    }
+    /// The surface's own lobes, and those with a volume's glass lobe.
+    glm::vec3 eval_surface(const glm::vec3& wi) const;
+    glm::vec3 eval_volume(const glm::vec3& wi) const;
     float pdf_local(const glm::vec3& wi) const;
 
     Frame frame_;
@@ -106,7 +111,7 @@ class MetalRoughBsdf {
     /// The weights of the opaque dielectric (specular over diffuse) and of the glass lobe: 1 -
     /// metallic and 0 unless the material is a volume, which gives the glass its transmission.
     float dielectric_weight_, glass_weight_ = 0.0f;
-    DielectricInterface glass_;
+    std::optional<DielectricInterface> glass_;  ///< Set for volumes seen from above.
     glm::vec3 dielectric_f0_;
     glm::vec2 alpha_;  ///< GGX widths along the frame's +X and +Y (equal unless anisotropic).
     bool delta_;       ///< The GGX lobes are mirrors.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <optional>
 
 #include "geometry/ray_offset.h"
 #include "render/bsdf.h"
@@ -40,6 +41,7 @@ struct Vertex {
     /// The absorption of the media on the ray's side of the surface and across it.
     const glm::vec3& absorption_above;
     const glm::vec3& absorption_below;
+    bool absorbing;  ///< Either side is inside a medium (absorbing or not).
 
     /// wi leaves on the same side of both normals, so shading normals cannot leak light through
     /// the geometry.
@@ -56,6 +58,7 @@ struct Vertex {
     }
     /// What the medium towards wi lets through over `distance` (Beer-Lambert).
     glm::vec3 transmittance(const glm::vec3& wi, float distance) const {
+        if (!absorbing) return glm::vec3(1.0f);  // In air on both sides: the common case.
         return beer_lambert(glm::dot(ng, wi) > 0.0f ? absorption_above : absorption_below,
                             distance);
     }
@@ -189,9 +192,13 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         const float ior = wavelength > 0.0f
                               ? dispersive_ior(params.ior, params.dispersion, wavelength)
                               : params.ior;
-        const MediumStack across =
-            volume ? media.crossed(s.material, material, ior, s.front_face) : media;
-        if (volume) params.relative_ior = media.relative_ior(across, ior, s.front_face);
+        // The media beyond the surface, where a transmitted direction leads (only volumes
+        // change them; the copy is made only for those).
+        std::optional<MediumStack> across;
+        if (volume) {
+            across = media.crossed(s.material, material, ior, s.front_face);
+            params.relative_ior = media.relative_ior(*across, ior, s.front_face);
+        }
         const auto [ng, ns] = facing_normals(s, params.normal, ray);
         if (depth == 0) {
             out.hit = true;
@@ -226,7 +233,9 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         const Bsdf bsdf = bsdf_at(s, params, ns, ray);
         if (depth == 0) out.albedo = bsdf.albedo(params.base_color);
         if (bsdf.is_black()) break;
-        const Vertex v{scene, s, ng, ns, bsdf, media.absorption(), across.absorption()};
+        const glm::vec3& below = across ? across->absorption() : media.absorption();
+        const bool absorbing = !media.empty() || (across && !across->empty());
+        const Vertex v{scene, s, ng, ns, bsdf, media.absorption(), below, absorbing};
         if (!bsdf.only_delta_lobes()) {
             glm::vec3 direct = sample_punctual_lights(shadow_rays_, v, rng, out.rays);
             if (!area_lights_.empty())
@@ -246,7 +255,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
         if (!bs || !v.consistent(bs->wi)) break;
         beta *= bs->weight;
         if (volume && glm::dot(ng, bs->wi) < 0.0f) {
-            media = across;
+            media = *across;
             eta_scale *= params.relative_ior * params.relative_ior;
         }
         if (!bs->straight) {
