@@ -10,7 +10,7 @@ The default environment is uniform white: a sky's sun, seen in mirror-like glass
 in the thousands into a few pixels, whose noise would be all the RMS error measured.
 
     scripts/bench-noise.py [--glint build/glint,/tmp/glint-before] [--spp 16,64,256]
-        [--ref-spp 1024] [--res 256x144] [--env 1,1,1] [--out /tmp/noise] SCENE...
+        [--ref-spp 1024] [--res 256x144] [--env 1,1,1] [--out /tmp/noise] [--keep] SCENE...
 """
 
 import argparse
@@ -21,13 +21,23 @@ from pathlib import Path
 
 
 def render(glint, scene, out, spp, seed, args):
+    if args.keep and out.exists():
+        return
     subprocess.run([glint, "render", str(scene), "-o", str(out), "--spp", str(spp), "--seed",
                     str(seed), "--res", args.res, "--env", args.env, "--max-depth",
                     str(args.max_depth), "--quiet"], check=True, stderr=subprocess.DEVNULL)
 
 
+def rgb(path):
+    """The image's R, G, B alone: glint's EXR also holds depth, normal and other AOV channels."""
+    out = path.with_suffix(".rgb.exr")
+    subprocess.run(["oiiotool", str(path), "--ch", "R,G,B", "-o", str(out)], check=True)
+    return out
+
+
 def rms(a, b):
-    out = subprocess.run(["idiff", "-a", str(a), str(b)], capture_output=True, text=True).stdout
+    out = subprocess.run(["idiff", "-a", str(rgb(a)), str(rgb(b))], capture_output=True,
+                         text=True).stdout
     match = re.search(r"RMS error = ([0-9.eE+-]+)", out)
     if not match:
         sys.exit(f"bench-noise: no RMS error in idiff's output:\n{out}")
@@ -44,6 +54,8 @@ def main():
     parser.add_argument("--env", default="1,1,1")
     parser.add_argument("--max-depth", type=int, default=16)
     parser.add_argument("--out", type=Path, default=Path("/tmp/noise"))
+    parser.add_argument("--keep", action="store_true",
+                        help="Keep renders already in --out (after an interrupted run)")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     binaries = args.glint.split(",")
