@@ -58,7 +58,6 @@ struct Vertex {
     }
     /// What the medium towards wi lets through over `distance` (Beer-Lambert).
     glm::vec3 transmittance(const glm::vec3& wi, float distance) const {
-        if (!absorbing) return glm::vec3(1.0f);  // In air on both sides: the common case.
         return beer_lambert(glm::dot(ng, wi) > 0.0f ? absorption_above : absorption_below,
                             distance);
     }
@@ -87,12 +86,12 @@ glm::vec3 sample_area_light(const ShadowRays& shadows, const AreaLights& lights,
     const glm::vec3 origin = v.origin_towards(wi);
     const glm::vec3 target = offset_ray_origin(ls.position, ls.position_error, ls.normal, -wi);
     ++rays;
-    const glm::vec3 through =
-        shadows.transmittance(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng);
-    if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    glm::vec3 through = le;  // What arrives: the emission, times what walls and media pass.
+    if (!shadows.visible(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng, through))
+        return glm::vec3(0.0f);
+    if (v.absorbing) through *= v.transmittance(wi, d);
     const float pdf_light = ls.pdf_area * d2 / cos_light;
-    return f * le * through * v.transmittance(wi, d) *
-           (power_heuristic(pdf_light, v.bsdf.pdf(wi)) / pdf_light);
+    return f * through * (power_heuristic(pdf_light, v.bsdf.pdf(wi)) / pdf_light);
 }
 
 /// Light from every punctual light (delta lights: no MIS, BSDF sampling can never hit them).
@@ -105,9 +104,12 @@ glm::vec3 sample_punctual_lights(const ShadowRays& shadows, const Vertex& v, Rng
         const glm::vec3 f = v.bsdf.eval(ls->wi);
         if (f == glm::vec3(0.0f)) continue;
         ++rays;
-        const glm::vec3 through =
-            shadows.transmittance(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng);
-        sum += f * ls->irradiance * through * v.transmittance(ls->wi, ls->distance);
+        glm::vec3 through = ls->irradiance;
+        if (!shadows.visible(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng,
+                             through))
+            continue;
+        if (v.absorbing) through *= v.transmittance(ls->wi, ls->distance);
+        sum += f * through;
     }
     return sum;
 }
@@ -121,12 +123,14 @@ glm::vec3 sample_environment(const ShadowRays& shadows, const Environment& env, 
     const glm::vec3 f = v.bsdf.eval(es.wi);
     if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
     ++rays;
-    const glm::vec3 absorbed = v.transmittance(es.wi, std::numeric_limits<float>::infinity());
-    if (absorbed == glm::vec3(0.0f)) return glm::vec3(0.0f);
-    const glm::vec3 through = shadows.transmittance(Ray{v.origin_towards(es.wi), es.wi}, &rng);
-    if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
-    return f * es.radiance * absorbed * through *
-           (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
+    glm::vec3 through = es.radiance;
+    if (v.absorbing) {
+        through *= v.transmittance(es.wi, std::numeric_limits<float>::infinity());
+        if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    }
+    if (!shadows.visible(Ray{v.origin_towards(es.wi), es.wi}, &rng, through))
+        return glm::vec3(0.0f);
+    return f * through * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
 }
 
 /// The sampler dimensions a bounce uses, 1D and 2D alike: 1D light choice, lobe choice and

@@ -21,8 +21,15 @@ class ShadowRays {
     /// any-hit query), else the product of the walls' transmittances. `ray` is the segment:
     /// origin, direction of any length, t in [t_min, t_max].
     glm::vec3 transmittance(const Ray& ray, Rng* rng) const {
-        if (!see_through_) return tracer_.occluded(ray, rng) ? glm::vec3(0.0f) : glm::vec3(1.0f);
-        return through_walls(ray, rng);
+        glm::vec3 through(1.0f);
+        return visible(ray, rng, through) ? through : glm::vec3(0.0f);
+    }
+    /// The same as a test: whether any light gets through, and if so, `through` multiplied by
+    /// how much (left as it is in scenes without thin walls, the common case).
+    bool visible(const Ray& ray, Rng* rng, glm::vec3& through) const {
+        if (!see_through_) return !tracer_.occluded(ray, rng);
+        through *= through_walls(ray, rng);
+        return through != glm::vec3(0.0f);
     }
 
   private:
