@@ -223,7 +223,7 @@ std::optional<BsdfSample> MetalRoughBsdf::sample(float u_lobe, glm::vec2 u) cons
             if (transmit) {
                 wi = -wo_;
                 p = p_transmission_;
-                weight = under_weight(c, 0.0f) * transmission_ * base_color_;
+                weight = straight_through();
             } else {
                 wi = {-wo_.x, -wo_.y, wo_.z};
                 p = p_specular_;

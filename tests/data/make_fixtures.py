@@ -575,6 +575,22 @@ def textured_material_document(extension):
     return g
 
 
+def write_triangle_strip(g, path, normals=False, **shared):
+    """One triangle per material of g, side by side (x = 2m), with +Z normals if asked and the
+    `shared` attributes (accessor indices, e.g. TEXCOORD_0=uv) on every one, written to path as
+    one mesh of one node."""
+    prims = []
+    for m in range(len(g.doc["materials"])):
+        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
+        attributes = {"POSITION": g.positions(rows)}
+        if normals:
+            attributes["NORMAL"] = g.data(FLOAT, "VEC3", UP)
+        prims.append({"attributes": {**attributes, **shared}, "material": m})
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri(path)
+
+
 def write_material_strip(g, path):
     """One triangle per material of g, side by side, with normals and UVs, written to path."""
     prims = []
@@ -616,15 +632,7 @@ def layered_materials():
          "extensions": {"KHR_materials_clearcoat": {"clearcoatFactor": 1,
                                                     "clearcoatNormalTexture": tex}}}]
     uv = g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])
-    prims = []
-    for m in range(3):
-        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
-        prims.append({"attributes": {"POSITION": g.positions(rows),
-                                     "NORMAL": g.data(FLOAT, "VEC3", UP), "TEXCOORD_0": uv},
-                      "material": m})
-    g.mesh(prims)
-    g.scene([g.node(mesh=0)])
-    g.write_datauri("layered_materials.gltf")
+    write_triangle_strip(g, "layered_materials.gltf", normals=True, TEXCOORD_0=uv)
 
     # KHR_materials_anisotropy: with a (linear) texture, and a clamped strength without one;
     # neither primitive has TANGENT, so both need generated tangents.
@@ -694,15 +702,7 @@ def diffuse_transmission_dispersion():
          "extensions": {"KHR_materials_unlit": {}, dt: {"diffuseTransmissionFactor": 1},
                         disp: {"dispersion": 1}}}]
     uv = g.data(FLOAT, "VEC2", [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75]])
-    prims = []
-    for m in range(len(g.doc["materials"])):
-        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
-        prims.append({"attributes": {"POSITION": g.positions(rows),
-                                     "NORMAL": g.data(FLOAT, "VEC3", UP), "TEXCOORD_0": uv},
-                      "material": m})
-    g.mesh(prims)
-    g.scene([g.node(mesh=0)])
-    g.write_datauri("diffuse_transmission_dispersion.gltf")
+    write_triangle_strip(g, "diffuse_transmission_dispersion.gltf", normals=True, TEXCOORD_0=uv)
 
 
 def specular_glossiness():
@@ -753,13 +753,7 @@ def excluded_extensions():
         {"name": "unlit_spec_gloss",
          "extensions": {unlit: {}, sg: {"diffuseFactor": [0.25, 0.5, 1, 1]},
                         "KHR_materials_ior": {"ior": 2}}}]
-    prims = []
-    for m in range(3):
-        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
-        prims.append({"attributes": {"POSITION": g.positions(rows)}, "material": m})
-    g.mesh(prims)
-    g.scene([g.node(mesh=0)])
-    g.write_datauri("excluded_extensions.gltf")
+    write_triangle_strip(g, "excluded_extensions.gltf")
 
 
 def bad_volumes():
@@ -780,13 +774,7 @@ def bad_volumes():
         {"name": "valid", "extensions": {**t, vol: {"thicknessFactor": 1,
                                                     "attenuationDistance": 0.5,
                                                     "attenuationColor": [0.25, 0.5, 1]}}}]
-    prims = []
-    for m in range(4):
-        rows = [[2 * m, 0, 0], [2 * m + 1, 0, 0], [2 * m, 1, 0]]
-        prims.append({"attributes": {"POSITION": g.positions(rows)}, "material": m})
-    g.mesh(prims)
-    g.scene([g.node(mesh=0)])
-    g.write_datauri("bad_volumes.gltf")
+    write_triangle_strip(g, "bad_volumes.gltf")
 
 
 def variants_document():

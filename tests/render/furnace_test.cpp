@@ -11,6 +11,7 @@
 #include "accel/bvh.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
+#include "scene_test_helpers.h"
 
 namespace glint {
 namespace {
@@ -42,10 +43,7 @@ Scene spheres(const std::vector<std::pair<float, Material>>& shells) {
             }
         s.materials.push_back(shells[k].second);
     }
-    s.texcoords0.assign(s.positions.size(), glm::vec2(0));
-    s.texcoords1 = s.texcoords0;
-    s.colors.assign(s.positions.size(), glm::vec4(1));
-    for (const glm::vec3& p : s.positions) s.bounds.extend(p);
+    finish_test_scene(s);
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "accel/bvh.h"
+#include "scene_test_helpers.h"
 
 namespace glint {
 namespace {
@@ -26,10 +27,7 @@ Scene walls(const std::vector<std::pair<float, Material>>& layers) {
         s.triangle_materials.insert(s.triangle_materials.end(), 2, uint32_t(k));
         s.materials.push_back(layers[k].second);
     }
-    s.texcoords0.assign(s.positions.size(), glm::vec2(0));
-    s.texcoords1 = s.texcoords0;
-    s.colors.assign(s.positions.size(), glm::vec4(1));
-    for (const glm::vec3& p : s.positions) s.bounds.extend(p);
+    finish_test_scene(s);
     return s;
 }
 
