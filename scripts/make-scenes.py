@@ -796,6 +796,13 @@ def layers():
     return g
 
 
+def tiled_floor(g, size, repeats):
+    """A `size` x `size` floor node at y = 0 with tiles.png repeated `repeats` times each way."""
+    floor = rect((0, 0, 0), Y, (0, 0, -1), size, size, uv_max=(repeats, repeats))
+    material = g.material("floor", (1, 1, 1), texture=g.texture("textures/tiles.png"))
+    return g.node("floor", mesh=g.mesh("floor", (g.geometry(floor, textured=True), material)))
+
+
 def glass():
     """Light through matter, for the noise and appearance of transmission: on a tiled floor, a
     smooth glass sphere tinted green by absorption (KHR_materials_volume), a rough one, an amber
@@ -804,11 +811,7 @@ def glass():
     panel (KHR_materials_diffuse_transmission). No lights: `--env` (the sky, a map) or the
     studio lights it."""
     g = Gltf("glint's glass: refraction, absorption and thin walls")
-    floor = rect((0, 0, 0), Y, (0, 0, -1), 160, 160, uv_max=(20, 20))
-    nodes = [g.node("floor", mesh=g.mesh("floor", (g.geometry(floor, textured=True),
-                                                   g.material("floor", (1, 1, 1),
-                                                              texture=g.texture(
-                                                                  "textures/tiles.png")))))]
+    nodes = [tiled_floor(g, 160, 20)]
     sphere, cube = g.geometry(uv_sphere(1.0, 64, 32)), g.geometry(box())
 
     def transmissive(name, color, roughness, volume=None, ior=1.5, double_sided=False):
@@ -959,9 +962,58 @@ def animated():
     return g
 
 
+def orchard():
+    """Instancing (EXT_mesh_gpu_instancing): on a floor, one textured tree (a trunk and a
+    crown) drawn 49 times on a grid under a parent node's turn, each copy turned and scaled, every
+    fifth one mirrored, and a glowing lamp drawn three times above them (each copy an area light).
+    glint stores each mesh once; the image must be that of the copies written out. No punctual
+    lights: the lamps and `--env` light it."""
+    g = Gltf("glint's orchard: one tree and one lamp, instanced")
+    nodes = [tiled_floor(g, 40, 8)]
+    trunk = box((0.2, 0.8, 0.2), uv_max=(1, 1))
+    trunk.positions = [(x, y + 0.4, z) for (x, y, z) in trunk.positions]
+    crown = uv_sphere(0.45, 24, 12)
+    crown.positions = [(x, y + 1.1, z) for (x, y, z) in crown.positions]
+    tree = g.mesh("tree", (g.geometry(trunk), g.material("bark", (0.35, 0.22, 0.12))),
+                  (g.geometry(crown, textured=True, with_tangents=True),
+                   g.material("leaves", (0.55, 0.9, 0.5), texture=g.texture(
+                       "textures/uv_grid.png"))))
+    translations, rotations, scales = [], [], []
+    for k in range(49):
+        i, j = k % 7, k // 7
+        size = 0.7 + 0.05 * ((5 * k) % 7)
+        translations.append((1.1 * (i - 3), 0.0, 1.1 * (j - 3)))
+        rotations.append(axis_angle(Y, (37 * k) % 360))
+        scales.append((-size if k % 5 == 0 else size, size * (0.9 + 0.04 * (k % 4)), size))
+    g.use("EXT_mesh_gpu_instancing")
+
+    def instancing(t, r, sc):
+        return {"EXT_mesh_gpu_instancing": {"attributes": {
+            "TRANSLATION": g._data([tidy_all(v) for v in t], "VEC3"),
+            "ROTATION": g._data([tidy_all(v) for v in r], "VEC4"),
+            "SCALE": g._data([tidy_all(v) for v in sc], "VEC3")}}}
+
+    g.triangle_count += 48 * g.mesh_triangles[tree]
+    orchard_node = g.node("orchard", (0.3, 0, 0), axis_angle(Y, 15), mesh=tree,
+                          extensions=instancing(translations, rotations, scales))
+    lamp = g.mesh("lamp", (g.geometry(box((0.6, 0.05, 0.6))),
+                           g.material("lamp", (1, 1, 1), emission=(1.0, 0.85, 0.6), strength=25.0)))
+    g.triangle_count += 2 * g.mesh_triangles[lamp]
+    lamps = g.node("lamps", mesh=lamp, extensions=instancing(
+        [(-2.0, 3.2, -1.0), (1.5, 3.4, 0.5), (0.0, 3.0, 2.5)],
+        [axis_angle(Y, 0), axis_angle(Y, 30), axis_angle((1, 0, 0), 10)],
+        [(1, 1, 1), (-1.2, 1, 0.8), (0.8, 1, 1.2)]))
+    nodes += [orchard_node, lamps]
+    camera_at = (0.0, 5.5, 8.5)
+    nodes.append(g.node("camera", camera_at, look_at(camera_at, (0, 0.6, 0)),
+                        camera=g.perspective("camera", 0.7, 16 / 9)))
+    g.scene("Orchard", nodes)
+    return g
+
+
 SCENES = {"cornell_box.gltf": cornell_box, "textured.gltf": textured,
           "multi_camera.gltf": multi_camera, "default.gltf": default, "layers.gltf": layers,
-          "animated.gltf": animated, "glass.gltf": glass}
+          "animated.gltf": animated, "glass.gltf": glass, "orchard.gltf": orchard}
 
 
 def main():

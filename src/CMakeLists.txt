@@ -9,7 +9,8 @@ target_link_libraries(glint_base PUBLIC glm::glm Threads::Threads)
 add_library(glint_geometry geometry/triangle.cpp)
 target_link_libraries(glint_geometry PUBLIC glint_base)
 
-add_library(glint_accel accel/bvh.cpp accel/presplit.cpp accel/sequence_bvh.cpp accel/wide_bvh.cpp)
+add_library(glint_accel accel/bvh.cpp accel/presplit.cpp accel/sequence_bvh.cpp accel/wide_bvh.cpp
+  accel/instanced_bvh.cpp)
 target_link_libraries(glint_accel PUBLIC glint_geometry)
 # 8-wide node tests in one AVX2 register instead of two SSE halves (same results). PUBLIC, so
 # that every part of the program is compiled for the same instruction set.
@@ -47,7 +48,7 @@ add_library(glint_render
   render/renderer.cpp render/sampler.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
   render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp
   render/pixel_accumulator.cpp render/anisotropy.cpp render/specular_glossiness.cpp
-  render/thin_film.cpp)
+  render/thin_film.cpp render/scene_bvh.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)

@@ -21,7 +21,7 @@ target_link_libraries(geometry_test PRIVATE glint_geometry)
 glint_test(base_test base/huge_pages_test.cpp)
 target_link_libraries(base_test PRIVATE glint_base)
 glint_test(accel_test accel/bvh_test.cpp accel/presplit_test.cpp accel/wide_bvh_test.cpp
-           accel/wide_bvh_kernels_test.cpp accel/watertight_test.cpp)
+           accel/wide_bvh_kernels_test.cpp accel/watertight_test.cpp accel/instanced_bvh_test.cpp)
 target_link_libraries(accel_test PRIVATE glint_accel)
 # GCC silently drops a prefetch-only helper that it deems free of effects (it did, for a whole
 # session of measurements): check that the traversal's prefetches reach the machine code.
@@ -41,7 +41,7 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/anisotropic_ggx_test.cpp render/anisotropy_test.cpp
            render/specular_glossiness_test.cpp render/thin_film_test.cpp render/dielectric_test.cpp
            render/diffuse_transmission_test.cpp render/dispersion_test.cpp
-           render/shadow_rays_test.cpp)
+           render/shadow_rays_test.cpp render/instancing_test.cpp)
 target_link_libraries(render_test PRIVATE glint_render)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/exr_parts_test.cpp)
 target_link_libraries(image_test PRIVATE glint_image)

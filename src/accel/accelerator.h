@@ -4,15 +4,18 @@
 #include <cstdint>
 #include <optional>
 
+#include "geometry/instance.h"
 #include "geometry/ray.h"
 
 namespace glint {
 
-/// The nearest hit of a ray: distance, barycentrics of corners 1 and 2, and the index of the
-/// triangle in the array the accelerator was built from.
+/// The nearest hit of a ray: distance, barycentrics of corners 1 and 2, the index of the
+/// triangle in the array it was built from, and which instance of that array it hit
+/// (no_instance: the scene's own world-space triangles).
 struct Hit {
     float t, u, v;
     uint32_t prim;
+    uint32_t instance = no_instance;
 };
 
 /// Whether a hit at distance t on triangle prim replaces `best`: nearer, or as near and of a
@@ -20,6 +23,13 @@ struct Hit {
 /// the traversal order, so every kernel and every tree shape returns the same triangle.
 inline bool replaces(const std::optional<Hit>& best, float t, uint32_t prim) {
     return !best || t < best->t || (t == best->t && prim < best->prim);
+}
+/// The same across instances: as near and of a lower instance, or of the same and a lower
+/// triangle index.
+inline bool replaces(const std::optional<Hit>& best, const Hit& hit) {
+    if (!best || hit.t < best->t) return true;
+    if (hit.t != best->t) return false;
+    return hit.instance != best->instance ? hit.instance < best->instance : hit.prim < best->prim;
 }
 
 /// Whether the accelerators test boxes in the fused form (geometry/aabb.h's fused_slab_entry):

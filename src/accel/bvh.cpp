@@ -2,18 +2,16 @@
 
 #include <immintrin.h>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
+#include "accel/binary_traversal.h"
 #include "accel/presplit.h"
 #include "base/parallel_for.h"
 
 namespace glint {
 namespace {
 
-// Deep enough for any tree the build makes: it turns a node into a leaf at this depth.
-constexpr int max_depth = 96;
 // Nodes of at least this many triangles are binned on several threads, when the build has them.
 constexpr std::size_t parallel_binning_size = 32768;
 
@@ -124,7 +122,7 @@ class SubtreeBuilder {
             }
             const Aabb& bounds = task.bounds;
             nodes[task.node] = {bounds, task.begin, count};
-            if (count <= 1 || task.depth >= max_depth) continue;
+            if (count <= 1 || task.depth >= max_bvh_depth) continue;
             // A split costs at least the traversal cost, so a leaf no dearer than that stays a
             // leaf without binning: the same tree, and most nodes are that small.
             if (count <= uint32_t(opt_.max_leaf_size) &&
@@ -263,39 +261,15 @@ uint32_t deferred_subtree_size(std::size_t n) {
     return uint32_t(std::max<std::size_t>(4096, n / 32));
 }
 
-}  // namespace
-
-BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& opt) {
-    const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
-    // With a split budget the build runs over the triangles' pieces and maps them back to
-    // triangles at the end; without, over the finite triangles themselves (a pass less, which
-    // saved 10% of the build on 2M triangles).
-    const bool split = opt.split_budget > 0.0f;
-    const std::vector<TrianglePiece> pieces =
-        split ? presplit_triangles(triangles, opt.split_budget, threads)
-              : std::vector<TrianglePiece>{};
-    const std::size_t count = split ? pieces.size() : triangles.size();
-    std::vector<BuildPrim> prims(count);
-    std::vector<char> finite(count, 1);  // Pieces are of finite triangles only.
-    parallel_for_chunks(count, 65536, threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            // NaN/Inf corners can never be hit; keep them out.
-            if (!split && !(finite[i] = is_finite(triangles[i]))) continue;
-            const Aabb box = split ? pieces[i].bounds : bounds_of(triangles[i]);
-            const glm::vec3 centre = box.centre();
-            for (int a = 0; a < 3; ++a) {
-                prims[i].lo[a] = box.lo[a];
-                prims[i].hi[a] = box.hi[a];
-                prims[i].centre[a] = centre[a];
-            }
-            prims[i].lo[3] = prims[i].hi[3] = prims[i].centre[3] = 0.0f;
-        }
-    });
+/// The binned SAH tree over primitives by their boxes; those not `usable` are left out.
+BvhTree build_over(std::span<const BuildPrim> prims, const std::vector<char>& usable,
+                   const BvhOptions& opt, int threads) {
+    const std::size_t count = prims.size();
     BvhTree tree;
     std::vector<uint32_t>& ids = tree.prim_ids;
     ids.reserve(count);
     for (uint32_t i = 0; i < count; ++i)
-        if (finite[i]) ids.push_back(i);
+        if (usable[i]) ids.push_back(i);
     if (ids.empty()) return tree;  // Nothing to hit; traversal checks for the empty tree.
 
     // The top of the tree, one node at a time (each binned on all threads); subtrees below the
@@ -339,9 +313,60 @@ BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& op
         for (std::size_t k = 1; k < sub.size(); ++k) nodes.push_back(relocated(sub[k]));
         tree.depth = std::max(tree.depth, subtrees[i].depth);
     }
-    if (split)
-        for (uint32_t& id : ids) id = pieces[id].prim;
     return tree;
+}
+
+/// A box as a build primitive: its corners and centre in SSE lanes.
+BuildPrim build_prim(const Aabb& box) {
+    BuildPrim prim;
+    const glm::vec3 centre = box.centre();
+    for (int a = 0; a < 3; ++a) {
+        prim.lo[a] = box.lo[a];
+        prim.hi[a] = box.hi[a];
+        prim.centre[a] = centre[a];
+    }
+    prim.lo[3] = prim.hi[3] = prim.centre[3] = 0.0f;
+    return prim;
+}
+
+}  // namespace
+
+BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& opt) {
+    const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
+    // With a split budget the build runs over the triangles' pieces and maps them back to
+    // triangles at the end; without, over the finite triangles themselves (a pass less, which
+    // saved 10% of the build on 2M triangles).
+    const bool split = opt.split_budget > 0.0f;
+    const std::vector<TrianglePiece> pieces =
+        split ? presplit_triangles(triangles, opt.split_budget, threads)
+              : std::vector<TrianglePiece>{};
+    const std::size_t count = split ? pieces.size() : triangles.size();
+    std::vector<BuildPrim> prims(count);
+    std::vector<char> finite(count, 1);  // Pieces are of finite triangles only.
+    parallel_for_chunks(count, 65536, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            // NaN/Inf corners can never be hit; keep them out.
+            if (!split && !(finite[i] = is_finite(triangles[i]))) continue;
+            prims[i] = build_prim(split ? pieces[i].bounds : bounds_of(triangles[i]));
+        }
+    });
+    BvhTree tree = build_over(prims, finite, opt, threads);
+    if (split)
+        for (uint32_t& id : tree.prim_ids) id = pieces[id].prim;
+    return tree;
+}
+
+BvhTree build_bvh_tree(std::span<const Aabb> boxes, const BvhOptions& opt) {
+    const int threads = opt.threads > 0 ? opt.threads : hardware_threads();
+    std::vector<BuildPrim> prims(boxes.size());
+    std::vector<char> usable(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const Aabb& box = boxes[i];
+        const float sum = box.lo.x + box.lo.y + box.lo.z + box.hi.x + box.hi.y + box.hi.z;
+        usable[i] = !box.empty() && std::isfinite(sum);
+        prims[i] = build_prim(box);
+    }
+    return build_over(prims, usable, opt, threads);
 }
 
 Bvh::Bvh(std::span<const Triangle> triangles, const BvhOptions& opt) {
@@ -368,56 +393,18 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
         return fused ? fused_slab_entry(box, *fused, ray.t_min, ray.t_max)
                      : slab_entry(box, ray.origin, inv_dir, ray.t_min, ray.t_max);
     };
-    if (entry(nodes_[0].bounds) == std::numeric_limits<float>::infinity()) return best;
-
-    struct Entry {
-        uint32_t node;
-        float t_enter;
-    };
-    std::array<Entry, max_depth + 1> stack;
-    int top = 0;
-    uint32_t current = 0;
-    for (;;) {
-        const Node& node = nodes_[current];
-        if (node.is_leaf()) {
-            for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-                const auto h = glint::intersect(triangles_[i], frame, ray.t_min, ray.t_max);
-                if (h && replaces(best, h->t, prim_ids_[i])) {
-                    best = Hit{h->t, h->u, h->v, prim_ids_[i]};
-                    if constexpr (any_hit) return best;
-                    ray.t_max = h->t;
-                }
-            }
-        } else {
-            // Visit the nearer child first; push the farther one if the ray enters it at all.
-            const uint32_t l = node.first, r = node.first + 1;
-            const float tl = entry(nodes_[l].bounds), tr = entry(nodes_[r].bounds);
-            constexpr float miss = std::numeric_limits<float>::infinity();
-            if (tl != miss && tr != miss) {
-                const bool left_first = tl <= tr;
-                stack[top++] = left_first ? Entry{r, tr} : Entry{l, tl};
-                current = left_first ? l : r;
-                continue;
-            }
-            if (tl != miss) {
-                current = l;
-                continue;
-            }
-            if (tr != miss) {
-                current = r;
-                continue;
+    walk_binary_bvh(nodes_, ray.t_max, entry, [&](const Node& node) {
+        for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+            const auto h = glint::intersect(triangles_[i], frame, ray.t_min, ray.t_max);
+            if (h && replaces(best, h->t, prim_ids_[i])) {
+                best = Hit{h->t, h->u, h->v, prim_ids_[i]};
+                if constexpr (any_hit) return true;
+                ray.t_max = h->t;
             }
         }
-        // Pop until a node that the (possibly shortened) ray still reaches.
-        for (;;) {
-            if (top == 0) return best;
-            const Entry e = stack[--top];
-            if (e.t_enter <= slab_cull_distance(ray.t_max)) {
-                current = e.node;
-                break;
-            }
-        }
-    }
+        return false;
+    });
+    return best;
 }
 
 std::size_t Bvh::estimated_build_bytes(std::size_t n, float split_budget) {

@@ -31,6 +31,9 @@ struct BvhNode {
     bool is_leaf() const { return count != 0; }
 };
 
+/// The deepest tree build_bvh_tree makes: it turns a node into a leaf at this depth.
+inline constexpr int max_bvh_depth = 96;
+
 /// A binary BVH's topology: nodes (nodes[0] is the root; empty: no triangles), the leaf order
 /// of the triangles (leaf order -> the caller's index; with pre-splitting, a triangle may be
 /// in several leaves, and twice in one) and the depth.
@@ -44,6 +47,9 @@ struct BvhTree {
 /// the number of triangles are built in parallel and laid out in a fixed order, so the result
 /// is bit for bit the same for any number of threads.
 BvhTree build_bvh_tree(std::span<const Triangle> triangles, const BvhOptions& options);
+/// The same build over boxes (of instances, say): prim_ids index `boxes`; empty and
+/// non-finite boxes are left out.
+BvhTree build_bvh_tree(std::span<const Aabb> boxes, const BvhOptions& options);
 
 /// A binary BVH over triangles, built with the binned surface-area heuristic, stored as a flat
 /// array of nodes (children adjacent, left first) with the triangles reordered into leaf order.

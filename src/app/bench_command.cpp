@@ -89,7 +89,8 @@ void add_bench_options(CLI::App& bench, BenchArgs& b) {
 }
 
 int run_bench(const BenchArgs& args) {
-    const Scene scene = load_gltf(args.scene);
+    // The kernels race over one triangle array, so instances are written out as triangles.
+    const Scene scene = flattened(load_gltf(args.scene));
     for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
     BenchSettings settings;
     settings.width = args.width;

@@ -174,8 +174,19 @@ int run_info(const InfoArgs& args) {
                 p.skinned ? ("skinned (" + std::to_string(p.weight_sets) + " weight sets)").c_str()
                 : p.weight_sets > 0 ? "has joints and weights but no node skins it"
                                     : "not skinned");
-    std::printf("  triangles   %zu\n", scene.triangles.size());
+    std::printf("  triangles   %zu\n", drawn_triangles(scene));
     std::printf("  vertices    %zu\n", scene.positions.size());
+    if (!scene.instances.empty()) {
+        std::size_t stored = 0, vertices = 0;
+        for (const Geometry& mesh : scene.instanced_meshes) {
+            stored += mesh.triangles.size();
+            vertices += mesh.positions.size();
+        }
+        std::printf(
+            "  instancing  %zu instances of %zu meshes (%zu triangles, %zu vertices, "
+            "stored once)\n",
+            scene.instances.size(), scene.instanced_meshes.size(), stored, vertices);
+    }
     print_extensions(s.extensions);
     std::printf("  materials   %zu\n", scene.materials.size() - 1);
     for (std::size_t i = 0; i + 1 < scene.materials.size(); ++i) {

@@ -6,8 +6,6 @@
 #include <iostream>
 #include <memory>
 
-#include "accel/sequence_bvh.h"
-#include "accel/wide_bvh.h"
 #include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/environment_setup.h"
@@ -21,12 +19,14 @@
 #include "base/memory.h"
 #include "frame/frame_region.h"
 #include "image/image_io.h"
+#include "render/area_lights.h"
 #include "render/debug_integrator.h"
 #include "render/direct_integrator.h"
 #include "render/framing.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
 #include "render/sampling.h"
+#include "render/scene_bvh.h"
 #include "render/studio.h"
 #include "scene/gltf_loader.h"
 
@@ -48,8 +48,7 @@ void check_memory(const Scene& scene, const RenderOptions& options, float split_
         pixels * (sizeof(FilmPixel) + render_scratch_bytes_per_pixel(options) +
                   2 * linear_channel_count * sizeof(float));
     const std::size_t needed =
-        WideBvh::estimated_build_bytes(scene.triangles.size(), split_budget) +
-        scene.triangles.size() * sizeof(Triangle) + image;
+        estimated_accelerator_bytes(scene, split_budget) + AreaLights::bytes_for(scene) + image;
     const std::size_t available = available_memory();
     if (available && needed > available)
         throw Error(scene.source + ": rendering " + std::to_string(options.region.width()) + "x" +
@@ -226,7 +225,7 @@ std::optional<int> render_image(const ImageJob& job, const Tracer& tracer,
         if (window != PixelWindow{0, 0, job.size.x, job.size.y})
             std::printf("%s: region %s of the frame\n", output.string().c_str(),
                         to_string(window).c_str());
-        print_stats(output, job.options, stats, tracer.scene().triangles.size());
+        print_stats(output, job.options, stats, drawn_triangles(tracer.scene()));
     }
     return std::nullopt;
 }
@@ -264,7 +263,7 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
     BvhOptions bvh_options;
     bvh_options.threads = args.threads;  // --threads bounds the build too.
     bvh_options.split_budget = args.split_budget;
-    SequenceBvh bvh(bvh_options, args.bvh_update);
+    SceneBvh bvh(bvh_options, args.bvh_update);
     ImageAttributes settings;
 
     Tonemap curve = Tonemap::neutral;
@@ -318,8 +317,7 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
         // that a map cannot be read.
         if (i == 0) settings = render_settings(args, size.x, size.y);
         stages.start("bvh");
-        const std::vector<Triangle> triangles = scene_triangles(scene);
-        const Tracer tracer(scene, bvh.update(triangles));
+        const Tracer tracer(scene, bvh.update(scene));
         for (auto& [name, value] : settings)
             if (name == "glint:anim_time") value = anim_time_attribute(args, times[i]);
         for (int k = 0; k < views; ++k) {

@@ -179,7 +179,7 @@ BenchReport run_bench(const Scene& scene, const CameraSpec& camera_spec,
     report.repeat = settings.repeat;
     report.split_budget = settings.split_budget;
 
-    const std::vector<Triangle> triangles = scene_triangles(scene);
+    const std::vector<Triangle> triangles = geometry_triangles(scene);
     const Camera camera(camera_spec, settings.width, settings.height);
     const RaySets rays = make_ray_sets(scene, Bvh(triangles), camera, settings.width,
                                        settings.height, settings.seed);

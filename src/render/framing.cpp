@@ -7,6 +7,8 @@
 #include <limits>
 #include <vector>
 
+#include "geometry/transform.h"
+
 namespace glint {
 namespace {
 
@@ -24,12 +26,25 @@ void for_each_vertex(const Scene& scene, std::span<const float> turns, Visit vis
     for (float a : turns)
         rotations.push_back(glm::mat3(glm::rotate(glm::mat4(1.0f), -a, glm::vec3(0, 1, 0))));
     if (rotations.empty()) rotations.push_back(glm::mat3(1.0f));
-    // Each vertex once, however many triangles share it.
-    std::vector<bool> used(scene.positions.size(), false);
-    for (const auto& t : scene.triangles) used[t.x] = used[t.y] = used[t.z] = true;
-    for (std::size_t i = 0; i < used.size(); ++i)
-        if (used[i])
-            for (const glm::mat3& r : rotations) visit(pivot + r * (scene.positions[i] - pivot));
+    // Each vertex once, however many triangles share it; an instanced mesh's at every instance.
+    auto used_vertices = [](const Geometry& g) {
+        std::vector<bool> used(g.positions.size(), false);
+        for (const auto& t : g.triangles) used[t.x] = used[t.y] = used[t.z] = true;
+        return used;
+    };
+    auto visit_all = [&](const Geometry& g, const std::vector<bool>& used, const glm::mat4& m) {
+        for (std::size_t i = 0; i < used.size(); ++i)
+            if (used[i]) {
+                const glm::vec3 p = transform_point(m, g.positions[i]);
+                for (const glm::mat3& r : rotations) visit(pivot + r * (p - pivot));
+            }
+    };
+    visit_all(scene, used_vertices(scene), glm::mat4(1.0f));
+    std::vector<std::vector<bool>> used_by_mesh;
+    for (const Geometry& mesh : scene.instanced_meshes) used_by_mesh.push_back(used_vertices(mesh));
+    for (const Instance& instance : scene.instances)
+        visit_all(scene.instanced_meshes[instance.mesh], used_by_mesh[instance.mesh],
+                  instance.to_world);
 }
 
 }  // namespace

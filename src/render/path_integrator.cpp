@@ -76,8 +76,9 @@ glm::vec3 sample_area_light(const ShadowRays& shadows, const AreaLights& lights,
     const glm::vec3 f = v.bsdf.eval(wi);
     if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
     const Scene& scene = v.scene;
-    const SurfacePoint light_point =
-        surface_at(scene, Ray{v.s.position, wi}, Hit{d, ls.u, ls.v, ls.prim});
+    Hit on_light = ls.hit;
+    on_light.t = d;
+    const SurfacePoint light_point = surface_at(scene, Ray{v.s.position, wi}, on_light);
     const glm::vec3 le = emission(scene, light_point);
     const float cos_light = std::abs(glm::dot(ls.normal, wi));
     if (le == glm::vec3(0.0f) || !(cos_light > 0.0f)) return glm::vec3(0.0f);
@@ -221,7 +222,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
                 const float d2 = glm::dot(s.position - last_position, s.position - last_position);
                 const float cos_light =
                     std::abs(glm::dot(s.geometric_normal, ray.dir)) / glm::length(ray.dir);
-                const float pdf_light = area_lights_.pdf_area(hit->prim) * d2 / cos_light;
+                const float pdf_light = area_lights_.pdf_area(*hit) * d2 / cos_light;
                 weight = power_heuristic(pdf_bsdf, pdf_light);
             }
             out.radiance += beta * params.emission * weight;

@@ -46,7 +46,15 @@ struct FacingNormals {
 };
 FacingNormals facing_normals(const SurfacePoint& s, const glm::vec3& shading, const Ray& ray);
 
-/// Interpolates the hit's attributes. Degenerate vertex normals fall back to the face normal.
+/// Interpolates the hit's attributes, in world space (an instance's moved by its map).
+/// Degenerate vertex normals fall back to the face normal.
 SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit);
+
+/// The geometry the hit's triangle index refers to: the scene's own, or the instance's mesh.
+const Geometry& hit_geometry(const Scene& scene, const Hit& hit);
+/// The material of the hit triangle.
+uint32_t hit_material(const Scene& scene, const Hit& hit);
+/// The hit triangle's corners in world space, counter-clockwise around its front.
+Triangle hit_triangle(const Scene& scene, const Hit& hit);
 
 }  // namespace glint

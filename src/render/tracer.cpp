@@ -22,15 +22,14 @@ namespace {
 
 /// Whether the hit is on the back of a triangle whose material is single-sided.
 bool culled_back_face(const Scene& scene, const Ray& ray, const Hit& hit) {
-    if (scene.materials[scene.triangle_materials[hit.prim]].double_sided) return false;
-    const Triangle t = scene.triangle(hit.prim);
+    if (scene.materials[hit_material(scene, hit)].double_sided) return false;
+    const Triangle t = hit_triangle(scene, hit);
     return glm::dot(ray.dir, glm::cross(t.p1 - t.p0, t.p2 - t.p0)) > 0.0f;
 }
 
 /// Whether a hit on an alpha-blended surface lets this ray through: with probability 1 - alpha.
 bool passes_blend(const Scene& scene, const Ray& ray, const Hit& hit, Rng& rng) {
-    if (scene.materials[scene.triangle_materials[hit.prim]].alpha_mode != AlphaMode::blend)
-        return false;
+    if (scene.materials[hit_material(scene, hit)].alpha_mode != AlphaMode::blend) return false;
     return rng.next_float() >= base_color(scene, surface_at(scene, ray, hit)).a;
 }
 

@@ -11,6 +11,7 @@
 
 #include "base/memory.h"
 #include "base/parallel_for.h"
+#include "geometry/transform.h"
 #include "scene/gltf_animation.h"
 #include "scene/gltf_attribute_types.h"
 #include "scene/gltf_context.h"
@@ -23,7 +24,6 @@
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_textures.h"
 #include "scene/gltf_variants.h"
-#include "scene/gltf_vertex_transform.h"
 
 namespace glint {
 namespace {
@@ -116,62 +116,95 @@ Light make_light(const Context& ctx, const tinygltf::Value& ref, const glm::mat4
 
 /// One drawing of a mesh: which, where, by which node (whose morph weights it takes) and with
 /// which skin (-1: none; then `world` places the skinned result, glTF ignoring the node's own).
+/// With EXT_mesh_gpu_instancing, the mesh is stored once and drawn at world x each instance's
+/// transform.
 struct Placement {
     int mesh;
     glm::mat4 world;
     int node;
     int skin;
+    std::vector<glm::mat4> instances;  ///< Empty: written into the scene's own triangles.
+    bool instanced() const { return !instances.empty(); }
 };
 
-/// Sizes the scene's arrays for every placement at once (each allocated once, at its size),
-/// after refusing a flattened scene past 2^32 vertices (its indices are 32-bit) or past the
-/// memory there is: shared meshes and instancing let a small file ask for more than any machine
-/// holds.
-void size_flattened(const Context& ctx, const std::vector<Placement>& placements,
-                    const std::vector<std::vector<gltf::PrimitiveData>>& meshes, std::size_t budget,
-                    Scene& scene) {
-    uint64_t vertices = 0, triangles = 0;
-    for (const Placement& p : placements)
-        for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
-            vertices += prim.positions.size();
-            triangles += prim.triangles.size();
-        }
-    if (vertices > std::numeric_limits<uint32_t>::max())
-        ctx.fail("the flattened scene would have " + std::to_string(vertices) +
-                 " vertices, more than the 2^32 glint indexes");
+/// What an instance costs beyond its mesh, an upper estimate: its transform here and in the
+/// scene (2 x 68), and in the accelerator its inverse and ids (72), its tree nodes (64) and the
+/// build's boxes (76).
+constexpr uint64_t instance_bytes = 384;
+
+/// Sizes the scene's arrays for every placement at once (each allocated once, at its size):
+/// its own for the placements it flattens, and a mesh of its own for each instanced one. Refuses
+/// a geometry past 2^32 vertices (its indices are 32-bit) or a scene past the memory there is:
+/// shared meshes and instancing let a small file ask for more than any machine holds.
+void size_geometry(const Context& ctx, const std::vector<Placement>& placements,
+                   const std::vector<std::vector<gltf::PrimitiveData>>& meshes, std::size_t budget,
+                   Scene& scene) {
     // Per vertex: position, normal, tangent, two UV sets and a colour; per triangle: corners,
     // material and UV density.
     constexpr uint64_t vertex_bytes = 12 + 12 + 16 + 8 + 8 + 16, triangle_bytes = 12 + 4 + 8;
-    const uint64_t bytes = vertices * vertex_bytes + triangles * triangle_bytes;
+    auto resize = [](Geometry& g, uint64_t vertices, uint64_t triangles) {
+        for (auto* v : {&g.texcoords0, &g.texcoords1}) v->resize(std::size_t(vertices));
+        for (auto* v : {&g.colors, &g.tangents}) v->resize(std::size_t(vertices));
+        g.positions.resize(std::size_t(vertices));
+        g.normals.resize(std::size_t(vertices));
+        g.triangles.resize(std::size_t(triangles));
+        g.triangle_materials.resize(std::size_t(triangles));
+        g.triangle_uv_density.resize(std::size_t(triangles));
+    };
+    uint64_t vertices = 0, triangles = 0, bytes = 0, instances = 0;
+    std::vector<std::pair<uint64_t, uint64_t>> instanced;  // Vertices, triangles of each.
+    for (const Placement& p : placements) {
+        uint64_t v = 0, t = 0;
+        for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
+            v += prim.positions.size();
+            t += prim.triangles.size();
+        }
+        bytes += v * vertex_bytes + t * triangle_bytes;
+        if (p.instanced()) {
+            instanced.push_back({v, t});
+            instances += p.instances.size();
+            if (v > std::numeric_limits<uint32_t>::max())
+                ctx.fail("mesh " + std::to_string(p.mesh) + " has " + std::to_string(v) +
+                         " vertices, more than the 2^32 glint indexes");
+        } else {
+            vertices += v;
+            triangles += t;
+        }
+    }
+    if (vertices > std::numeric_limits<uint32_t>::max())
+        ctx.fail("the flattened scene would have " + std::to_string(vertices) +
+                 " vertices, more than the 2^32 glint indexes");
+    bytes += instances * instance_bytes;
     const uint64_t available = budget > 0 ? budget : available_memory();
     if (available > 0 && bytes > available)
-        ctx.fail("the flattened scene needs " + std::to_string(bytes >> 20) + " MiB (" +
-                 std::to_string(triangles) + " triangles), and only " +
-                 std::to_string(available >> 20) + " MiB of memory are available");
-    for (auto* v : {&scene.texcoords0, &scene.texcoords1}) v->resize(std::size_t(vertices));
-    for (auto* v : {&scene.colors, &scene.tangents}) v->resize(std::size_t(vertices));
-    scene.positions.resize(std::size_t(vertices));
-    scene.normals.resize(std::size_t(vertices));
-    scene.triangles.resize(std::size_t(triangles));
-    scene.triangle_materials.resize(std::size_t(triangles));
-    scene.triangle_uv_density.resize(std::size_t(triangles));
+        ctx.fail("the scene needs " + std::to_string(bytes >> 20) + " MiB (" +
+                 std::to_string(triangles) + " triangles, " + std::to_string(instances) +
+                 " instances), and only " + std::to_string(available >> 20) +
+                 " MiB of memory are available");
+    resize(scene, vertices, triangles);
+    scene.instanced_meshes.resize(instanced.size());
+    for (std::size_t m = 0; m < instanced.size(); ++m)
+        resize(scene.instanced_meshes[m], instanced[m].first, instanced[m].second);
+    scene.instances.resize(std::size_t(instances));
 }
 
-/// Where a placement's vertices and triangles start in the flattened scene.
+/// Where a placement's vertices and triangles start in its geometry (the scene's own, or for
+/// an instanced placement its mesh, from 0), and where its instances start.
 struct Slot {
     std::size_t vertex = 0, triangle = 0;
+    std::size_t mesh = 0, instance = 0;  ///< Instanced placements only.
 };
 
-/// Writes one instance of a decoded mesh, transformed to world space, into the scene's arrays
-/// from `slot` on; returns the bounds of its triangles.
-Aabb write_instance(Scene& scene, Slot slot, const std::vector<gltf::PrimitiveData>& mesh,
-                    const glm::mat4& world) {
+/// Writes a decoded mesh, transformed by `world`, into a geometry's arrays from `slot` on;
+/// returns the bounds of its triangles. `materials` counts the scene's, the default last.
+Aabb write_mesh(Geometry& scene, std::size_t materials, Slot slot,
+                const std::vector<gltf::PrimitiveData>& mesh, const glm::mat4& world) {
     const glm::mat3 linear(world);
-    const glm::mat3 normal_matrix = gltf::normal_matrix(linear);
+    const glm::mat3 normals_by = normal_matrix(linear);
     // A mirroring transform turns counter-clockwise into clockwise (glTF 3.7.4): swap corners
     // so that the stored winding keeps meaning "front".
     const bool mirrored = glm::determinant(linear) < 0.0f;
-    const uint32_t default_material = uint32_t(scene.materials.size() - 1);
+    const uint32_t default_material = uint32_t(materials - 1);
     Aabb bounds;
     for (const gltf::PrimitiveData& p : mesh) {
         const uint32_t base = uint32_t(slot.vertex);
@@ -182,15 +215,14 @@ Aabb write_instance(Scene& scene, Slot slot, const std::vector<gltf::PrimitiveDa
             scene.texcoords0[v] = p.texcoords0.empty() ? glm::vec2(0) : p.texcoords0[i];
             scene.texcoords1[v] = p.texcoords1.empty() ? scene.texcoords0[v] : p.texcoords1[i];
             scene.colors[v] = p.colors.empty() ? glm::vec4(1) : p.colors[i];
-            scene.normals[v] = p.has_normals ? normal_matrix * p.normals[i] : glm::vec3(0);
+            scene.normals[v] = p.has_normals ? normals_by * p.normals[i] : glm::vec3(0);
             scene.tangents[v] = p.tangents.empty()
                                     ? glm::vec4(0, 0, 0, 1)
-                                    : gltf::transform_tangent(linear, p.tangents[i], mirrored);
+                                    : transform_tangent(linear, p.tangents[i], mirrored);
         }
-        const uint32_t material =
-            p.material >= 0 && std::size_t(p.material) < scene.materials.size() - 1
-                ? uint32_t(p.material)
-                : default_material;
+        const uint32_t material = p.material >= 0 && std::size_t(p.material) < materials - 1
+                                      ? uint32_t(p.material)
+                                      : default_material;
         for (glm::uvec3 t : p.triangles) {
             // A skin mirrors a triangle where its blend mirrors most of the corners.
             const bool skin_mirrored =
@@ -279,6 +311,11 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
     if (first) {
         Slot next;
         for (const Placement& p : placements) {
+            if (p.instanced()) {
+                flat.slots.push_back({0, 0, next.mesh++, next.instance});
+                next.instance += p.instances.size();
+                continue;
+            }
             flat.slots.push_back(next);
             for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)]) {
                 next.vertex += prim.positions.size();
@@ -302,7 +339,10 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
         const Placement& p = placements[i];
         if (p.skin >= 0 && !joints.count(p.skin))
             joints[p.skin] = gltf::joint_matrices(ctx, p.skin, worlds);
-        PoseInputs in{p.world, {}, p.skin >= 0 ? joints[p.skin] : unskinned};
+        // An instanced mesh is stored in its own space: only its instances move with the node.
+        PoseInputs in{p.instanced() ? glm::mat4(1.0f) : p.world,
+                      {},
+                      p.skin >= 0 ? joints[p.skin] : unskinned};
         for (const gltf::PrimitiveData& prim : meshes[std::size_t(p.mesh)])
             if (!prim.targets.empty()) {
                 const std::vector<float> w = gltf::morph_weights(ctx, p.node, prim.targets.size());
@@ -326,10 +366,13 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
         try {
             const bool morphs = std::any_of(in.weights.begin(), in.weights.end(),
                                             [](float x) { return x != 0.0f; });
+            const Slot& slot = flat.slots[i];
+            Geometry& geometry = p.instanced() ? scene.instanced_meshes[slot.mesh] : scene;
+            const std::size_t materials = scene.materials.size();
             flat.bounds[i] = p.skin >= 0 || morphs
-                                 ? write_instance(scene, flat.slots[i],
-                                                  posed(local, p, mesh, in.joints), p.world)
-                                 : write_instance(scene, flat.slots[i], mesh, p.world);
+                                 ? write_mesh(geometry, materials, slot,
+                                              posed(local, p, mesh, in.joints), in.world)
+                                 : write_mesh(geometry, materials, slot, mesh, in.world);
         } catch (...) {
             errors[std::size_t(k)] = std::current_exception();
         }
@@ -339,8 +382,22 @@ void place_all(const Context& ctx, const std::vector<Placement>& placements,
         if (errors[k]) std::rethrow_exception(errors[k]);
     }
     flat.placed = changed.size();
+    // Instances are placed at every pose (one matrix each); the bounds are those of their
+    // meshes' boxes moved there.
     scene.bounds = Aabb{};
-    for (const Aabb& b : flat.bounds) scene.bounds.extend(b);
+    for (std::size_t i = 0; i < placements.size(); ++i) {
+        const Placement& p = placements[i];
+        if (!p.instanced()) {
+            scene.bounds.extend(flat.bounds[i]);
+            continue;
+        }
+        const Slot& slot = flat.slots[i];
+        for (std::size_t k = 0; k < p.instances.size(); ++k) {
+            const glm::mat4 to_world = p.world * p.instances[k];
+            scene.instances[slot.instance + k] = {uint32_t(slot.mesh), to_world};
+            scene.bounds.extend(transform_box(to_world, flat.bounds[i]));
+        }
+    }
 }
 
 /// What `glint info` says of each used mesh's primitives: morph targets, weight sets, skinned.
@@ -433,11 +490,12 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t m
             // glTF ignores a skinned mesh node's own transform: its joints place it.
             const int skin = node.skin >= 0 && is_skinned(meshes[node.mesh]) ? node.skin : -1;
             const glm::mat4 placed = skin >= 0 ? glm::mat4(1) : world;
-            if (const auto instances = gltf::instance_transforms(ctx, item.node))
-                for (const glm::mat4& instance : *instances)
-                    placements.push_back({node.mesh, placed * instance, item.node, skin});
-            else
-                placements.push_back({node.mesh, placed, item.node, skin});
+            std::optional<std::vector<glm::mat4>> instances =
+                gltf::instance_transforms(ctx, item.node);
+            if (!instances)
+                placements.push_back({node.mesh, placed, item.node, skin, {}});
+            else if (!instances->empty())
+                placements.push_back({node.mesh, placed, item.node, skin, std::move(*instances)});
         }
         if (node.camera >= 0) {
             if (std::size_t(node.camera) >= model.cameras.size())
@@ -452,9 +510,11 @@ void walk_nodes(const Context& ctx, const std::vector<int>& roots, std::size_t m
             stack.push_back({*it, item.node, world});
     }
     scene.stats.meshes = meshes_used.size();
-    scene.stats.instances = placements.size();
+    scene.stats.instances = 0;
+    for (const Placement& p : placements)
+        scene.stats.instances += p.instanced() ? p.instances.size() : 1;
     // The node graph's shape does not change from pose to pose, so neither do the placements.
-    if (flat.slots.empty()) size_flattened(ctx, placements, meshes, memory_budget, scene);
+    if (flat.slots.empty()) size_geometry(ctx, placements, meshes, memory_budget, scene);
     describe_poses(model, placements, meshes, scene.stats);
     place_all(ctx, placements, meshes, flat, scene);
 }
@@ -528,7 +588,7 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
         ctx.warn(std::to_string(st.model.animations.size()) +
                  " animations not played (no animation time asked for): glint draws the nodes' "
                  "own transforms and weights");
-    if (scene_.triangles.empty()) ctx.warn("the scene has no triangles to render");
+    if (drawn_triangles(scene_) == 0) ctx.warn("the scene has no triangles to render");
 }
 
 AnimatedGltf::~AnimatedGltf() = default;

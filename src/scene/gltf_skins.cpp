@@ -4,8 +4,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "geometry/transform.h"
 #include "scene/gltf_accessors.h"
-#include "scene/gltf_vertex_transform.h"
 
 namespace glint::gltf {
 namespace {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/aabb.h"
+#include "geometry/instance.h"
 #include "geometry/triangle.h"
 #include "image/rgba_image.h"
 #include "scene/texture.h"
@@ -205,12 +206,9 @@ struct AnimationInfo {
     std::string problem;  ///< Why it cannot be played; empty when it can.
 };
 
-/// A scene flattened to world space: one vertex array and one triangle array for all mesh
-/// instances, and everything else by integer index. No pointers, no ownership cycles.
-struct Scene {
-    std::string source;  ///< The file it came from, for messages.
-
-    // Per vertex, world space.
+/// Triangles and their vertex attributes, all in one space: the world, for the scene's own
+/// geometry, or a mesh's own space, for a mesh that instances place.
+struct Geometry {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  ///< Unit length.
     /// xyz: unit tangent along increasing u of the normal map's UV set; w = +-1, the bitangent
@@ -225,10 +223,27 @@ struct Scene {
     // Per triangle.
     std::vector<glm::uvec3> triangles;  ///< Vertex indices, counter-clockwise = front.
     std::vector<uint32_t> triangle_materials;
-    /// sqrt(UV area / world area) for TEXCOORD_0 (x) and TEXCOORD_1 (y): UV units per world
-    /// unit, for the ray-cone texture level of detail. 0 for degenerate triangles; may be left
-    /// empty by hand-built scenes (level 0 is used then).
+    /// sqrt(UV area / area) for TEXCOORD_0 (x) and TEXCOORD_1 (y): UV units per unit of this
+    /// geometry's space, for the ray-cone texture level of detail. 0 for degenerate triangles;
+    /// may be left empty by hand-built scenes (level 0 is used then).
     std::vector<glm::vec2> triangle_uv_density;
+
+    /// The corners of triangle i.
+    Triangle triangle(std::size_t i) const {
+        const glm::uvec3& t = triangles[i];
+        return {positions[t.x], positions[t.y], positions[t.z]};
+    }
+};
+
+/// A scene: its own triangles in world space (every mesh a node draws, flattened, which keeps
+/// the common case to one BVH), the meshes that instances draw, each stored once in its own
+/// space, and everything else by integer index. No pointers, no ownership cycles.
+struct Scene : Geometry {
+    std::string source;  ///< The file it came from, for messages.
+
+    /// Meshes stored once and drawn by `instances` (EXT_mesh_gpu_instancing), in their space.
+    std::vector<Geometry> instanced_meshes;
+    std::vector<Instance> instances;  ///< Each a copy of instanced_meshes[mesh] in the world.
 
     std::vector<Material> materials;  ///< The last one is the default material.
     std::vector<Texture> textures;
@@ -244,15 +259,17 @@ struct Scene {
     /// KHR_materials_variants' names, in order ("" for an unnamed one), whichever was chosen.
     std::vector<std::string> variants;
     std::vector<std::string> warnings;  ///< Everything skipped, one line each.
-
-    /// The corners of triangle i.
-    Triangle triangle(std::size_t i) const {
-        const glm::uvec3& t = triangles[i];
-        return {positions[t.x], positions[t.y], positions[t.z]};
-    }
 };
 
-/// All triangles of a scene as corner triples, the input of an accelerator.
-std::vector<Triangle> scene_triangles(const Scene& scene);
+/// A geometry's triangles as corner triples, the input of an accelerator.
+std::vector<Triangle> geometry_triangles(const Geometry& geometry);
+
+/// How many triangles the scene draws: its own, and every instance's.
+std::size_t drawn_triangles(const Scene& scene);
+
+/// The scene with every instance written out as world-space triangles of its own, as a scene
+/// without instancing would have them (for tools that take one flat triangle array, and for
+/// tests that compare the two).
+Scene flattened(Scene scene);
 
 }  // namespace glint

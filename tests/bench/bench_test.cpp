@@ -17,7 +17,7 @@ Scene cornell() {
 
 TEST(RaySets, SameSeedSameRaysAndOneSecondaryPerPrimaryHit) {
     const Scene scene = cornell();
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Camera camera(scene.cameras[0], 32, 24);
     const RaySets a = make_ray_sets(scene, bvh, camera, 32, 24, 7);
     const RaySets b = make_ray_sets(scene, bvh, camera, 32, 24, 7);

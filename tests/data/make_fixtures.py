@@ -962,7 +962,7 @@ def errors():
         g.write_datauri(bad(name))
 
     # 2^20 instances (a TRANSLATION accessor of zeros, which takes no bytes) of a mesh of 12288
-    # vertices: 12,884,901,888 vertices from a file of a few hundred bytes.
+    # vertices: 12,884,901,888 vertices from a file of a few hundred bytes, stored once.
     g = Gltf()
     g.view(bytes(4))  # The buffer may not be empty.
     pos = g.accessor(None, FLOAT, 12288, "VEC3", bounds=[[0, 0, 0]])
@@ -971,12 +971,20 @@ def errors():
     g.node(mesh=0, extensions={"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": t}}})
     g.scene([0])
     g.doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
-    g.write_datauri(bad("instancing_too_many_vertices.gltf"))
+    g.write_datauri("instancing_million_copies.gltf")
 
     # The same mesh instanced 12288 times (its own positions as translations): 151 million
-    # vertices, within 2^32, about 11 GiB flattened; found by the fuzzer, which has 2 GiB.
+    # vertices, about 11 GiB flattened (found by the fuzzer, which has 2 GiB), one mesh stored.
     g.doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]["TRANSLATION"] = pos
-    g.write_datauri(bad("instancing_huge_scene.gltf"))
+    g.write_datauri("instancing_huge_scene.gltf")
+
+    # That mesh drawn by 1024 plain nodes, which glint flattens: 12.6 million vertices, 960 MiB.
+    g = Gltf()
+    g.view(bytes(4))
+    pos = g.accessor(None, FLOAT, 12288, "VEC3", bounds=[[0, 0, 0]])
+    g.mesh([{"attributes": {"POSITION": pos}}])
+    g.scene([g.node(mesh=0) for _ in range(1024)])
+    g.write_datauri(bad("shared_mesh_huge_scene.gltf"))
 
     # A required extension glint does not implement (an archived one it never will).
     g = Gltf()
@@ -1543,6 +1551,45 @@ def bad_inputs():
     bad_animations()
 
 
+def orchard_nodes():
+    """scenes/orchard.gltf with each EXT_mesh_gpu_instancing node's copies written out as child
+    nodes of it (glint flattens those): the golden test `orchard_nodes` renders it against
+    orchard.png, so that the instanced render must be the flattened one's."""
+    with open(os.path.join(os.path.dirname(OUT), "..", "..", "scenes", "orchard.gltf")) as f:
+        doc = json.load(f)
+    blob = base64.b64decode(doc["buffers"][0]["uri"].split(",", 1)[1])
+
+    def floats(accessor, width):
+        a = doc["accessors"][accessor]
+        view = doc["bufferViews"][a["bufferView"]]
+        start = view.get("byteOffset", 0) + a.get("byteOffset", 0)
+        values = struct.unpack_from(f"<{a['count'] * width}f", blob, start)
+        return [list(values[k * width:(k + 1) * width]) for k in range(a["count"])]
+
+    for node in list(doc["nodes"]):
+        ext = node.get("extensions", {}).pop("EXT_mesh_gpu_instancing", None)
+        if ext is None:
+            continue
+        if not node["extensions"]:
+            del node["extensions"]
+        attrs = ext["attributes"]
+        t, r, sc = floats(attrs["TRANSLATION"], 3), floats(attrs["ROTATION"], 4), \
+            floats(attrs["SCALE"], 3)
+        mesh = node.pop("mesh")
+        node["children"] = []
+        for k in range(len(t)):
+            node["children"].append(len(doc["nodes"]))
+            doc["nodes"].append({"name": f"{node['name']}-{k}", "translation": t[k],
+                                 "rotation": r[k], "scale": sc[k], "mesh": mesh})
+    doc["extensionsUsed"].remove("EXT_mesh_gpu_instancing")
+    for image in doc.get("images", []):  # The scene's own textures, from here.
+        image["uri"] = "../../../scenes/" + image["uri"]
+    doc["asset"]["extras"] = {"description": "scenes/orchard.gltf, its instances as nodes"}
+    with open(os.path.join(OUT, "orchard_nodes.gltf"), "w") as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+
+
 def main():
     os.makedirs(os.path.join(OUT, BAD), exist_ok=True)
     triangle_datauri()
@@ -1579,6 +1626,7 @@ def main():
     animations()
     errors()
     bad_inputs()
+    orchard_nodes()
 
 
 if __name__ == "__main__":

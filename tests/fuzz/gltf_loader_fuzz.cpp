@@ -1,6 +1,7 @@
 // libFuzzer target for the glTF loading path: load_gltf on arbitrary bytes (a .glb if they start
-// with its magic, else .gltf JSON, as for any file), then the binary and the 4-wide BVH over the
-// result and a few rays through both; with animations, also posed by all of them. glint::Error is
+// with its magic, else .gltf JSON, as for any file), then the binary and the 8-wide BVH over the
+// result and a few rays through both (with instancing, through the tree of instances too); with
+// animations, also posed by all of them. glint::Error is
 // the expected answer to bad input; anything else (another exception, a crash, an ASan or UBSan
 // report, a hang, an inconsistent Scene, the two trees disagreeing on a hit) is a bug. Build and
 // run it with scripts/fuzz.
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/instanced_bvh.h"
 #include "accel/wide_bvh.h"
 #include "base/error.h"
 #include "scene/gltf_loader.h"
@@ -43,8 +45,8 @@ void remove_work_dir() {
     std::abort();
 }
 
-/// What the renderer relies on without checking: every index refers to something that exists.
-void check_consistent(const glint::Scene& s) {
+/// The same for one geometry: the scene's own, or an instanced mesh.
+void check_consistent(const glint::Geometry& s, std::size_t materials) {
     const std::size_t n = s.positions.size();
     if (s.normals.size() != n || s.texcoords0.size() != n || s.texcoords1.size() != n ||
         s.colors.size() != n || s.tangents.size() != n)
@@ -52,12 +54,21 @@ void check_consistent(const glint::Scene& s) {
     if (s.triangle_materials.size() != s.triangles.size() ||
         s.triangle_uv_density.size() != s.triangles.size())
         bug("Scene: per-triangle arrays differ in length");
-    if (s.mip_levels.size() != s.images.size()) bug("Scene: one mipmap chain per image");
-    if (s.materials.empty()) bug("Scene: no default material");
     for (const glm::uvec3& t : s.triangles)
         if (t.x >= n || t.y >= n || t.z >= n) bug("Scene: triangle index out of range");
     for (uint32_t m : s.triangle_materials)
-        if (m >= s.materials.size()) bug("Scene: material index out of range");
+        if (m >= materials) bug("Scene: material index out of range");
+}
+
+/// What the renderer relies on without checking: every index refers to something that exists.
+void check_consistent(const glint::Scene& s) {
+    if (s.mip_levels.size() != s.images.size()) bug("Scene: one mipmap chain per image");
+    if (s.materials.empty()) bug("Scene: no default material");
+    check_consistent(static_cast<const glint::Geometry&>(s), s.materials.size());
+    for (const glint::Geometry& mesh : s.instanced_meshes)
+        check_consistent(mesh, s.materials.size());
+    for (const glint::Instance& instance : s.instances)
+        if (instance.mesh >= s.instanced_meshes.size()) bug("Scene: instance of no mesh");
     for (const glint::Material& m : s.materials)
         for (int t : {m.base_color_texture.texture, m.emissive_texture.texture,
                       m.metallic_roughness_texture.texture, m.normal_texture.texture,
@@ -75,7 +86,7 @@ void check_consistent(const glint::Scene& s) {
 /// is ill-conditioned and can fall outside the triangle's box, and then each tree's culling
 /// decides which of several hits it reports.
 void trace(const glint::Scene& scene) {
-    const std::vector<glint::Triangle> triangles = glint::scene_triangles(scene);
+    const std::vector<glint::Triangle> triangles = glint::geometry_triangles(scene);
     const glint::Bvh bvh(triangles);
     const glint::WideBvh wide(triangles);
     auto check = [&](const glint::Ray& ray) {
@@ -101,6 +112,33 @@ void trace(const glint::Scene& scene) {
     for (std::size_t i = 0; i < std::min<std::size_t>(scene.triangles.size(), 4); ++i) {
         const glint::Triangle t = scene.triangle(i);
         shoot(centre + radius * glm::vec3(0.36f, 0.48f, 0.8f), (t.p0 + t.p1 + t.p2) / 3.0f);
+    }
+    if (scene.instances.empty()) return;
+    // Instances: each mesh's tree under the tree of instances, whose any-hit and nearest-hit
+    // queries must agree, and whose hits must name a triangle of the instance's mesh.
+    std::vector<glint::WideBvh> meshes;
+    std::vector<const glint::Accelerator*> traced;
+    std::vector<glint::Aabb> bounds;
+    for (const glint::Geometry& mesh : scene.instanced_meshes) {
+        const std::vector<glint::Triangle> local = glint::geometry_triangles(mesh);
+        meshes.emplace_back(local);
+        glint::Aabb box;
+        for (const glint::Triangle& t : local)
+            if (glint::is_finite(t)) box.extend(glint::bounds_of(t));
+        bounds.push_back(box);
+    }
+    for (const glint::WideBvh& m : meshes) traced.push_back(&m);
+    const glint::InstancedBvh instanced(&wide, traced, bounds, scene.instances);
+    for (const glm::vec3 d : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0, 0, 1),
+                              glm::vec3(-0.48f, 0.6f, -0.64f)}) {
+        const glint::Ray ray{centre + radius * d, -d};
+        const std::optional<glint::Hit> hit = instanced.intersect(ray);
+        if (instanced.occluded(ray) != hit.has_value())
+            bug("InstancedBvh: occluded() disagrees with intersect()");
+        if (hit && hit->instance != glint::no_instance &&
+            hit->prim >=
+                scene.instanced_meshes[scene.instances[hit->instance].mesh].triangles.size())
+            bug("InstancedBvh: a hit on a triangle its instance's mesh does not have");
     }
 }
 
@@ -156,10 +194,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
             check_consistent(animated.scene());
             posed.anim_time = 1.61;
             // Compared as bits: a NaN vertex (its triangles dropped) is kept as it is.
-            const auto& a = animated.scene().positions;
-            const auto b = glint::load_gltf(file, posed).positions;
-            if (a.size() != b.size() ||
-                std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) != 0) {
+            const glint::Scene fresh = glint::load_gltf(file, posed);
+            auto same_bits = [](const auto& a, const auto& b) {
+                return a.size() == b.size() &&
+                       std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+            };
+            bool same = same_bits(animated.scene().positions, fresh.positions) &&
+                        same_bits(animated.scene().instances, fresh.instances) &&
+                        animated.scene().instanced_meshes.size() == fresh.instanced_meshes.size();
+            for (std::size_t m = 0; same && m < fresh.instanced_meshes.size(); ++m)
+                same = same_bits(animated.scene().instanced_meshes[m].positions,
+                                 fresh.instanced_meshes[m].positions);
+            if (!same) {
                 std::fprintf(stderr, "gltf_loader_fuzz: a re-pose differs from a fresh load\n");
                 std::abort();
             }

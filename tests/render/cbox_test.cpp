@@ -47,7 +47,7 @@ Film render_cbox(int spp, int max_depth) {
         std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf",
         LoadOptions{
             .scene = 1, .anim_time = {}, .animation = {}, .variant = {}, .memory_budget = 0});
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment black;
     const PathIntegrator integrator(tracer, black, PathOptions{max_depth, false, {}});

@@ -37,7 +37,7 @@ SampleResult trace(const Integrator& integrator, const Ray& ray, uint32_t sample
 
 TEST(DebugIntegrator, ViewsShowTheFirstHit) {
     const Scene scene = floor_and_wall();
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Ray down{{-1, 2, 0}, {0, -1, 0}};
     const float diagonal = glm::length(scene.bounds.hi - scene.bounds.lo);
@@ -58,7 +58,7 @@ TEST(DebugIntegrator, ViewsShowTheFirstHit) {
 
 TEST(DebugIntegrator, AmbientOcclusionDarkensTheCornerOnly) {
     const Scene scene = floor_and_wall();
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const DebugIntegrator ao(tracer, DebugView::ao);
     auto mean_ao = [&](glm::vec3 p) {
@@ -80,7 +80,7 @@ TEST(Tracer, BlendedSurfacesLetThroughOneMinusAlphaOfTheRays) {
     Scene scene = floor_and_wall();
     scene.materials[0].alpha_mode = AlphaMode::blend;
     scene.materials[0].base_color_factor.a = 0.3f;
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Ray down{{-1, 2, 0}, {0, -1, 0}};
     EXPECT_TRUE(tracer.closest(down));  // Without a random stream blending is opaque.

@@ -55,7 +55,7 @@ Scene sphere(const Material& material) {
 /// Renders the unit sphere filling a square orthographic view, every pixel on it (through any
 /// larger shells).
 Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0) {
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const PathIntegrator integrator(tracer, Environment{glm::vec3(1.0f)},
                                     PathOptions{64, false, {}});

@@ -21,7 +21,7 @@ namespace {
 
 /// Renders the scene small through its framing camera: no sample may be NaN or infinite.
 void expect_clean_render(const Scene& s) {
-    const Bvh bvh(scene_triangles(s));
+    const Bvh bvh(geometry_triangles(s));
     const Tracer tracer(s, bvh);
     const DirectIntegrator integrator(tracer, clay_environment(s));
     RenderOptions opt;
@@ -102,7 +102,7 @@ TEST(GltfFuzzRegression, BvhOverCentroidsCloserThanBinResolution) {
     const Scene s = load("bad/fuzz_bvh_tiny_centroids.gltf");
     expect_consistent(s);
     ASSERT_EQ(s.triangles.size(), 3u);
-    const Bvh bvh(scene_triangles(s));
+    const Bvh bvh(geometry_triangles(s));
     const Ray ray{{2e-38f, 1e-38f, 1}, {0, 0, -1}};
     EXPECT_EQ(bvh.occluded(ray), bvh.intersect(ray).has_value());
 }

@@ -176,7 +176,7 @@ TEST(ShadingParams, TextureLevelFromTheFootprint) {
 /// flipped green channel or handedness makes the normal-mapped cells' y (or x) negative. (The
 /// values stay near 1/3, not 1: a bump's flat surround dilutes them.)
 std::vector<glm::vec2> bump_correlations(const Scene& s) {
-    const std::vector<Triangle> tris = scene_triangles(s);
+    const std::vector<Triangle> tris = geometry_triangles(s);
     const Bvh bvh(tris);
     constexpr int n = 200;
     const glm::vec3 lo = s.bounds.lo, hi = s.bounds.hi;

@@ -33,7 +33,7 @@ class Region : public ::testing::Test {
         std::string(GLINT_SOURCE_DIR) + "/scenes/cornell_box.gltf",
         LoadOptions{
             .scene = 1, .anim_time = {}, .animation = {}, .variant = {}, .memory_budget = 0});
-    Bvh bvh_{scene_triangles(scene_)};
+    Bvh bvh_{geometry_triangles(scene_)};
     Tracer tracer_{scene_, bvh_};
     PathIntegrator integrator_{tracer_, Environment{glm::vec3(0.0f)}, PathOptions{5, false, {}}};
 };

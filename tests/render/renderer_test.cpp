@@ -36,7 +36,7 @@ Scene small_scene() {
 }
 
 Film render_with(const Scene& scene, int threads, int tile, uint64_t seed = 0) {
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment env(glm::vec3(0.2f));
     const DirectIntegrator integrator(tracer, env);
@@ -69,7 +69,7 @@ TEST(Renderer, SameBitsForAnyThreadCountAndTileSize) {
 
 TEST(Renderer, StopRequestLeavesTheFilmIncomplete) {
     const Scene scene = small_scene();
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const DirectIntegrator integrator(tracer, Environment{glm::vec3(1.0f)});
     RenderOptions opt;
@@ -98,7 +98,7 @@ TEST(Renderer, StopRequestLeavesTheFilmIncomplete) {
 
 TEST(Tracer, CameraRaysPassTheBackOfSingleSidedFacesOnly) {
     Scene scene = small_scene();
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     // The floor faces +Y; from below, a camera ray sees its back.
     const Ray from_below{{1.5f, -1, 1.5f}, {0, 1, 0}};
     {
@@ -137,7 +137,7 @@ TEST(Tracer, PassingMaskedHitsAlwaysMovesTheRayOn) {
     Scene scene = small_scene();
     scene.materials[0].alpha_mode = AlphaMode::mask;
     scene.materials[0].base_color_factor.a = 0.0f;  // Everything is cut away.
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const ShortHitAccelerator accel(bvh);
     const Tracer tracer(scene, accel);
     // Through the small triangle (t = 2), then the floor (t = 3). Each is found twice: first
@@ -152,7 +152,7 @@ TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
     Scene scene = small_scene();
     scene.materials[0].unlit = true;
     scene.materials[0].base_color_factor = {0.25f, 0.5f, 0.75f, 1.0f};
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment env{glm::vec3(3.0f)};
     const DirectIntegrator direct(tracer, env);
@@ -168,7 +168,7 @@ TEST(Integrators, UnlitMaterialsShowTheirBaseColour) {
 
 TEST(DirectIntegrator, PointLightAndItsShadow) {
     const Scene scene = small_scene();
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment black;
     const DirectIntegrator integrator(tracer, black);

@@ -39,7 +39,7 @@ Scene scaled(const Scene& in, float s) {
 constexpr int size = 64;
 
 Film render_small(const Scene& scene) {
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const Environment environment = clay_environment(scene);
     const DirectIntegrator integrator(tracer, environment);

@@ -42,7 +42,7 @@ Material pane(float roughness, glm::vec3 tint) {
 }
 
 glm::vec3 through(const Scene& scene, const Ray& ray) {
-    const Bvh bvh(scene_triangles(scene));
+    const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     Rng rng(1, 2, 3, 4);
     return ShadowRays(tracer).transmittance(ray, &rng);

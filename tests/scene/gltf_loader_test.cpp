@@ -50,25 +50,40 @@ TEST(GltfLoader, MatrixEqualsTrsAndHierarchyComposes) {
     EXPECT_TRUE(near(s.bounds.hi, glm::vec3(12, 4, 3)));
 }
 
-TEST(GltfLoader, GpuInstancingDrawsTheMeshAtEachInstanceTransform) {
+TEST(GltfLoader, GpuInstancingStoresTheMeshOnceAndDrawsItAtEachInstanceTransform) {
     // Node 0 under a parent T(0,0,5) draws the unit triangle at T(1,0,0), Rz(90) (a quantized
     // ROTATION) and T(0,3,0) S(2), and not at its own transform; node 1 draws it once at
-    // T(0,0,-5).
+    // T(0,0,-5), flattened into the scene's own triangles.
     const Scene s = load("gpu_instancing.gltf");
     expect_consistent(s);
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
-    ASSERT_EQ(s.triangles.size(), 4u);
-    const std::vector<std::vector<glm::vec3>> placed = {{{1, 0, 5}, {2, 0, 5}, {1, 1, 5}},
+    ASSERT_EQ(s.triangles.size(), 1u);
+    ASSERT_EQ(s.instanced_meshes.size(), 1u);
+    ASSERT_EQ(s.instanced_meshes[0].triangles.size(), 1u);
+    ASSERT_EQ(s.instances.size(), 3u);
+    EXPECT_EQ(drawn_triangles(s), 4u);
+    // The mesh is kept in its own space: the unit triangle.
+    const Triangle local = s.instanced_meshes[0].triangle(0);
+    EXPECT_TRUE(near(local.p1, glm::vec3(1, 0, 0)) && near(local.p2, glm::vec3(0, 1, 0)));
+    // Flattened, node 1's triangle comes first, then the instances in order.
+    const Scene f = flattened(s);
+    expect_consistent(f);
+    ASSERT_EQ(f.triangles.size(), 4u);
+    EXPECT_TRUE(f.instances.empty());
+    const std::vector<std::vector<glm::vec3>> placed = {{{0, 0, -5}, {1, 0, -5}, {0, 1, -5}},
+                                                        {{1, 0, 5}, {2, 0, 5}, {1, 1, 5}},
                                                         {{0, 0, 5}, {0, 1, 5}, {-1, 0, 5}},
-                                                        {{0, 3, 5}, {2, 3, 5}, {0, 5, 5}},
-                                                        {{0, 0, -5}, {1, 0, -5}, {0, 1, -5}}};
+                                                        {{0, 3, 5}, {2, 3, 5}, {0, 5, 5}}};
     for (std::size_t t = 0; t < 4; ++t) {
-        const Triangle tri = s.triangle(t);
+        const Triangle tri = f.triangle(t);
         EXPECT_TRUE(near(tri.p0, placed[t][0], 1e-4f)) << "triangle " << t;
         EXPECT_TRUE(near(tri.p1, placed[t][1], 1e-4f)) << "triangle " << t;
         EXPECT_TRUE(near(tri.p2, placed[t][2], 1e-4f)) << "triangle " << t;
-        EXPECT_TRUE(near(geometric_normal(s, t), glm::vec3(0, 0, 1), 1e-4f)) << t;
+        EXPECT_TRUE(near(geometric_normal(f, t), glm::vec3(0, 0, 1), 1e-4f)) << t;
     }
+    // The bounds hold every instance.
+    EXPECT_TRUE(near(s.bounds.lo, glm::vec3(-1, 0, -5), 1e-4f));
+    EXPECT_TRUE(near(s.bounds.hi, glm::vec3(2, 5, 5), 1e-4f));
     EXPECT_EQ(s.stats.meshes, 1u);
     EXPECT_EQ(s.stats.primitives, 1u);
     EXPECT_EQ(s.stats.instances, 4u);
@@ -81,17 +96,36 @@ TEST(GltfBadInput, GpuInstancing) {
     expect_bad_input("instancing_zero_rotation.gltf",
                      "node 0: EXT_mesh_gpu_instancing: instance 1: ROTATION has zero or "
                      "non-finite length");
-    // Refused before the 12.9 billion vertices are allocated (ASan would fail on the attempt).
-    expect_bad_input("instancing_too_many_vertices.gltf",
-                     "the flattened scene would have 12884901888 vertices, more than the 2^32 "
-                     "glint indexes");
+}
+
+TEST(GltfLoader, InstancingKeepsOneCopyOfTheMesh) {
+    // 2^20 copies of 12288 vertices, which flattened would be 12.9 billion, more than 32-bit
+    // indices reach; and 12288 copies, 11 GiB flattened. Both load within 512 MiB.
+    LoadOptions small;
+    small.memory_budget = std::size_t(512) << 20;
+    for (const auto& [name, copies] : {std::pair{"instancing_million_copies.gltf", 1u << 20},
+                                       std::pair{"instancing_huge_scene.gltf", 12288u}}) {
+        const Scene s = load(name, small);
+        ASSERT_EQ(s.instanced_meshes.size(), 1u) << name;
+        EXPECT_EQ(s.instanced_meshes[0].positions.size(), 12288u) << name;
+        EXPECT_EQ(s.instances.size(), copies) << name;
+        EXPECT_TRUE(s.positions.empty()) << name;
+        EXPECT_EQ(drawn_triangles(s), std::size_t(copies) * 4096u) << name;
+    }
+    // Instances cost memory too: a million of them do not fit in 256 MiB.
+    small.memory_budget = std::size_t(256) << 20;
+    expect_load_error("instancing_million_copies.gltf",
+                      "the scene needs 384 MiB (0 triangles, 1048576 instances), and only 256 MiB "
+                      "of memory are available",
+                      small);
 }
 
 TEST(GltfBadInput, AFlattenedSceneOverTheMemoryBudgetIsRefusedUnallocated) {
+    // One mesh drawn by 1024 nodes, which glint writes out as triangles of its own.
     LoadOptions small;
     small.memory_budget = std::size_t(256) << 20;
-    expect_load_error("bad/instancing_huge_scene.gltf",
-                      "the flattened scene needs 11520 MiB (50331648 triangles), and only 256 MiB "
+    expect_load_error("bad/shared_mesh_huge_scene.gltf",
+                      "the scene needs 960 MiB (4194304 triangles, 0 instances), and only 256 MiB "
                       "of memory are available",
                       small);
 }

@@ -95,20 +95,30 @@ inline void expect_load_error(const std::string& name, const std::string& phrase
 }
 
 /// Every array that is per vertex or per triangle has the right length.
-inline void expect_consistent(const Scene& s) {
+inline void expect_consistent_geometry(const Geometry& s, std::size_t materials) {
     const std::size_t n = s.positions.size();
     EXPECT_EQ(s.normals.size(), n);
     EXPECT_EQ(s.texcoords0.size(), n);
     EXPECT_EQ(s.texcoords1.size(), n);
     EXPECT_EQ(s.colors.size(), n);
     EXPECT_EQ(s.triangle_materials.size(), s.triangles.size());
-    ASSERT_FALSE(s.materials.empty());
     for (const glm::uvec3& t : s.triangles) {
         EXPECT_LT(t.x, n);
         EXPECT_LT(t.y, n);
         EXPECT_LT(t.z, n);
     }
-    for (uint32_t m : s.triangle_materials) EXPECT_LT(m, s.materials.size());
+    for (uint32_t m : s.triangle_materials) EXPECT_LT(m, materials);
+}
+
+/// Every array the right size, every index in range: the scene's own geometry, each instanced
+/// mesh, and each instance's mesh.
+inline void expect_consistent(const Scene& s) {
+    ASSERT_FALSE(s.materials.empty());
+    expect_consistent_geometry(s, s.materials.size());
+    for (const Geometry& mesh : s.instanced_meshes)
+        expect_consistent_geometry(mesh, s.materials.size());
+    for (const Instance& instance : s.instances)
+        EXPECT_LT(instance.mesh, s.instanced_meshes.size());
 }
 
 // === Compressed files: the same scene as scenes/multi_camera.gltf, up to quantization =========
