@@ -113,9 +113,15 @@ void trace(const glint::Scene& scene) {
         const glint::Triangle t = scene.triangle(i);
         shoot(centre + radius * glm::vec3(0.36f, 0.48f, 0.8f), (t.p0 + t.p1 + t.p2) / 3.0f);
     }
-    if (scene.instances.empty()) return;
     // Instances: each mesh's tree under the tree of instances, whose any-hit and nearest-hit
-    // queries must agree, and whose hits must name a triangle of the instance's mesh.
+    // queries must agree, and whose hits must name a triangle of the instance's mesh. A ray
+    // through copies that all overlap traverses every one of them (the fixture of 12288 copies
+    // of 4096 triangles at one point tests 50 million triangles a ray), so this stays with
+    // scenes of up to 2^14 instances and 2^20 drawn triangles, as the flat trace stays within
+    // the memory budget.
+    if (scene.instances.empty() || scene.instances.size() > (std::size_t(1) << 14) ||
+        glint::drawn_triangles(scene) > (std::size_t(1) << 20))
+        return;
     std::vector<glint::WideBvh> meshes;
     std::vector<const glint::Accelerator*> traced;
     std::vector<glint::Aabb> bounds;
@@ -196,8 +202,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
             // Compared as bits: a NaN vertex (its triangles dropped) is kept as it is.
             const glint::Scene fresh = glint::load_gltf(file, posed);
             auto same_bits = [](const auto& a, const auto& b) {
+                // memcmp may not be given the null data() of an empty vector.
                 return a.size() == b.size() &&
-                       std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+                       (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
             };
             bool same = same_bits(animated.scene().positions, fresh.positions) &&
                         same_bits(animated.scene().instances, fresh.instances) &&
