@@ -43,8 +43,20 @@ std::optional<std::vector<glm::mat4>> instance_transforms(const Context& ctx, in
     const std::vector<float> s = read("SCALE", 3);
     if (!counted) ctx.fail(where + ": none of TRANSLATION, ROTATION and SCALE");
 
-    std::vector<glm::mat4> out(count, glm::mat4(1.0f));
+    std::vector<glm::mat4> out;
+    out.reserve(count);
+    std::size_t skipped = 0;
     for (std::size_t k = 0; k < count; ++k) {
+        // An instance at a NaN or infinite place cannot be drawn: dropped, as a mesh's
+        // triangles with such corners are, and said once.
+        bool finite = true;
+        for (const std::vector<float>* v : {&t, &s})
+            for (std::size_t c = 0; c < 3 && !v->empty(); ++c)
+                finite = finite && std::isfinite((*v)[3 * k + c]);
+        if (!finite) {
+            ++skipped;
+            continue;
+        }
         glm::mat4 m(1.0f);
         if (!t.empty()) m = glm::translate(m, glm::vec3(t[3 * k], t[3 * k + 1], t[3 * k + 2]));
         if (!r.empty()) {
@@ -57,8 +69,11 @@ std::optional<std::vector<glm::mat4>> instance_transforms(const Context& ctx, in
             m *= glm::mat4_cast(q / len);
         }
         if (!s.empty()) m = glm::scale(m, glm::vec3(s[3 * k], s[3 * k + 1], s[3 * k + 2]));
-        out[k] = m;
+        out.push_back(m);
     }
+    if (skipped > 0)
+        ctx.warn(where + ": " + std::to_string(skipped) + " of " + std::to_string(count) +
+                 " instances with a NaN or infinite TRANSLATION or SCALE skipped");
     return out;
 }
 

@@ -392,6 +392,21 @@ def gpu_instancing():
     g.doc["extensionsRequired"] = ["KHR_mesh_quantization"]
     g.write_datauri("gpu_instancing.gltf")
 
+    # Three instances, of which the second has a NaN translation and the third an infinite
+    # scale: only the first can be drawn.
+    g = Gltf()
+    g.mesh([unit_triangle(g)])
+    def vec3s(rows):  # Without min/max, which JSON cannot hold for NaN.
+        return g.accessor(g.view(pack(FLOAT, flat(rows))), FLOAT, len(rows), "VEC3")
+
+    t = vec3s([[1, 0, 0], [math.nan, 0, 0], [2, 0, 0]])
+    s = vec3s([[1, 1, 1], [1, 1, 1], [1, math.inf, 1]])
+    g.node(mesh=0, extensions={"EXT_mesh_gpu_instancing": {"attributes": {
+        "TRANSLATION": t, "SCALE": s}}})
+    g.scene([0])
+    g.doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+    g.write_datauri("instancing_non_finite.gltf")
+
 
 def mirrored():
     g = Gltf()

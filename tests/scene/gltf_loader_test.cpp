@@ -89,6 +89,18 @@ TEST(GltfLoader, GpuInstancingStoresTheMeshOnceAndDrawsItAtEachInstanceTransform
     EXPECT_EQ(s.stats.instances, 4u);
 }
 
+TEST(GltfLoader, GpuInstancesAtNonFinitePlacesAreSkippedWithOneWarning) {
+    const Scene s = load("instancing_non_finite.gltf");
+    expect_consistent(s);
+    ASSERT_EQ(s.instances.size(), 1u);
+    EXPECT_TRUE(near(glm::vec3(s.instances[0].to_world[3]), glm::vec3(1, 0, 0)));
+    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
+    EXPECT_TRUE(contains(s.warnings[0],
+                         "node 0: EXT_mesh_gpu_instancing: 2 of 3 instances with "
+                         "a NaN or infinite TRANSLATION or SCALE skipped"))
+        << s.warnings[0];
+}
+
 TEST(GltfBadInput, GpuInstancing) {
     expect_bad_input("instancing_counts_differ.gltf",
                      "node 0: EXT_mesh_gpu_instancing: ROTATION has 1 instances, not 2 as the "
