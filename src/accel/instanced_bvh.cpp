@@ -37,9 +37,12 @@ InstancedBvh::InstancedBvh(const Accelerator* world, std::vector<const Accelerat
 template <bool any_hit>
 std::optional<Hit> InstancedBvh::traverse(const Ray& ray_in) const {
     Ray ray = ray_in;
-    std::optional<Hit> best = world_ ? world_->intersect(ray) : std::nullopt;
-    if constexpr (any_hit)
-        if (best) return best;
+    std::optional<Hit> best;
+    if constexpr (any_hit) {
+        if (world_ && world_->occluded(ray)) return Hit{ray.t_max, 0.0f, 0.0f, 0, no_instance};
+    } else if (world_) {
+        best = world_->intersect(ray);
+    }
     const glm::vec3 sum = ray.origin + ray.dir;  // NaN or inf in any component shows up here.
     if (nodes_.empty() || !std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max))
         return best;
