@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "geometry/aabb.h"
+#include "geometry/triangle.h"
 
 namespace glint {
 
@@ -67,6 +68,11 @@ struct VertexTransform {
     Corners winding(Corners t) const {
         if (mirrored) std::swap(t[1], t[2]);
         return t;
+    }
+    /// The triangle's corners moved, counter-clockwise around its front as before the map.
+    Triangle triangle(const Triangle& t) const {
+        const Triangle moved{point(t.p0), point(t.p1), point(t.p2)};
+        return mirrored ? Triangle{moved.p0, moved.p2, moved.p1} : moved;
     }
 
     glm::mat4 affine;

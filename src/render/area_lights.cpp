@@ -55,8 +55,7 @@ AreaLights::AreaLights(const Scene& scene) : scene_(scene) {
         const VertexTransform map(instance.to_world);
         for (uint32_t i = 0; i < mesh.triangles.size(); ++i) {
             const float radiance = emitted_luminance(scene.materials[mesh.triangle_materials[i]]);
-            if (radiance > 0.0f)
-                add(hit_triangle(scene, Hit{0.0f, 0.0f, 0.0f, i, k}), i, k, map.mirrored, radiance);
+            if (radiance > 0.0f) add(map.triangle(mesh.triangle(i)), i, k, map.mirrored, radiance);
         }
     }
     if (lights_.empty()) return;

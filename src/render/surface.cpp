@@ -193,10 +193,8 @@ uint32_t hit_material(const Scene& scene, const Hit& hit) {
 Triangle hit_triangle(const Scene& scene, const Hit& hit) {
     if (hit.instance == no_instance) return scene.triangle(hit.prim);
     const Instance& instance = scene.instances[hit.instance];
-    const Triangle local = scene.instanced_meshes[instance.mesh].triangle(hit.prim);
-    const VertexTransform map(instance.to_world);
-    const Triangle world{map.point(local.p0), map.point(local.p1), map.point(local.p2)};
-    return map.mirrored ? Triangle{world.p0, world.p2, world.p1} : world;
+    return VertexTransform(instance.to_world)
+        .triangle(scene.instanced_meshes[instance.mesh].triangle(hit.prim));
 }
 
 SurfacePoint surface_at(const Scene& scene, const Ray& ray, const Hit& hit) {

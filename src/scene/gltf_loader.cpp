@@ -199,11 +199,9 @@ struct Slot {
 /// returns the bounds of its triangles. `materials` counts the scene's, the default last.
 Aabb write_mesh(Geometry& scene, std::size_t materials, Slot slot,
                 const std::vector<gltf::PrimitiveData>& mesh, const glm::mat4& world) {
-    const glm::mat3 linear(world);
-    const glm::mat3 normals_by = normal_matrix(linear);
     // A mirroring transform turns counter-clockwise into clockwise (glTF 3.7.4): swap corners
     // so that the stored winding keeps meaning "front".
-    const bool mirrored = glm::determinant(linear) < 0.0f;
+    const VertexTransform map(world);
     const uint32_t default_material = uint32_t(materials - 1);
     Aabb bounds;
     for (const gltf::PrimitiveData& p : mesh) {
@@ -211,14 +209,14 @@ Aabb write_mesh(Geometry& scene, std::size_t materials, Slot slot,
         const std::size_t vertices = p.positions.size();
         for (std::size_t i = 0; i < vertices; ++i) {
             const std::size_t v = base + i;
-            scene.positions[v] = glm::vec3(world * glm::vec4(p.positions[i], 1.0f));
+            scene.positions[v] = map.point(p.positions[i]);
             scene.texcoords0[v] = p.texcoords0.empty() ? glm::vec2(0) : p.texcoords0[i];
             scene.texcoords1[v] = p.texcoords1.empty() ? scene.texcoords0[v] : p.texcoords1[i];
             scene.colors[v] = p.colors.empty() ? glm::vec4(1) : p.colors[i];
-            scene.normals[v] = p.has_normals ? normals_by * p.normals[i] : glm::vec3(0);
-            scene.tangents[v] = p.tangents.empty()
-                                    ? glm::vec4(0, 0, 0, 1)
-                                    : transform_tangent(linear, p.tangents[i], mirrored);
+            // Normalised below, after flat normals have been made from the moved corners.
+            scene.normals[v] = p.has_normals ? map.normals * p.normals[i] : glm::vec3(0);
+            scene.tangents[v] =
+                p.tangents.empty() ? glm::vec4(0, 0, 0, 1) : map.tangent(p.tangents[i]);
         }
         const uint32_t material = p.material >= 0 && std::size_t(p.material) < materials - 1
                                       ? uint32_t(p.material)
@@ -228,19 +226,14 @@ Aabb write_mesh(Geometry& scene, std::size_t materials, Slot slot,
             const bool skin_mirrored =
                 !p.mirrored.empty() && p.mirrored[t.x] + p.mirrored[t.y] + p.mirrored[t.z] >= 2;
             t += base;
-            if (mirrored != skin_mirrored) std::swap(t.y, t.z);
+            if (map.mirrored != skin_mirrored) std::swap(t.y, t.z);
             // The bounds are those of the triangles: vertices no triangle uses (such as the
             // non-finite ones whose triangles were dropped) do not count.
             for (int k = 0; k < 3; ++k) bounds.extend(scene.positions[t[k]]);
             const std::size_t tri = slot.triangle++;
             scene.triangles[tri] = t;
             scene.triangle_materials[tri] = material;
-            const Triangle corners{scene.positions[t.x], scene.positions[t.y],
-                                   scene.positions[t.z]};
-            const auto& uv0 = scene.texcoords0;
-            const auto& uv1 = scene.texcoords1;
-            scene.triangle_uv_density[tri] = {uv_density(corners, uv0[t.x], uv0[t.y], uv0[t.z]),
-                                              uv_density(corners, uv1[t.x], uv1[t.y], uv1[t.z])};
+            scene.triangle_uv_density[tri] = scene.uv_densities(tri);
             if (!p.has_normals) {
                 // Flat normals, computed after the transform (glTF 3.7.2.1).
                 const glm::vec3 n = glm::cross(scene.positions[t.y] - scene.positions[t.x],

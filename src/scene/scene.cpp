@@ -11,6 +11,13 @@ std::vector<Triangle> geometry_triangles(const Geometry& geometry) {
     return out;
 }
 
+glm::vec2 Geometry::uv_densities(std::size_t i) const {
+    const glm::uvec3& t = triangles[i];
+    const Triangle corners = triangle(i);
+    return {uv_density(corners, texcoords0[t.x], texcoords0[t.y], texcoords0[t.z]),
+            uv_density(corners, texcoords1[t.x], texcoords1[t.y], texcoords1[t.z])};
+}
+
 std::size_t drawn_triangles(const Scene& scene) {
     std::size_t n = scene.triangles.size();
     for (const Instance& instance : scene.instances)
@@ -48,11 +55,7 @@ void append_placed(Geometry& world, const Geometry& mesh, const glm::mat4& to_wo
         const glm::uvec3 t = map.winding(mesh.triangles[i] + base);
         world.triangles.push_back(t);
         world.triangle_materials.push_back(mesh.triangle_materials[i]);
-        const Triangle corners = world.triangle(world.triangles.size() - 1);
-        const auto& uv0 = world.texcoords0;
-        const auto& uv1 = world.texcoords1;
-        world.triangle_uv_density.push_back({uv_density(corners, uv0[t.x], uv0[t.y], uv0[t.z]),
-                                             uv_density(corners, uv1[t.x], uv1[t.y], uv1[t.z])});
+        world.triangle_uv_density.push_back(world.uv_densities(world.triangles.size() - 1));
     }
 }
 

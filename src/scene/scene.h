@@ -233,6 +233,8 @@ struct Geometry {
         const glm::uvec3& t = triangles[i];
         return {positions[t.x], positions[t.y], positions[t.z]};
     }
+    /// Triangle i's entry of triangle_uv_density, from its corners and UVs.
+    glm::vec2 uv_densities(std::size_t i) const;
 };
 
 /// A scene: its own triangles in world space (every mesh a node draws, flattened, which keeps

@@ -40,11 +40,8 @@ struct InstancedSoup {
         flat = world;
         for (const Instance& instance : instances) {
             const VertexTransform map(instance.to_world);
-            for (const Triangle& t : mesh) {
-                const Triangle w{map.point(t.p0), map.point(t.p1), map.point(t.p2)};
-                // Written out as the flattened scene writes them: front-wound.
-                flat.push_back(map.mirrored ? Triangle{w.p0, w.p2, w.p1} : w);
-            }
+            // Written out as the flattened scene writes them: front-wound.
+            for (const Triangle& t : mesh) flat.push_back(map.triangle(t));
         }
     }
 

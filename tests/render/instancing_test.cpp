@@ -10,6 +10,7 @@
 #include <random>
 
 #include "accel/wide_bvh.h"
+#include "geometry/transform.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
 #include "render/scene_bvh.h"
@@ -85,13 +86,8 @@ Scene instanced_scene() {
         {1, place({-0.8f, 2.2f, 0.5f}, 0.3f, {1, 0, 0}, {1.2f, 0.05f, 0.8f})},
         {1, place({1.0f, 2.4f, -0.3f}, -0.2f, {0, 0, 1}, {-0.9f, 0.05f, 0.7f})},  // Mirrored.
     };
-    for (const Instance& i : s.instances) {
-        Aabb box{{-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}};
-        for (int k = 0; k < 8; ++k)
-            s.bounds.extend(glm::vec3(i.to_world * glm::vec4(k & 1 ? box.hi.x : box.lo.x,
-                                                             k & 2 ? box.hi.y : box.lo.y,
-                                                             k & 4 ? box.hi.z : box.lo.z, 1)));
-    }
+    for (const Instance& i : s.instances)
+        s.bounds.extend(transform_box(i.to_world, {{-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}}));
     return s;
 }
 
