@@ -66,13 +66,18 @@ glm::vec4 base_color(const Scene& scene, const SurfacePoint& s, float footprint)
            lookup(scene, m.base_color_texture, s, glm::vec4(1.0f), footprint) * s.color;
 }
 
+glm::vec3 emission(const Material& m, bool front_face, const glm::vec3& texel) {
+    if (!front_face && !m.double_sided) return glm::vec3(0.0f);
+    if (m.emissive_factor == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    return m.emissive_factor * texel * m.emissive_strength;
+}
+
 glm::vec3 emission(const Scene& scene, const SurfacePoint& s, float footprint) {
     const Material& m = scene.materials[s.material];
     if (!s.front_face && !m.double_sided) return glm::vec3(0.0f);
     if (m.emissive_factor == glm::vec3(0.0f)) return glm::vec3(0.0f);
-    const glm::vec3 tex =
-        glm::vec3(lookup(scene, m.emissive_texture, s, glm::vec4(1.0f), footprint));
-    return m.emissive_factor * tex * m.emissive_strength;
+    return emission(m, s.front_face,
+                    glm::vec3(lookup(scene, m.emissive_texture, s, glm::vec4(1.0f), footprint)));
 }
 
 ShadingParams shading_params(const Scene& scene, const SurfacePoint& s, float footprint) {

@@ -68,6 +68,8 @@ glm::vec4 base_color(const Scene& scene, const SurfacePoint& s, float footprint 
 /// Emitted radiance towards the viewer: emissiveFactor x emissiveTexture x strength, from the
 /// front face only unless the material is double-sided.
 glm::vec3 emission(const Scene& scene, const SurfacePoint& s, float footprint = 0.0f);
+/// The same for a material whose emissive texture reads `texel` at the point (1 without one).
+glm::vec3 emission(const Material& m, bool front_face, const glm::vec3& texel);
 
 /// Whether the hit is cut away by alphaMode MASK (alpha below the cutoff).
 bool alpha_masked(const Scene& scene, const SurfacePoint& s);

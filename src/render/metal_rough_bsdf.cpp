@@ -76,6 +76,7 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
         glass_weight_ = (1.0f - metallic_) * transmission_;
         transmission_ = 0.0f;
     }
+    diffuse_only_ = specular_weight_ == 0.0f && metallic_ == 0.0f && transmission_ == 0.0f;
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
     if (volume)
         glass_.emplace(wo_, p.relative_ior, alpha_, delta_, specular_weight_, p.specular_color,
@@ -83,7 +84,7 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
 
     const float c = wo_.z;
     float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.
-    if (!delta_) {
+    if (!delta_ && !diffuse_only_) {
         const float e_avg = ggx::average_albedo(alpha_);
         multiple_dielectric_ = specular_weight_ * ggx::multiple_scattering_fresnel(
                                                       schlick_average(dielectric_f0_), e_avg);
@@ -151,6 +152,12 @@ glm::vec3 MetalRoughBsdf::eval_surface(const glm::vec3& wi) const {
     const bool reflected = wi.z > 0.0f;
     const glm::vec3 wr = reflected ? wi : mirror_through_surface(wi);  // On wo's side.
     if (!(wr.z > 0.0f)) return glm::vec3(0.0f);
+    if (diffuse_only_) {
+        // What follows with every Fresnel and microfacet term at zero weight.
+        const float lambert = dielectric_weight_ * (wr.z / pi);
+        return reflected ? lambert * (1.0f - diffuse_transmission_) * base_color_
+                         : lambert * diffuse_transmission_ * diffuse_transmission_color_;
+    }
     const glm::vec3 h = glm::normalize(wo_ + wr);
     const float c = std::abs(glm::dot(wo_, h));
     const glm::vec3 fr = dielectric_fresnel(c);
@@ -183,11 +190,12 @@ float MetalRoughBsdf::pdf_local(const glm::vec3& wi) const {
     if (!(wr.z > 0.0f)) return glass;
     // The cosine lobes: diffuse and multiple scattering above, diffuse transmission below.
     float pdf = (reflected ? p_diffuse_ + p_multiple_ : p_diffuse_transmission_) * wr.z / pi;
-    if (!delta_ && !(refracts() && !reflected)) {
+    const float p_ggx = reflected ? p_specular_ : p_transmission_;
+    if (!delta_ && p_ggx > 0.0f && !(refracts() && !reflected)) {
         // Visible-normal sampling then reflection: pdf(wi) = pdf(h) / (4 |wo.h|).
         const glm::vec3 h = glm::normalize(wo_ + wr);
         const float lobe = ggx::pdf_visible_normal(wo_, h, alpha_) / (4.0f * glm::dot(wo_, h));
-        pdf += (reflected ? p_specular_ : p_transmission_) * lobe;
+        pdf += p_ggx * lobe;
     }
     return pdf + glass;
 }

@@ -115,6 +115,10 @@ class MetalRoughBsdf {
     glm::vec3 dielectric_f0_;
     glm::vec2 alpha_;  ///< GGX widths along the frame's +X and +Y (equal unless anisotropic).
     bool delta_;       ///< The GGX lobes are mirrors.
+    /// No lobe has a Fresnel or microfacet term: no specular layer, no metal, no thin
+    /// transmission. Such a material (a Lambertian one) skips evaluating them, which would
+    /// give zero anyway.
+    bool diffuse_only_;
     /// KHR_materials_iridescence: the film's weight (0 = none), index and thickness in nm.
     float iridescence_, film_ior_, film_thickness_;
     /// Fresnel factors (F_ms) of the multiple-scattering lobes; the dielectric's carries the

@@ -76,10 +76,16 @@ glm::vec3 sample_area_light(const ShadowRays& shadows, const AreaLights& lights,
     const glm::vec3 f = v.bsdf.eval(wi);
     if (f == glm::vec3(0.0f)) return glm::vec3(0.0f);
     const Scene& scene = v.scene;
-    Hit on_light = ls.hit;
-    on_light.t = d;
-    const SurfacePoint light_point = surface_at(scene, Ray{v.s.position, wi}, on_light);
-    const glm::vec3 le = emission(scene, light_point);
+    const Material& light_material = scene.materials[hit_material(scene, ls.hit)];
+    glm::vec3 le;
+    if (light_material.emissive_texture.texture < 0) {
+        // Uniform emission needs no surface point, only the side the light is seen from.
+        le = emission(light_material, glm::dot(ls.normal, wi) < 0.0f, glm::vec3(1.0f));
+    } else {
+        Hit on_light = ls.hit;
+        on_light.t = d;
+        le = emission(scene, surface_at(scene, Ray{v.s.position, wi}, on_light));
+    }
     const float cos_light = std::abs(glm::dot(ls.normal, wi));
     if (le == glm::vec3(0.0f) || !(cos_light > 0.0f)) return glm::vec3(0.0f);
     // The segment between the two offset end points, shortened by a relative epsilon so that it
