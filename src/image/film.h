@@ -12,10 +12,10 @@ struct FilmPixel {
     /// 1 for an opaque render; with a transparent background, the coverage (the weighted
     /// fraction of samples that hit geometry), rgb being premultiplied by it. 0: not rendered.
     float alpha = 0.0f;
-    float depth = 0.0f;        ///< Z: distance to the first hit of the centre sample (+inf: miss).
-    glm::vec3 normal{0.0f};    ///< World-space shading normal of the centre sample's first hit.
+    float depth = 0.0f;        ///< Z: distance to the centre ray's first hit (+inf: miss).
+    glm::vec3 normal{0.0f};    ///< World-space shading normal of the centre ray's first hit.
     glm::vec3 albedo{0.0f};    ///< Base colour at the first hit, averaged over samples.
-    glm::vec3 position{0.0f};  ///< World position of the centre sample's first hit (0: miss).
+    glm::vec3 position{0.0f};  ///< World position of the centre ray's first hit (0: miss).
     /// Estimated variance of rgb (of the mean, not of one sample), per channel; +inf when fewer
     /// than 2 samples were kept.
     glm::vec3 variance{0.0f};

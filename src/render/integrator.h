@@ -25,6 +25,12 @@ class Integrator {
   public:
     virtual ~Integrator() = default;
     virtual SampleResult li(const Ray& ray, Sampler& sampler) const = 0;
+    /// The first-hit AOVs (hit, depth, normal, position) of a ray through a pixel's centre; its
+    /// radiance is not used. By default a whole sample: an integrator whose samples are costly
+    /// stops at the first hit instead.
+    virtual SampleResult first_hit(const Ray& ray, Sampler& sampler) const {
+        return li(ray, sampler);
+    }
 };
 
 }  // namespace glint

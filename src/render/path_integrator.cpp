@@ -146,7 +146,8 @@ constexpr uint32_t dimensions_per_bounce = 3;
 
 }  // namespace
 
-SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
+SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
+                                   bool first_hit_only) const {
     const Scene& scene = tracer_.scene();
     Rng& rng = sampler.incidental();  // For stochastic transparency, drawn as often as it meets.
     SampleResult out;
@@ -218,6 +219,7 @@ SampleResult PathIntegrator::li(const Ray& camera_ray, Sampler& sampler) const {
             out.normal = ns;
             out.albedo = params.base_color;
             if (options_.apply_occlusion) env_scale = params.occlusion;
+            if (first_hit_only) break;
         }
 
         // Emission reached by the BSDF sample: full weight at the camera and after a delta

@@ -34,9 +34,17 @@ class PathIntegrator : public Integrator {
                    const RayCone& camera_cone = {})
         : PathIntegrator(tracer, environment, PathOptions{max_depth, false, camera_cone}) {}
 
-    SampleResult li(const Ray& ray, Sampler& sampler) const override;
+    SampleResult li(const Ray& ray, Sampler& sampler) const override {
+        return trace(ray, sampler, false);
+    }
+    SampleResult first_hit(const Ray& ray, Sampler& sampler) const override {
+        return trace(ray, sampler, true);
+    }
 
   private:
+    /// The path from `camera_ray`, or with `first_hit_only` its first hit's AOVs alone.
+    SampleResult trace(const Ray& camera_ray, Sampler& sampler, bool first_hit_only) const;
+
     const Tracer& tracer_;
     const ShadowRays shadow_rays_;   ///< Light sampling's visibility, through thin walls.
     const AreaLights area_lights_;   ///< The scene's emissive triangles, sampled by power.

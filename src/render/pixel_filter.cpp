@@ -104,7 +104,8 @@ float PixelFilter::sample_half_axis(float t) const {
 
 FilterSample PixelFilter::sample(glm::vec2 u) const {
     if (kind_ == FilterKind::box) {
-        // The default radius keeps the R2 offsets exactly; others stretch them about the centre.
+        // The default radius keeps the sampler's offsets exactly; others stretch them about the
+        // centre.
         if (radius_ == 0.5f) return {u, 1.0f};
         return {glm::vec2(0.5f) + (2.0f * u - 1.0f) * radius_, 1.0f};
     }

@@ -11,7 +11,6 @@
 #include "geometry/finite.h"
 #include "render/parallel.h"
 #include "render/pixel_accumulator.h"
-#include "render/sampling.h"
 
 namespace glint {
 namespace {
@@ -42,24 +41,32 @@ bool converged(const PixelAccumulator& acc, const RenderOptions& options) {
            options.noise_threshold * std::max(acc.mean_luminance(), adaptive_luminance_floor);
 }
 
-/// Takes pixel (x, y)'s samples acc.taken() .. target - 1 in order, or fewer once it converged.
-/// The centre sample (index 0) also fills the geometric AOVs. A stop request is looked at every
-/// adaptive batch, since one adaptive pixel may take tens of thousands of samples.
+/// Fills the geometric AOVs of pixel (x, y) from a ray through its centre: unfiltered values
+/// of one point, as compositing expects, whatever the samples' positions.
+void centre_aovs(const PixelContext& c, int x, int y, FilmPixel& pixel, Counters& counters) {
+    Sampler sampler(c.options.seed, uint32_t(x), uint32_t(y), 0);
+    const glm::vec2 centre = glm::vec2(float(x), float(y)) + 0.5f;
+    const SampleResult r = c.integrator.first_hit(c.camera.generate_ray(centre), sampler);
+    counters.rays += r.rays;
+    pixel.depth = r.depth;
+    pixel.normal = r.normal;
+    pixel.position = r.position;
+}
+
+/// Takes pixel (x, y)'s samples acc.taken() .. target - 1 in order, or fewer once it converged;
+/// before the first, the AOVs. A stop request is looked at every adaptive batch, since one
+/// adaptive pixel may take tens of thousands of samples.
 void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAccumulator& acc,
                   FilmPixel& pixel, Counters& counters, const std::stop_token& stop) {
     for (uint32_t s = acc.taken(); s < target && !converged(acc, c.options); ++s) {
         if (s % adaptive_batch == 0 && stop.stop_requested()) return;
-        const FilterSample fs = c.filter.sample(pixel_sample_offset(s));
-        const glm::vec2 film = glm::vec2(float(x), float(y)) + fs.offset;
+        if (s == 0) centre_aovs(c, x, y, pixel, counters);
         Sampler sampler(c.options.seed, uint32_t(x), uint32_t(y), s);
+        const FilterSample fs = c.filter.sample(sampler.pixel_2d());
+        const glm::vec2 film = glm::vec2(float(x), float(y)) + fs.offset;
         const SampleResult r = c.integrator.li(c.camera.generate_ray(film), sampler);
         counters.rays += r.rays;
         ++counters.samples;
-        if (s == 0) {
-            pixel.depth = r.depth;
-            pixel.normal = r.normal;
-            pixel.position = r.position;
-        }
         glm::vec3 radiance = r.hit                   ? r.radiance
                              : c.options.transparent ? glm::vec3(0.0f)
                                                      : c.options.background.value_or(r.radiance);

@@ -10,15 +10,6 @@ namespace glint {
 
 constexpr float pi = 3.14159265358979323846f;
 
-/// Offset of sample i inside its pixel, in [0, 1)^2: the R2 low-discrepancy sequence (Roberts
-/// 2018) started at the centre, so sample 0 goes through the pixel centre and any prefix of
-/// samples is well stratified.
-inline glm::vec2 pixel_sample_offset(uint32_t i) {
-    constexpr double a1 = 0.7548776662466927, a2 = 0.5698402909980532;  // 1/phi2, 1/phi2^2.
-    const double x = 0.5 + a1 * double(i), y = 0.5 + a2 * double(i);
-    return {float(x - std::floor(x)), float(y - std::floor(y))};
-}
-
 /// An orthonormal basis with n as its third axis (Duff et al. 2017, branchless).
 struct Frame {
     glm::vec3 t{1.0f, 0.0f, 0.0f}, b{0.0f, 1.0f, 0.0f}, n{0.0f, 0.0f, 1.0f};

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "render/renderer.h"
 #include "render/sampling.h"
@@ -163,10 +164,37 @@ TEST(FilmRender, BoxFilterGivesThePlainAverageBitForBit) {
         glm::vec3 sum(0.0f);
         for (int s = 0; s < spp; ++s) {
             Sampler sampler(3, uint32_t(x), uint32_t(y), uint32_t(s));
-            const glm::vec2 f = glm::vec2(float(x), float(y)) + pixel_sample_offset(uint32_t(s));
+            const glm::vec2 f = glm::vec2(float(x), float(y)) + sampler.pixel_2d();
             sum += integrator.li(camera.generate_ray(f), sampler).radiance;
         }
         EXPECT_EQ(film.at(x, y).rgb, sum / float(spp));
+    }
+}
+
+TEST(FilmRender, AovsComeFromThePixelCentreAndSamplesCoverThePixel) {
+    const int spp = 16;
+    for (FilterKind k : {FilterKind::box, FilterKind::mitchell}) {
+        RenderOptions o = options(spp);
+        o.filter = k;
+        const Film film = render_synthetic(o);
+        for (auto [x, y] : {std::pair{12, 6}, std::pair{3, 1}, std::pair{15, 9}}) {
+            // The synthetic integrator's position is the film point its ray went through (up
+            // to the rounding of the camera's map and back).
+            const glm::vec3 p = film.at(x, y).position;
+            EXPECT_NEAR(p.x, float(x) + 0.5f, 1e-5f);
+            EXPECT_NEAR(p.y, float(y) + 0.5f, 1e-5f);
+        }
+    }
+    // The samples themselves: one in each of the 16 columns and 16 rows of the pixel.
+    for (auto [x, y] : {std::pair{12, 6}, std::pair{0, 0}}) {
+        std::vector<int> columns(spp, 0), rows(spp, 0);
+        for (uint32_t s = 0; s < uint32_t(spp); ++s) {
+            const glm::vec2 u = Sampler(3, uint32_t(x), uint32_t(y), s).pixel_2d();
+            ++columns[int(u.x * spp)];
+            ++rows[int(u.y * spp)];
+        }
+        EXPECT_EQ(columns, std::vector<int>(spp, 1));
+        EXPECT_EQ(rows, std::vector<int>(spp, 1));
     }
 }
 

@@ -252,13 +252,14 @@ TEST(Furnace, AbsorbingVolumeFollowsBeerLambert) {
     const float pixel = 2.0f * 0.65f / float(size);
     for (int y = 0; y < size; y += 3)
         for (int x = 0; x < size; x += 3) {
-            const float px = (float(x) + 0.5f) * pixel - 0.65f,
-                        py = 0.65f - (float(y) + 0.5f) * pixel;
+            // The pixel's one sample, where the renderer puts it (seed 0).
+            const glm::vec2 at = Sampler(0, uint32_t(x), uint32_t(y), 0).pixel_2d();
+            const float px = (float(x) + at.x) * pixel - 0.65f,
+                        py = 0.65f - (float(y) + at.y) * pixel;
             const float chord = 2.0f * std::sqrt(1.0f - px * px - py * py);
             for (int c = 0; c < 3; ++c) {
                 const float expected = std::exp(std::log(m.attenuation_color[c]) * chord / 1.5f);
-                // One sample per pixel goes through its centre (pixel_sample_offset(0)); the
-                // tessellated sphere's chords are a little shorter than the round one's.
+                // The tessellated sphere's chords are a little shorter than the round one's.
                 EXPECT_NEAR(film.at(x, y).rgb[c], expected, 1e-3f * expected)
                     << x << "," << y << " channel " << c;
             }

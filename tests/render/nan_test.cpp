@@ -9,7 +9,6 @@
 #include <limits>
 
 #include "render/renderer.h"
-#include "render/sampling.h"
 
 namespace glint {
 namespace {
@@ -23,7 +22,8 @@ bool all_poisoned(int x, int y) {
     return x % 4 == 0 && y % 4 == 0;
 }
 
-/// Pixels where about half the samples are poisoned, but never the first (through the centre).
+/// Pixels where half the samples are poisoned: those whose stratified u (one per 1/spp of
+/// [0, 1)) falls below 1/2.
 bool partly_poisoned(int x, int y) {
     return !all_poisoned(x, y) && (x + y) % 2 == 0;
 }
@@ -36,7 +36,6 @@ class PoisonedIntegrator final : public Integrator {
     SampleResult li(const Ray& ray, Sampler& sampler) const override {
         const float fx = ray.origin.x + 0.5f * width, fy = 0.5f * height - ray.origin.y;
         const int x = int(std::floor(fx)), y = int(std::floor(fy));
-        const bool centre = std::abs(fx - x - 0.5f) < 1e-3f && std::abs(fy - y - 0.5f) < 1e-3f;
         SampleResult r;
         r.hit = true;
         r.depth = 1.0f;
@@ -45,7 +44,7 @@ class PoisonedIntegrator final : public Integrator {
         r.rays = 1;
         r.radiance = finite_radiance;
         const float u = sampler.get_1d(0);
-        if (all_poisoned(x, y) || (partly_poisoned(x, y) && !centre && u < 0.5f)) {
+        if (all_poisoned(x, y) || (partly_poisoned(x, y) && u < 0.5f)) {
             constexpr float inf = std::numeric_limits<float>::infinity();
             const float bad = u < 0.3f   ? std::numeric_limits<float>::quiet_NaN()
                               : u < 0.6f ? inf
@@ -57,6 +56,14 @@ class PoisonedIntegrator final : public Integrator {
         return r;
     }
 
+    /// The AOVs of the centre ray, never poisoned (they are not samples).
+    SampleResult first_hit(const Ray&, Sampler&) const override {
+        SampleResult r;
+        r.hit = true;
+        r.depth = 1.0f;
+        return r;
+    }
+
     uint64_t poisoned() const { return poisoned_; }
 
   private:
@@ -65,10 +72,12 @@ class PoisonedIntegrator final : public Integrator {
 
 TEST(Renderer, NanAndInfiniteSamplesAreDroppedAndCounted) {
     // The pixel lookup above needs every sample strictly inside its pixel.
-    for (uint32_t s = 0; s < spp; ++s) {
-        const glm::vec2 o = pixel_sample_offset(s);
-        ASSERT_TRUE(o.x > 1e-3f && o.x < 0.999f && o.y > 1e-3f && o.y < 0.999f) << s;
-    }
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (uint32_t s = 0; s < spp; ++s) {
+                const glm::vec2 o = Sampler(0, uint32_t(x), uint32_t(y), s).pixel_2d();
+                ASSERT_TRUE(o.x > 1e-4f && o.x < 0.9999f && o.y > 1e-4f && o.y < 0.9999f) << s;
+            }
     CameraSpec spec;
     spec.projection = Projection::orthographic;
     spec.xmag = 0.5f * width;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "render/sampling.h"
+#include "render/sampler.h"
 
 namespace glint {
 namespace {
@@ -31,16 +31,16 @@ void sample_axis(const PixelFilter& f, int n, std::vector<double>& x, std::vecto
 TEST(PixelFilter, BoxIsTheUnitSquareBitForBit) {
     const PixelFilter box;
     for (uint32_t i = 0; i < 1000; ++i) {
-        const glm::vec2 u = pixel_sample_offset(i);
+        const glm::vec2 u = Sampler(1, 3, 4, i).pixel_2d();
         const FilterSample s = box.sample(u);
         ASSERT_EQ(s.offset, u);
         ASSERT_EQ(s.weight, 1.0f);
     }
 }
 
-TEST(PixelFilter, TheFirstSampleStaysAtThePixelCentre) {
+TEST(PixelFilter, TheMiddleOfTheSquareMapsToThePixelCentre) {
     for (FilterKind k : {FilterKind::box, FilterKind::gaussian, FilterKind::mitchell}) {
-        const FilterSample s = PixelFilter(k).sample(pixel_sample_offset(0));
+        const FilterSample s = PixelFilter(k).sample(glm::vec2(0.5f));
         EXPECT_EQ(s.offset, glm::vec2(0.5f));
         EXPECT_EQ(s.weight, 1.0f);
     }
@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, FilterDistribution,
                          case_name);
 
 TEST(PixelFilter, TwoDimensionalSignsMultiply) {
-    // Through the R2 points the renderer uses: the 2D weight is negative when exactly one axis
+    // Through the points the renderer uses: the 2D weight is negative when exactly one axis
     // falls in a negative lobe, with probability 2 p (1 - p).
     const PixelFilter f(FilterKind::mitchell);
     std::vector<double> x;
@@ -131,7 +131,7 @@ TEST(PixelFilter, TwoDimensionalSignsMultiply) {
     for (float v : w) p += v < 0.0f ? 1.0 / n : 0.0;
     double negative = 0;
     for (uint32_t i = 0; i < uint32_t(n); ++i)
-        negative += f.sample(pixel_sample_offset(i)).weight < 0.0f ? 1.0 / n : 0.0;
+        negative += f.sample(Sampler(1, 0, 0, i).pixel_2d()).weight < 0.0f ? 1.0 / n : 0.0;
     EXPECT_NEAR(negative, 2 * p * (1 - p), 2e-3);
 }
 
@@ -152,7 +152,7 @@ TEST(PixelFilter, ShapesAndRadii) {
                 (std::exp(-0.5 * 1.0 / 1.0) - std::exp(-4.5)) / (1.0 - std::exp(-4.5)), 1e-5);
     EXPECT_NEAR(m4.eval(2.0f), 1.0f / 18.0f, 1e-6f);
     EXPECT_EQ(default_filter_radius(FilterKind::box), 0.5f);
-    // ... and a wider box spreads the R2 points uniformly over [-r, r] about the centre.
+    // ... and a wider box spreads the points uniformly over [-r, r] about the centre.
     const FilterSample wide = PixelFilter(FilterKind::box, 1.0f).sample({0.0f, 0.75f});
     EXPECT_EQ(wide.offset, glm::vec2(-0.5f, 1.0f));
 }
