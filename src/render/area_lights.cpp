@@ -42,7 +42,8 @@ AreaLights::AreaLights(const Scene& scene) : scene_(scene) {
     auto add = [&](const Triangle& t, uint32_t prim, uint32_t instance, bool mirrored, float l) {
         const float area = area_of(t);
         if (!(area > 0.0f) || !std::isfinite(area)) return;
-        lights_.push_back({t, prim, instance, mirrored});
+        lights_.push_back({t, glm::normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0)), 0.0f, prim,
+                           instance, mirrored});
         power.push_back(l * area);
     };
     for (uint32_t i = 0; i < scene.triangles.size(); ++i) {
@@ -68,6 +69,7 @@ AreaLights::AreaLights(const Scene& scene) : scene_(scene) {
         cdf_.push_back(float(running / total));
     }
     cdf_.back() = 1.0f;
+    for (Emitter& e : lights_) e.pdf_area = pdf_area(Hit{0.0f, 0.0f, 0.0f, e.prim, e.instance});
 }
 
 AreaLightSample AreaLights::sample(float u_pick, glm::vec2 u_point) const {
@@ -81,10 +83,10 @@ AreaLightSample AreaLights::sample(float u_pick, glm::vec2 u_point) const {
     AreaLightSample s;
     s.position = b0 * t.p0 + b1 * t.p1 + b2 * t.p2;
     s.position_error = barycentric_error(t.p0, t.p1, t.p2, b0, b1, b2);
-    s.normal = glm::normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
+    s.normal = e.normal;
     s.hit =
         e.mirrored ? Hit{0.0f, b2, b1, e.prim, e.instance} : Hit{0.0f, b1, b2, e.prim, e.instance};
-    s.pdf_area = pdf_area(s.hit);
+    s.pdf_area = e.pdf_area;
     return s;
 }
 

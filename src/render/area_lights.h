@@ -44,6 +44,8 @@ class AreaLights {
     /// An emissive triangle in world space, counter-clockwise around its front.
     struct Emitter {
         Triangle corners;
+        glm::vec3 normal;  ///< Unit, on the front.
+        float pdf_area;    ///< pdf_area() of its points, the same all over it.
         uint32_t prim, instance;
         bool mirrored;  ///< corners 1 and 2 are the triangle's corners 2 and 1.
     };

@@ -14,11 +14,10 @@ namespace {
 /// How far above the geometric surface a bent-back mapped normal ends up (cosine).
 constexpr float min_normal_elevation = 0.01f;
 
-/// The texture's value, or `fallback` when the slot has no (usable) texture. `footprint` is
-/// the ray footprint's world-space width at the hit (0 = level 0).
-glm::vec4 lookup(const Scene& scene, const TextureRef& ref, const SurfacePoint& s,
-                 glm::vec4 fallback, float footprint) {
-    if (ref.texture < 0) return fallback;
+/// The value of the slot's texture at the hit. `footprint` is the ray footprint's world-space
+/// width at the hit (0 = level 0).
+[[gnu::noinline]] glm::vec4 texel(const Scene& scene, const TextureRef& ref, const SurfacePoint& s,
+                                  float footprint) {
     const Texture& tex = scene.textures[ref.texture];
     const int set = ref.texcoord == 1 ? 1 : 0;
     const glm::vec2 uv = ref.transform(s.texcoords[set]);
@@ -27,6 +26,13 @@ glm::vec4 lookup(const Scene& scene, const TextureRef& ref, const SurfacePoint& 
         return sample_texture(level0, tex.sampler, uv);
     const float lod = texture_lod(footprint, s.uv_density[set], ref.uv_scale(), level0);
     return sample_texture(level0, scene.mip_levels[tex.image], tex.sampler, uv, lod);
+}
+
+/// The texture's value, or `fallback` when the slot has no texture: inline, since most slots of
+/// most materials are empty.
+glm::vec4 lookup(const Scene& scene, const TextureRef& ref, const SurfacePoint& s,
+                 glm::vec4 fallback, float footprint) {
+    return ref.texture < 0 ? fallback : texel(scene, ref, s, footprint);
 }
 
 /// The normal-mapped shading normal (glTF 3.9.3): normalize(TBN * ((2 tex - 1) * (scale,

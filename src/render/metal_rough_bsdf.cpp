@@ -94,13 +94,19 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     // Lobe selection in proportion to each lobe's estimated albedo from wo. The multiple-
     // scattering lobe's is exact: it reflects (1 - E(mu_o)) F_ms of the light.
     const float lost = std::max(0.0f, 1.0f - single);
-    const float under =  // What the specular layer leaves for the lobes beneath, uncoloured.
-        dielectric_weight_ *
-        std::max(0.0f, 1.0f - specular_weight_ * max_component(dielectric_fresnel(c)) -
-                           max_component(multiple_dielectric_) * lost);
+    // What the specular layer leaves for the lobes beneath, uncoloured (all, without one), and
+    // what it and the metal reflect.
+    const float under =
+        diffuse_only_
+            ? dielectric_weight_
+            : dielectric_weight_ *
+                  std::max(0.0f, 1.0f - specular_weight_ * max_component(dielectric_fresnel(c)) -
+                                     max_component(multiple_dielectric_) * lost);
     const float spec =
-        single * average(dielectric_weight_ * specular_weight_ * dielectric_fresnel(c) +
-                         metallic_ * metal_fresnel(c));
+        diffuse_only_
+            ? 0.0f
+            : single * average(dielectric_weight_ * specular_weight_ * dielectric_fresnel(c) +
+                               metallic_ * metal_fresnel(c));
     const float multiple =
         lost * average(dielectric_weight_ * multiple_dielectric_ + metallic_ * multiple_metal_);
     const float diffuse =

@@ -92,6 +92,34 @@ TEST(Bsdf, LambertianAndMirrorLimits) {
     EXPECT_EQ(m.eval(bs->wi), glm::vec3(0.0f));  // A delta lobe is invisible to light sampling.
 }
 
+TEST(Bsdf, DiffuseOnlyShortcutMatchesTheFullEvaluation) {
+    // Specular 0 takes the Lambert-only path; a specular weight too small to matter takes the
+    // full one. They must agree, with and without diffuse transmission.
+    for (float dt : {0.0f, 0.4f}) {
+        ShadingParams lambert = params(0.0f, 0.6f, 0.0f, 0.0f);
+        lambert.diffuse_transmission = dt;
+        lambert.diffuse_transmission_color = glm::vec3(0.2f, 0.9f, 0.5f);
+        ShadingParams full = lambert;
+        full.specular = 1e-7f;
+        for (float c : {0.15f, 0.6f, 1.0f}) {
+            const Bsdf a(lambert, {0, 0, 1}, direction(c)), b(full, {0, 0, 1}, direction(c));
+            for (float ci : {-0.8f, -0.3f, 0.2f, 0.9f}) {
+                const glm::vec3 wi = direction(ci, 2.0f);
+                for (int k = 0; k < 3; ++k)
+                    EXPECT_NEAR(a.eval(wi)[k], b.eval(wi)[k], 1e-6f) << dt << " " << c << " " << ci;
+                EXPECT_NEAR(a.pdf(wi), b.pdf(wi), 1e-6f) << dt << " " << c << " " << ci;
+            }
+            for (float u : {0.1f, 0.5f, 0.95f}) {
+                const auto sa = a.sample(u, {0.3f, 0.7f}), sb = b.sample(u, {0.3f, 0.7f});
+                ASSERT_EQ(sa.has_value(), sb.has_value());
+                if (!sa) continue;
+                EXPECT_NEAR(glm::length(sa->wi - sb->wi), 0.0f, 1e-6f);
+                for (int k = 0; k < 3; ++k) EXPECT_NEAR(sa->weight[k], sb->weight[k], 1e-5f);
+            }
+        }
+    }
+}
+
 TEST(Bsdf, DielectricFollowsTheSpecificationsFresnelMix) {
     // Appendix B written out independently: (1 - F) diffuse + F D V with the spec's
     // height-correlated V, for wo = wi mirrored (h = n, so VdotH = NdotV).
