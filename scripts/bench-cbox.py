@@ -62,14 +62,19 @@ def import_compare_cycles():
     return module
 
 
-read_exr_rgb = import_compare_cycles().read_exr_rgb
+compare_cycles = import_compare_cycles()
+read_exr_rgb = compare_cycles.read_exr_rgb
 
 
-def glint_renderer(binary, args, out):
+def glint_renderer(binary, args, out, model=None, env="none"):
+    """A render function: `model` (default the Cornell box) under `env` with --res and --threads,
+    returning the render stage's seconds and the image."""
+    model = model or args.cbox / "cbox.gltf"
+
     def render(spp, seed):
         run = subprocess.run(
-            [binary, "render", str(args.cbox / "cbox.gltf"), "--res", f"{args.res}x{args.res}",
-             "--spp", str(spp), "--env", "none", "--max-depth", str(MAX_BOUNCES), "--threads",
+            [binary, "render", str(model), "--res", f"{args.res}x{args.res}",
+             "--spp", str(spp), "--env", str(env), "--max-depth", str(MAX_BOUNCES), "--threads",
              str(args.threads), "--seed", str(seed), "--timings", "-o", str(out)],
             capture_output=True, text=True, check=True)
         # --timings' render stage (to the ms), not the wall time, which adds loading and writing.
@@ -88,27 +93,13 @@ def cycles_renderer(args, work):
     scene.camera = next(o for o in scene.objects if o.type == "CAMERA")
     emit_from_front(bpy.data.materials["light"])
     scene.world = None  # A black background, as glint's --env none.
+    cycles = compare_cycles.set_up_cycles(scene, args.res, args.threads, MAX_BOUNCES, MAX_BOUNCES,
+                                          out)
+    return timed_cycles_render(cycles, out)
 
-    scene.render.engine = "CYCLES"
-    cycles = scene.cycles
-    cycles.device = "CPU"
-    cycles.use_adaptive_sampling = False
-    cycles.use_denoising = False
-    cycles.max_bounces = MAX_BOUNCES
-    for kind in ("diffuse", "glossy", "transmission", "volume"):
-        setattr(cycles, f"{kind}_bounces", MAX_BOUNCES)
-    cycles.transparent_max_bounces = MAX_BOUNCES
-    cycles.sample_clamp_direct = 0.0
-    cycles.sample_clamp_indirect = 0.0
-    cycles.pixel_filter_type = "BOX"
-    cycles.filter_width = 1.0
-    scene.render.resolution_x = scene.render.resolution_y = args.res
-    scene.render.resolution_percentage = 100
-    scene.render.threads_mode = "FIXED"
-    scene.render.threads = args.threads
-    scene.render.image_settings.file_format = "OPEN_EXR"
-    scene.render.image_settings.color_depth = "32"
-    scene.render.filepath = str(out)
+
+def timed_cycles_render(cycles, out):
+    """A render function of the scene Blender holds: the render call's seconds and the image."""
 
     def render(spp, seed):
         cycles.samples = spp

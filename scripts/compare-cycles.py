@@ -128,16 +128,27 @@ def render_cycles(model, out, attributes, args):
     background.inputs["Strength"].default_value = 1.0
     scene.world = world
 
+    cycles = set_up_cycles(scene, args.res, args.threads, 8, 64, out)
+    cycles.samples = args.spp
+    cycles.seed = 0
+    start = time.perf_counter()
+    bpy.ops.render.render(write_still=True)
+    return time.perf_counter() - start
+
+
+def set_up_cycles(scene, res, threads, bounces, transparent_bounces, out):
+    """Cycles on the CPU as these scripts compare it with glint: up to `bounces` of every kind,
+    no adaptive sampling, denoising, clamping or glossy filter, caustics on, a one-pixel box
+    filter, res x res pixels, a fixed thread count, 32-bit EXR to `out`. Returns its settings."""
     scene.render.engine = "CYCLES"
     cycles = scene.cycles
     cycles.device = "CPU"
-    cycles.samples = args.spp
     cycles.use_adaptive_sampling = False
     cycles.use_denoising = False
-    cycles.max_bounces = 8
+    cycles.max_bounces = bounces
     for kind in ("diffuse", "glossy", "transmission", "volume"):
-        setattr(cycles, f"{kind}_bounces", 8)
-    cycles.transparent_max_bounces = 64
+        setattr(cycles, f"{kind}_bounces", bounces)
+    cycles.transparent_max_bounces = transparent_bounces
     cycles.sample_clamp_direct = 0.0
     cycles.sample_clamp_indirect = 0.0
     cycles.blur_glossy = 0.0
@@ -145,19 +156,15 @@ def render_cycles(model, out, attributes, args):
     cycles.caustics_refractive = True
     cycles.pixel_filter_type = "BOX"
     cycles.filter_width = 1.0
-    cycles.seed = 0
-    scene.render.resolution_x = args.res
-    scene.render.resolution_y = args.res
+    scene.render.resolution_x = scene.render.resolution_y = res
     scene.render.resolution_percentage = 100
     scene.render.threads_mode = "FIXED"
-    scene.render.threads = args.threads
+    scene.render.threads = threads
     scene.render.film_transparent = False
     scene.render.image_settings.file_format = "OPEN_EXR"
     scene.render.image_settings.color_depth = "32"
     scene.render.filepath = str(out)
-    start = time.perf_counter()
-    bpy.ops.render.render(write_still=True)
-    return time.perf_counter() - start
+    return cycles
 
 
 def pose(anim_time):
