@@ -116,7 +116,8 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
                                           ? under * (1.0f - transmission_) * diffuse_transmission_ *
                                                 average(diffuse_transmission_color_)
                                           : 0.0f;
-    const float glass = glass_weight_ * glass_->albedo_estimate();
+    // Only volumes seen from above have a glass lobe; elsewhere glass_ holds no value to read.
+    const float glass = glass_ ? glass_weight_ * glass_->albedo_estimate() : 0.0f;
     const float total = spec + multiple + diffuse + transmitted + diffuse_transmitted + glass;
     if (!(total > 0.0f)) return;
     albedo_estimate_ = total;

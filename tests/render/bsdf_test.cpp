@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <new>
 
 #include "render/bsdf_test_helpers.h"
 #include "render/microfacet.h"
@@ -90,6 +93,24 @@ TEST(Bsdf, LambertianAndMirrorLimits) {
     EXPECT_NEAR(glm::length(bs->wi - glm::vec3(-wo.x, -wo.y, wo.z)), 0.0f, 1e-6f);
     EXPECT_EQ(bs->weight, glm::vec3(1.0f));
     EXPECT_EQ(m.eval(bs->wi), glm::vec3(0.0f));  // A delta lobe is invisible to light sampling.
+}
+
+TEST(Bsdf, AnOpaqueMaterialNeverReadsTheGlassLobeItDoesNotHave) {
+    // MetalRoughBsdf keeps a volume's glass lobe in an optional that other materials leave
+    // empty. Built in storage full of NaN bytes, as a stack slot may be, an opaque material must
+    // still reflect: reading the empty lobe once turned whole surfaces black at random.
+    alignas(MetalRoughBsdf) unsigned char storage[sizeof(MetalRoughBsdf)];
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t i = 0; i + sizeof(float) <= sizeof(storage); i += sizeof(float))
+        std::memcpy(storage + i, &nan, sizeof(float));
+    for (float specular : {0.0f, 1.0f}) {
+        const ShadingParams p = params(0.0f, 0.7f, 0.0f, specular);
+        const MetalRoughBsdf* bsdf = new (storage) MetalRoughBsdf(p, {0, 0, 1}, direction(0.6f));
+        EXPECT_FALSE(bsdf->is_black()) << specular;
+        EXPECT_GT(bsdf->albedo_estimate(), 0.1f) << specular;
+        EXPECT_GT(bsdf->eval(direction(0.8f, 2.0f)).g, 0.0f) << specular;
+        bsdf->~MetalRoughBsdf();
+    }
 }
 
 TEST(Bsdf, DiffuseOnlyShortcutMatchesTheFullEvaluation) {
