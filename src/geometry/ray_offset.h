@@ -1,6 +1,8 @@
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <limits>
@@ -18,6 +20,18 @@ constexpr float gamma_bound(int n) {
 inline glm::vec3 barycentric_error(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2,
                                    float b0, float b1, float b2) {
     return gamma_bound(7) * (glm::abs(b0 * p0) + glm::abs(b1 * p1) + glm::abs(b2 * p2));
+}
+
+/// The next float above v (below, for next_float_down): std::nextafter towards +-inf, inline
+/// (the library call is not), for every v but NaN.
+inline float next_float_up(float v) {
+    if (std::isinf(v) && v > 0.0f) return v;
+    if (v == 0.0f) v = 0.0f;  // -0 steps up as +0 does.
+    const uint32_t bits = std::bit_cast<uint32_t>(v);
+    return std::bit_cast<float>(v >= 0.0f ? bits + 1 : bits - 1);
+}
+inline float next_float_down(float v) {
+    return -next_float_up(-v);
 }
 
 /// Moves a surface point off the surface, towards the side of direction w, by just more than
@@ -39,9 +53,9 @@ inline glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& p_error,
     for (int i = 0; i < 3; ++i) {
         const float dir = side * n[i];
         if (dir > 0.0f)
-            po[i] = std::nextafter(po[i], std::numeric_limits<float>::infinity());
+            po[i] = next_float_up(po[i]);
         else if (dir < 0.0f)
-            po[i] = std::nextafter(po[i], -std::numeric_limits<float>::infinity());
+            po[i] = next_float_down(po[i]);
         if (dir != 0.0f && std::abs(po[i]) < tiny) po[i] = dir > 0.0f ? tiny : -tiny;
     }
     return po;

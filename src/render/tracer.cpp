@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "geometry/ray_offset.h"
 #include "render/material_eval.h"
 #include "render/surface.h"
 
@@ -47,8 +48,7 @@ std::optional<Hit> Tracer::closest(Ray ray, bool cull_back_faces, Rng* rng) cons
         // From t_min when the hit lies before it: Embree's t, a reciprocal times a distance,
         // can come out an ulp short of a t_min its scaled test accepted, and moving on from
         // that t would find the same hit forever.
-        ray.t_min =
-            std::nextafter(std::max(hit->t, ray.t_min), std::numeric_limits<float>::infinity());
+        ray.t_min = next_float_up(std::max(hit->t, ray.t_min));
     }
 }
 

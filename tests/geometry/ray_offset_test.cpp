@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+#include <limits>
+
 #include <cmath>
 #include <random>
 
@@ -12,6 +16,21 @@ namespace {
 
 // A floor at y = 0 has an error bound of exactly 0 in y: the origin must still leave it, to the
 // side the ray goes, and by a normal number (a subnormal one slows every test it meets).
+TEST(RayOffset, NextFloatStepsAsNextafterDoes) {
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    const float max = std::numeric_limits<float>::max();
+    const float denorm = std::numeric_limits<float>::denorm_min();
+    for (float v : {0.0f, -0.0f, denorm, -denorm, 1.0f, -1.0f, 0x1p-126f, -0x1p-126f, 3.7e12f,
+                    -2.5e-30f, max, -max, inf, -inf}) {
+        EXPECT_EQ(std::bit_cast<uint32_t>(next_float_up(v)),
+                  std::bit_cast<uint32_t>(std::nextafter(v, inf)))
+            << v;
+        EXPECT_EQ(std::bit_cast<uint32_t>(next_float_down(v)),
+                  std::bit_cast<uint32_t>(std::nextafter(v, -inf)))
+            << v;
+    }
+}
+
 TEST(RayOffset, APointOnAPlaneThroughZeroLeavesItByANormalNumber) {
     const Triangle floor{{-1, 0, -1}, {1, 0, -1}, {0, 0, 1}};
     const glm::vec3 p{0.25f, 0, 0.1f}, n{0, 1, 0};
