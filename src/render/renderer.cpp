@@ -43,8 +43,9 @@ bool converged(const PixelAccumulator& acc, const RenderOptions& options) {
 
 /// Fills the geometric AOVs of pixel (x, y) from a ray through its centre: unfiltered values
 /// of one point, as compositing expects, whatever the samples' positions.
-void centre_aovs(const PixelContext& c, int x, int y, FilmPixel& pixel, Counters& counters) {
-    Sampler sampler(c.options.seed, uint32_t(x), uint32_t(y), 0);
+void centre_aovs(const PixelContext& c, const Sampler::PixelSeeds& seeds, int x, int y,
+                 FilmPixel& pixel, Counters& counters) {
+    Sampler sampler(seeds, 0);
     const glm::vec2 centre = glm::vec2(float(x), float(y)) + 0.5f;
     const SampleResult r = c.integrator.first_hit(c.camera.generate_ray(centre), sampler);
     counters.rays += r.rays;
@@ -58,10 +59,11 @@ void centre_aovs(const PixelContext& c, int x, int y, FilmPixel& pixel, Counters
 /// adaptive pixel may take tens of thousands of samples.
 void sample_pixel(const PixelContext& c, int x, int y, uint32_t target, PixelAccumulator& acc,
                   FilmPixel& pixel, Counters& counters, const std::stop_token& stop) {
+    const Sampler::PixelSeeds seeds(c.options.seed, uint32_t(x), uint32_t(y));
     for (uint32_t s = acc.taken(); s < target && !converged(acc, c.options); ++s) {
         if (s % adaptive_batch == 0 && stop.stop_requested()) return;
-        if (s == 0) centre_aovs(c, x, y, pixel, counters);
-        Sampler sampler(c.options.seed, uint32_t(x), uint32_t(y), s);
+        if (s == 0) centre_aovs(c, seeds, x, y, pixel, counters);
+        Sampler sampler(seeds, s);
         const FilterSample fs = c.filter.sample(sampler.pixel_2d());
         const glm::vec2 film = glm::vec2(float(x), float(y)) + fs.offset;
         const SampleResult r = c.integrator.li(c.camera.generate_ray(film), sampler);

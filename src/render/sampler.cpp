@@ -64,16 +64,26 @@ float to_unit(uint32_t fraction) {
 
 }  // namespace
 
-Sampler::Sampler(uint64_t seed, uint32_t x, uint32_t y, uint32_t index)
-    : pixel_hash_(uint32_t(mix64(seed ^ mix64(uint64_t(x) << 32 | y)) >> 32)),
-      reversed_index_(sobol::reverse_bits(index)),
-      rng_(seed, x, y, index) {}
+Sampler::PixelSeeds::PixelSeeds(uint64_t seed, uint32_t x, uint32_t y)
+    : seed_(seed),
+      x_(x),
+      y_(y),
+      pixel_hash_(uint32_t(mix64(seed ^ mix64(uint64_t(x) << 32 | y)) >> 32)) {
+    for (uint32_t d = 0; d <= pixel_dimension; ++d)
+        for (uint32_t role = 0; role < roles; ++role)
+            scrambles_[d * roles + role] = hashed(d, role);
+}
 
 // A dimension's scrambles each have a seed of their own, hashed from the pixel's, the dimension
-// and their role (1D dimensions take roles 0-1, 2D ones 2-4).
-uint32_t Sampler::seed(uint32_t dimension, uint32_t role) const {
-    return hash32(pixel_hash_ ^ ((dimension * 5u + role) * 0x9e3779b9u));
+// and their role.
+uint32_t Sampler::PixelSeeds::hashed(uint32_t dimension, uint32_t role) const {
+    return hash32(pixel_hash_ ^ ((dimension * roles + role) * 0x9e3779b9u));
 }
+
+Sampler::Sampler(const PixelSeeds& pixel, uint32_t index)
+    : pixel_(pixel),
+      reversed_index_(sobol::reverse_bits(index)),
+      rng_(pixel.seed_, pixel.x_, pixel.y_, index) {}
 
 // Burley's shuffled, scrambled Sobol point, with each nested scramble written out as
 // reverse(laine_karras(reverse(x))) and the reversals that meet back to back left out: the

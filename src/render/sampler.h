@@ -4,6 +4,7 @@
 // per pixel, so that a pixel's samples cover each decision of a path evenly instead of
 // clumping as independent random numbers do.
 
+#include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
 
@@ -31,7 +32,33 @@ namespace glint {
 /// the render 1 % longer.
 class Sampler {
   public:
-    Sampler(uint64_t seed, uint32_t x, uint32_t y, uint32_t index);
+    /// Three bounces of the path integrator (PathIntegrator's dimensions_per_bounce).
+    static constexpr uint32_t stratified_dimensions = 9;
+    /// The 2D dimension of the sample's position in its pixel (pixel_2d), after those.
+    static constexpr uint32_t pixel_dimension = stratified_dimensions;
+
+    /// What all samples of one pixel share: the hash of (seed, pixel) and the scrambling seeds
+    /// of its stratified dimensions, hashed once per pixel instead of at every draw.
+    class PixelSeeds {
+      public:
+        PixelSeeds(uint64_t seed, uint32_t x, uint32_t y);
+
+      private:
+        friend class Sampler;
+        /// Roles per dimension: 1D dimensions take 0-1, 2D ones 2-4.
+        static constexpr uint32_t roles = 5;
+        /// A dimension's scramble seed for one role, hashed from the pixel's.
+        uint32_t hashed(uint32_t dimension, uint32_t role) const;
+
+        uint64_t seed_;
+        uint32_t x_, y_;
+        uint32_t pixel_hash_;
+        std::array<uint32_t, (pixel_dimension + 1) * roles> scrambles_;
+    };
+
+    Sampler(uint64_t seed, uint32_t x, uint32_t y, uint32_t index)
+        : Sampler(PixelSeeds(seed, x, y), index) {}
+    Sampler(const PixelSeeds& pixel, uint32_t index);
 
     /// The sample's value in 1D dimension `dimension`, in [0, 1).
     float get_1d(uint32_t dimension) {
@@ -43,16 +70,12 @@ class Sampler {
         const float u = rng_.next_float();
         return {u, rng_.next_float()};
     }
-    /// Three bounces of the path integrator (PathIntegrator's dimensions_per_bounce).
-    static constexpr uint32_t stratified_dimensions = 9;
-
     /// Where the sample lies in its pixel, in [0, 1)^2 (the pixel filter maps it on): a 2D
     /// dimension of its own, after the integrator's, so a pixel's first 2^k samples form a
     /// scrambled (0, k, 2)-net over it. Each row and column of 2^k strips then holds one sample,
     /// which is what antialiases a bright edge: on the Cornell box at 64 spp it halved the error
     /// around the light against the R2 sequence used before (the same in every pixel).
     glm::vec2 pixel_2d() const { return stratified_2d(pixel_dimension); }
-    static constexpr uint32_t pixel_dimension = stratified_dimensions;
 
     /// The scrambled Sobol point itself, for any dimension.
     float stratified_1d(uint32_t dimension) const;
@@ -63,9 +86,13 @@ class Sampler {
     Rng& incidental() { return rng_; }
 
   private:
-    uint32_t seed(uint32_t dimension, uint32_t role) const;
+    uint32_t seed(uint32_t dimension, uint32_t role) const {
+        return dimension <= pixel_dimension
+                   ? pixel_.scrambles_[dimension * PixelSeeds::roles + role]
+                   : pixel_.hashed(dimension, role);
+    }
 
-    uint32_t pixel_hash_;
+    PixelSeeds pixel_;
     uint32_t reversed_index_;  ///< The sample index, bits reversed: where every scramble starts.
     Rng rng_;
 };
