@@ -44,28 +44,33 @@ std::string sniff_format(std::span<const unsigned char> b) {
     throw Error("unrecognised image format");
 }
 
-/// Converts an ImageBuf of any channel count to RGBA float pixels.
+/// Converts an ImageBuf of any channel count to RGBA float pixels: grey to R, G and B, a second
+/// channel of two to alpha, alpha 1 when there is none. Each channel is read straight into its
+/// place (strided), as a copy through a temporary buffer cost as much as the decode.
 RgbaImage to_rgba(const ImageBuf& buf) {
     const ImageSpec& spec = buf.spec();
     RgbaImage out;
     out.width = spec.width;
     out.height = spec.height;
     const int n = spec.nchannels;
-    std::vector<float> data(std::size_t(spec.width) * spec.height * n);
-    if (!buf.get_pixels(buf.roi(), TypeDesc::FLOAT, data.data()))
-        throw Error("cannot read pixels: " + buf.geterror());
-    out.pixels.resize(std::size_t(spec.width) * spec.height);
-    for (std::size_t i = 0; i < out.pixels.size(); ++i) {
-        const float* p = &data[i * n];
-        if (n == 1)
-            out.pixels[i] = {p[0], p[0], p[0], 1.0f};
-        else if (n == 2)
-            out.pixels[i] = {p[0], p[0], p[0], p[1]};
-        else if (n == 3)
-            out.pixels[i] = {p[0], p[1], p[2], 1.0f};
-        else
-            out.pixels[i] = {p[0], p[1], p[2], p[3]};
+    out.pixels.assign(std::size_t(spec.width) * spec.height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    // Channels [first, first + count) of the file into components [component, ...) of out.
+    auto read = [&](int first, int count, int component) {
+        OIIO::ROI roi = buf.roi();
+        roi.chbegin = first;
+        roi.chend = first + count;
+        constexpr OIIO::stride_t texel = sizeof(glm::vec4);
+        if (!buf.get_pixels(roi, TypeDesc::FLOAT, &out.pixels[0][component], texel,
+                            texel * spec.width))
+            throw Error("cannot read pixels: " + buf.geterror());
+    };
+    if (n >= 3) {
+        read(0, std::min(n, 4), 0);
+        return out;
     }
+    read(0, 1, 0);
+    if (n == 2) read(1, 1, 3);
+    for (glm::vec4& p : out.pixels) p.g = p.b = p.r;
     return out;
 }
 

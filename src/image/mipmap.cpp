@@ -12,10 +12,10 @@ using OIIO::ImageBuf;
 using OIIO::ImageSpec;
 using OIIO::TypeDesc;
 
-ImageBuf to_buf(const RgbaImage& img) {
-    ImageBuf buf(ImageSpec(img.width, img.height, 4, TypeDesc::FLOAT));
-    buf.set_pixels(buf.roi(), TypeDesc::FLOAT, img.pixels.data());
-    return buf;
+/// The image's own pixels seen as a read-only ImageBuf, without a copy.
+ImageBuf wrap(const RgbaImage& img) {
+    return ImageBuf(ImageSpec(img.width, img.height, 4, TypeDesc::FLOAT),
+                    const_cast<glm::vec4*>(img.pixels.data()));
 }
 
 RgbaImage from_buf(const ImageBuf& buf) {
@@ -32,7 +32,7 @@ RgbaImage from_buf(const ImageBuf& buf) {
 std::vector<RgbaImage> mip_levels(const RgbaImage& level0) {
     std::vector<RgbaImage> levels;
     if (level0.width <= 0 || level0.height <= 0) return levels;
-    ImageBuf prev = to_buf(level0);
+    ImageBuf prev = wrap(level0);
     int w = level0.width, h = level0.height;
     while (w > 1 && h > 1) {
         w /= 2;
