@@ -90,7 +90,9 @@ void add_bench_options(CLI::App& bench, BenchArgs& b) {
 
 int run_bench(const BenchArgs& args) {
     // The kernels race over one triangle array, so instances are written out as triangles.
-    const Scene scene = flattened(load_gltf(args.scene));
+    LoadOptions load;
+    load.threads = args.threads;
+    const Scene scene = flattened(load_gltf(args.scene, load));
     for (const std::string& w : scene.warnings) std::cerr << "glint: warning: " << w << '\n';
     BenchSettings settings;
     settings.width = args.width;

@@ -244,7 +244,8 @@ int render_scene(const RenderArgs& args, const InterruptWatcher& interrupt) {
                                        .anim_time = times.front(),
                                        .animation = args.animation,
                                        .variant = args.variant,
-                                       .memory_budget = 0});
+                                       .memory_budget = 0,
+                                       .threads = args.threads});
     std::size_t warned = print_warnings(animated.scene(), 0);
 
     const Scene& scene = animated.scene();

@@ -574,7 +574,7 @@ AnimatedGltf::AnimatedGltf(const fs::path& file, const LoadOptions& options)
     gltf::check_attribute_types(ctx);
     if (gltf::animates_materials(st.animations))
         st.textures = std::make_unique<gltf::TextureTable>(ctx, scene_);
-    gltf::load_materials(ctx, scene_, st.textures.get());
+    gltf::load_materials(ctx, scene_, st.textures.get(), st.options.threads);
     st.roots = scene_roots(ctx, options.scene);
     place();
     if (!st.model.animations.empty() && !options.anim_time)
@@ -611,7 +611,7 @@ void AnimatedGltf::pose(double time) {
     State& st = *state_;
     const Context ctx = context();
     gltf::pose_nodes(ctx, st.animations, st.options.animation, time, st.model);
-    if (st.textures) gltf::load_materials(ctx, scene_, st.textures.get());
+    if (st.textures) gltf::load_materials(ctx, scene_, st.textures.get(), st.options.threads);
     place();
     auto& w = scene_.warnings;
     const auto seen = w.begin() + std::ptrdiff_t(before);

@@ -23,6 +23,8 @@ struct LoadOptions {
     std::string variant;
     /// Bytes the flattened scene may take; 0 = the memory the system has available.
     std::size_t memory_budget = 0;
+    /// Threads that decode the textures' images (0 = all); the scene is the same for any number.
+    int threads = 0;
 };
 
 /// Loads a .gltf or .glb file (told apart by content, not extension) and flattens the chosen

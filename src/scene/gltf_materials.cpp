@@ -313,11 +313,8 @@ void read_extensions(const Context& ctx, TextureTable& textures, const tinygltf:
     factors.warn();
 }
 
-}  // namespace
-
-void load_materials(const Context& ctx, Scene& scene, TextureTable* kept) {
-    std::optional<TextureTable> own;
-    TextureTable& textures = kept ? *kept : own.emplace(ctx, scene);
+/// The materials' pass: fills scene.materials, asking `textures` for each texture it meets.
+void read_materials(const Context& ctx, Scene& scene, TextureTable& textures) {
     scene.materials.clear();
     for (std::size_t i = 0; i < ctx.model.materials.size(); ++i) {
         const tinygltf::Material& m = ctx.model.materials[i];
@@ -373,6 +370,33 @@ void load_materials(const Context& ctx, Scene& scene, TextureTable* kept) {
     Material fallback;  // glTF's default material: white, metallic 1, roughness 1.
     fallback.name = "(default)";
     scene.materials.push_back(fallback);
+}
+
+/// The images the materials' pass will ask for, in its order: the pass run once into a scratch
+/// scene, quietly, by a table that records each image instead of decoding it. A pass that
+/// fails stops the list there; the real pass meets the same problem and reports it.
+std::vector<ImageKey> images_asked_for(const Context& ctx) {
+    std::vector<std::string> ignored;
+    const Context quiet{ctx.model, ctx.file, ignored};
+    Scene scratch;
+    TextureTable plan(quiet, scratch, TextureTable::Mode::plan);
+    try {
+        read_materials(quiet, scratch, plan);
+    } catch (const Error&) {
+    }
+    return plan.asked_for();
+}
+
+}  // namespace
+
+void load_materials(const Context& ctx, Scene& scene, TextureTable* kept, int threads) {
+    std::optional<TextureTable> own;
+    TextureTable& textures = kept ? *kept : own.emplace(ctx, scene);
+    // Decoding and mipmapping the images is most of a textured file's load time, and each image
+    // is independent of the others: they are decoded together first, then handed out by the
+    // same pass, in the same order, as if each were decoded where it is met.
+    textures.decode_ahead(images_asked_for(ctx), threads);
+    read_materials(ctx, scene, textures);
 }
 
 }  // namespace glint::gltf

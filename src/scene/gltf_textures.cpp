@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "base/parallel_for.h"
 #include "image/image_io.h"
 #include "image/mipmap.h"
 #include "scene/gltf_accessors.h"
@@ -51,6 +52,13 @@ MipFilter to_mip_filter(int min_filter) {
         default:
             return MipFilter::linear;
     }
+}
+
+/// "image N 'uri'", as messages name an image (the uri only for an external file).
+std::string image_name(const tinygltf::Image& img, int source) {
+    return "image " + std::to_string(source) +
+           (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? std::string()
+                                                              : " '" + img.uri + "'");
 }
 
 }  // namespace
@@ -137,20 +145,58 @@ void TextureTable::warn_once(const std::string& what) {
     if (warned_.insert(what).second) ctx_.warn(what);
 }
 
-const TextureTable::Decoded& TextureTable::decode(int source, bool srgb, const std::string& who) {
+std::span<const unsigned char> TextureTable::image_bytes(int source, const std::string& who) const {
     const auto& model = ctx_.model;
     if (std::size_t(source) >= model.images.size())
         ctx_.fail(who + ": image " + std::to_string(source) + " does not exist");
+    const tinygltf::Image& img = model.images[source];
+    return img.bufferView >= 0
+               ? whole_view(ctx_, img.bufferView, who + ": " + image_name(img, source))
+               : std::span<const unsigned char>(img.image);
+}
+
+TextureTable::Prepared TextureTable::prepare(std::span<const unsigned char> bytes, bool srgb) {
+    Prepared p;
+    try {
+        p.image = decode_image(bytes, srgb);
+        // Built once here, so that filtered lookups never allocate.
+        p.mips = mip_levels(p.image);
+    } catch (const Error& e) {
+        p.error = e.what();
+    }
+    return p;
+}
+
+void TextureTable::decode_ahead(const std::vector<ImageKey>& images, int threads) {
+    std::vector<std::pair<ImageKey, std::span<const unsigned char>>> jobs;
+    for (const ImageKey& key : images) {
+        if (images_.count(key) || ahead_.count(key)) continue;
+        try {
+            const auto bytes = image_bytes(key.first, "image");
+            if (!bytes.empty()) jobs.emplace_back(key, bytes);
+        } catch (const Error&) {
+        }
+    }
+    if (jobs.size() < 2) return;  // Nothing to share: get() decodes it.
+    std::vector<Prepared> done(jobs.size());
+    parallel_for_index(int(jobs.size()), threads > 0 ? threads : hardware_threads(), [&](int i) {
+        done[std::size_t(i)] =
+            prepare(jobs[std::size_t(i)].second, jobs[std::size_t(i)].first.second);
+    });
+    for (std::size_t i = 0; i < jobs.size(); ++i) ahead_.emplace(jobs[i].first, std::move(done[i]));
+}
+
+const TextureTable::Decoded& TextureTable::decode(int source, bool srgb, const std::string& who) {
     const auto key = std::make_pair(source, srgb);
     if (auto it = images_.find(key); it != images_.end()) return it->second;
-    const tinygltf::Image& img = model.images[source];
-    const std::string name =
-        "image " + std::to_string(source) +
-        (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? std::string() : " '" + img.uri + "'");
+    if (mode_ == Mode::plan) {
+        asked_for_.push_back(key);
+        return images_[key] = Decoded{0, {}};  // Taken as decoded: the plan goes on as if.
+    }
+    const std::span<const unsigned char> bytes = image_bytes(source, who);
+    const tinygltf::Image& img = ctx_.model.images[source];
+    const std::string name = image_name(img, source);
     Decoded result;
-    const std::span<const unsigned char> bytes =
-        img.bufferView >= 0 ? whole_view(ctx_, img.bufferView, who + ": " + name)
-                            : std::span<const unsigned char>(img.image);
     if (bytes.empty()) {
         // tinygltf leaves the bytes empty when it cannot read an external file.
         std::error_code ec;
@@ -158,14 +204,14 @@ const TextureTable::Decoded& TextureTable::decode(int source, bool srgb, const s
             !img.uri.empty() && !fs::exists(fs::path(ctx_.file).parent_path() / img.uri, ec);
         result.problem = name + (missing ? ": file not found" : ": could not be read");
     } else {
-        try {
-            RgbaImage decoded = decode_image(bytes, srgb);
-            // Built once here, so that filtered lookups never allocate.
-            scene_.mip_levels.push_back(mip_levels(decoded));
-            scene_.images.push_back(std::move(decoded));
+        auto ahead = ahead_.extract(key);
+        Prepared p = ahead ? std::move(ahead.mapped()) : prepare(bytes, srgb);
+        if (p.error.empty()) {
+            scene_.mip_levels.push_back(std::move(p.mips));
+            scene_.images.push_back(std::move(p.image));
             result.image = int(scene_.images.size()) - 1;
-        } catch (const Error& e) {
-            result.problem = name + ": " + e.what();
+        } else {
+            result.problem = name + ": " + p.error;
         }
     }
     return images_[key] = result;

@@ -518,6 +518,36 @@ def materials():
     g.write_datauri("materials.gltf")
 
 
+def texture_order():
+    """Five images met out of order by three materials: one read both as colour and as data, one
+    file that is missing and one that does not decode. The scene's images follow the order the
+    materials meet them (and so their warnings), whatever decodes them ahead."""
+    def uri(rgba):
+        png = png_bytes(1, 1, [[rgba]])
+        return "data:image/png;base64," + base64.b64encode(png).decode()
+
+    g = Gltf()
+    g.doc["images"] = [{"uri": uri((200, 0, 0, 255))}, {"uri": uri((0, 200, 0, 255))},
+                       {"uri": uri((0, 0, 200, 255))}, {"uri": "texture_order_missing.png"},
+                       {"uri": "data:image/png;base64," +
+                        base64.b64encode(PNG_SIGNATURE + b"not a png").decode()}]
+    g.doc["textures"] = [{"source": i} for i in range(5)]
+    g.doc["materials"] = [
+        {"name": "blue twice", "pbrMetallicRoughness": {
+            "baseColorTexture": {"index": 2}, "metallicRoughnessTexture": {"index": 2}}},
+        {"name": "missing, then red", "pbrMetallicRoughness": {"baseColorTexture": {"index": 3}},
+         "emissiveFactor": [1, 1, 1], "emissiveTexture": {"index": 0}},
+        {"name": "corrupt, then green", "normalTexture": {"index": 4},
+         "occlusionTexture": {"index": 1}}]
+    uv = g.data(FLOAT, "VEC2", [[0, 0], [1, 0], [0, 1]])
+    prims = [{"attributes": {"POSITION": g.positions([[2 * i, 0, 0], [2 * i + 1, 0, 0],
+                                                      [2 * i, 1, 0]]), "TEXCOORD_0": uv},
+              "material": i} for i in range(3)]
+    g.mesh(prims)
+    g.scene([g.node(mesh=0)])
+    g.write_datauri("texture_order.gltf")
+
+
 LINEAR_MIPMAP_LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST = 9987, 9984, 9985
 
 
@@ -1626,6 +1656,7 @@ def main():
     lights()
     materials()
     material_extensions()
+    texture_order()
     layered_materials()
     diffuse_transmission_dispersion()
     specular_glossiness()

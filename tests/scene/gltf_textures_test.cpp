@@ -142,5 +142,51 @@ TEST(GltfBadInput, BasisuUsedWithoutFallbackIsIgnored) {
                            "decode (no KTX2 decoder); no fallback source; texture ignored");
 }
 
+/// texture_order.gltf loaded with its images decoded on `threads` threads.
+Scene load_texture_order(int threads) {
+    LoadOptions options;
+    options.threads = threads;
+    return load("texture_order.gltf", options);
+}
+
+TEST(GltfTextures, ImagesComeInTheOrderTheMaterialsMeetThem) {
+    // Materials meet image 2 as colour, then as data, then 3 (missing), 0, 4 (corrupt), 1;
+    // the images are decoded ahead of that pass, all at once.
+    const Scene s = load_texture_order(2);
+    ASSERT_EQ(s.images.size(), 4u);
+    const float c = srgb_to_linear(200), d = 200.0f / 255.0f;
+    EXPECT_TRUE(near(s.images[0].pixels.at(0), glm::vec4(0, 0, c, 1), 1e-4f));
+    EXPECT_TRUE(near(s.images[1].pixels.at(0), glm::vec4(0, 0, d, 1), 1e-4f));
+    EXPECT_TRUE(near(s.images[2].pixels.at(0), glm::vec4(c, 0, 0, 1), 1e-4f));
+    EXPECT_TRUE(near(s.images[3].pixels.at(0), glm::vec4(0, d, 0, 1), 1e-4f));
+    ASSERT_EQ(s.materials.size(), 4u);  // The three, and the default.
+    auto image_of = [&](const TextureRef& t) {
+        return t.texture < 0 ? -1 : int(s.textures.at(std::size_t(t.texture)).image);
+    };
+    EXPECT_EQ(image_of(s.materials[0].base_color_texture), 0);
+    EXPECT_EQ(image_of(s.materials[0].metallic_roughness_texture), 1);
+    EXPECT_EQ(image_of(s.materials[1].base_color_texture), -1);
+    EXPECT_EQ(image_of(s.materials[1].emissive_texture), 2);
+    EXPECT_EQ(image_of(s.materials[2].normal_texture), -1);
+    EXPECT_EQ(image_of(s.materials[2].occlusion_texture), 3);
+    ASSERT_EQ(s.warnings.size(), 2u) << ::testing::PrintToString(s.warnings);
+    EXPECT_TRUE(contains(s.warnings[0], "image 3 'texture_order_missing.png': file not found"))
+        << s.warnings[0];
+    EXPECT_TRUE(contains(s.warnings[1], "image 4: cannot decode image")) << s.warnings[1];
+}
+
+TEST(GltfTextures, TheSceneDoesNotDependOnTheDecodingThreads) {
+    const Scene one = load_texture_order(1);
+    for (int threads : {2, 3, 8}) {
+        const Scene many = load_texture_order(threads);
+        EXPECT_EQ(many.warnings, one.warnings) << threads << " threads";
+        ASSERT_EQ(many.images.size(), one.images.size()) << threads << " threads";
+        for (std::size_t i = 0; i < one.images.size(); ++i) {
+            EXPECT_EQ(many.images[i].pixels, one.images[i].pixels) << "image " << i;
+            EXPECT_EQ(many.mip_levels[i].size(), one.mip_levels[i].size()) << "image " << i;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace glint
