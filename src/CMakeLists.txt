@@ -48,7 +48,7 @@ add_library(glint_render
   render/renderer.cpp render/sampler.cpp render/distribution.cpp render/environment.cpp render/environment_map.cpp
   render/sky.cpp render/studio.cpp render/framing.cpp render/pixel_filter.cpp
   render/pixel_accumulator.cpp render/anisotropy.cpp render/specular_glossiness.cpp
-  render/thin_film.cpp render/scene_bvh.cpp)
+  render/thin_film.cpp render/scene_bvh.cpp render/baked_table.cpp)
 target_link_libraries(glint_render PUBLIC glint_scene glint_accel glint_image Threads::Threads)
 
 add_library(glint_bench bench/alternating_medians.cpp bench/ray_sets.cpp bench/bench_runner.cpp)
@@ -86,6 +86,11 @@ add_dependencies(glint_app glint_build_info)
 add_executable(glint app/main.cpp)
 target_link_libraries(glint PRIVATE glint_app)
 set_target_properties(glint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Rewrites src/render/baked/ from the code that derives its tables (render/baked_table.h).
+add_executable(glint-bake-tables app/bake_tables_main.cpp)
+target_link_libraries(glint-bake-tables PRIVATE glint_render)
+set_target_properties(glint-bake-tables PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Micro-benchmarks of the kernels (Google Benchmark), when the library is installed.
 find_package(benchmark QUIET)

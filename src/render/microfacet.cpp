@@ -90,44 +90,67 @@ constexpr int table_size = 32;
 struct AlbedoTables {
     LookupTable2D<table_size> e, e_schlick;
     std::array<float, table_size> e_avg{};
-
-    AlbedoTables() {
-        constexpr int strata = 32;  // 32 x 32 stratified samples per entry.
-        for (int j = 0; j < table_size; ++j) {
-            const float alpha = std::max(1e-3f, e.coordinate(j));
-            for (int i = 0; i < table_size; ++i) {
-                const float mu = std::max(1e-3f, e.coordinate(i));
-                const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
-                double sum = 0.0, sum_schlick = 0.0;
-                for (int a = 0; a < strata; ++a)
-                    for (int b = 0; b < strata; ++b) {
-                        const glm::vec2 u((float(a) + 0.5f) / strata, (float(b) + 0.5f) / strata);
-                        const glm::vec3 h = sample_visible_normal(wo, alpha, u);
-                        const glm::vec3 wi = -glm::reflect(wo, h);
-                        if (wi.z <= 0.0f) continue;
-                        const double w = masking_shadowing(wo, wi, alpha) / masking(wo, alpha);
-                        sum += w;
-                        sum_schlick += w * schlick_weight(glm::dot(wo, h));
-                    }
-                e(i, j) = float(sum / double(strata * strata));
-                e_schlick(i, j) = float(sum_schlick / double(strata * strata));
-            }
-            double integral = 0.0;  // Of E(mu) mu over [0, 1], one linear segment at a time.
-            for (int i = 0; i + 1 < table_size; ++i) {
-                const double a = e.coordinate(i), b = e.coordinate(i + 1);
-                integral += (b - a) * (e(i, j) * (2.0 * a + b) + e(i + 1, j) * (a + 2.0 * b)) / 6.0;
-            }
-            e_avg[std::size_t(j)] = float(2.0 * integral);
-        }
-    }
 };
 
+AlbedoTables compute_albedo_tables() {
+    AlbedoTables t;
+    auto& e = t.e;
+    constexpr int strata = 32;  // 32 x 32 stratified samples per entry.
+    for (int j = 0; j < table_size; ++j) {
+        const float alpha = std::max(1e-3f, e.coordinate(j));
+        for (int i = 0; i < table_size; ++i) {
+            const float mu = std::max(1e-3f, e.coordinate(i));
+            const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+            double sum = 0.0, sum_schlick = 0.0;
+            for (int a = 0; a < strata; ++a)
+                for (int b = 0; b < strata; ++b) {
+                    const glm::vec2 u((float(a) + 0.5f) / strata, (float(b) + 0.5f) / strata);
+                    const glm::vec3 h = sample_visible_normal(wo, alpha, u);
+                    const glm::vec3 wi = -glm::reflect(wo, h);
+                    if (wi.z <= 0.0f) continue;
+                    const double w = masking_shadowing(wo, wi, alpha) / masking(wo, alpha);
+                    sum += w;
+                    sum_schlick += w * schlick_weight(glm::dot(wo, h));
+                }
+            e(i, j) = float(sum / double(strata * strata));
+            t.e_schlick(i, j) = float(sum_schlick / double(strata * strata));
+        }
+        double integral = 0.0;  // Of E(mu) mu over [0, 1], one linear segment at a time.
+        for (int i = 0; i + 1 < table_size; ++i) {
+            const double a = e.coordinate(i), b = e.coordinate(i + 1);
+            integral += (b - a) * (e(i, j) * (2.0 * a + b) + e(i + 1, j) * (a + 2.0 * b)) / 6.0;
+        }
+        t.e_avg[std::size_t(j)] = float(2.0 * integral);
+    }
+    return t;
+}
+
+/// compute_albedo_tables() as glint-bake-tables wrote it: computing it cost every render about
+/// 60 ms, on one thread, at its first GGX lookup.
+constexpr AlbedoTables baked_albedo_tables = {
+#include "render/baked/ggx_albedo.inc"
+};
+
+std::vector<float> flatten(const AlbedoTables& t) {
+    std::vector<float> out(t.e.values.begin(), t.e.values.end());
+    out.insert(out.end(), t.e_schlick.values.begin(), t.e_schlick.values.end());
+    out.insert(out.end(), t.e_avg.begin(), t.e_avg.end());
+    return out;
+}
+
 const AlbedoTables& albedo_tables() {
-    static const AlbedoTables tables;  // Immutable once built; C++ makes the first use thread-safe.
-    return tables;
+    return baked_albedo_tables;
 }
 
 }  // namespace
+
+BakedTable albedo_table(bool recompute) {
+    const std::vector<float> baked = flatten(baked_albedo_tables);
+    const std::vector<float> values = recompute ? flatten(compute_albedo_tables()) : baked;
+    // The initializer of AlbedoTables: e, e_schlick (each a LookupTable2D), then e_avg.
+    const std::size_t n = std::size_t(table_size) * table_size;
+    return {"ggx_albedo.inc", values, {n, n, std::size_t(table_size)}};
+}
 
 float directional_albedo(float mu, float alpha) {
     return albedo_tables().e.lookup(mu, alpha);

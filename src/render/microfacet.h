@@ -3,6 +3,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "render/baked_table.h"
+
 namespace glint {
 
 /// The GGX (Trowbridge-Reitz) microfacet distribution with height-correlated Smith
@@ -38,7 +40,7 @@ float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, glm::vec2 alph
 float pdf_visible_normal(const glm::vec3& wo, const glm::vec3& h, float alpha);
 
 /// E(mu, alpha): the directional albedo of the single-scattering GGX reflector with a perfect
-/// (F = 1) Fresnel term, seen at cos(theta_o) = mu, from a table integrated once on first use.
+/// (F = 1) Fresnel term, seen at cos(theta_o) = mu, from a precomputed table.
 /// 1 - E is the energy that single scattering loses to multiple bounces between microfacets.
 float directional_albedo(float mu, float alpha);
 
@@ -49,6 +51,10 @@ float directional_albedo(float mu, float alpha, float f0);
 /// E_avg(alpha) = 2 * integral of E(mu) mu dmu: the cosine-weighted hemispherical average of
 /// directional_albedo(), from a table derived once from E's.
 float average_albedo(float alpha);
+
+/// The tables of E, of E with Schlick's term and of E_avg, shipped in render/baked/ (see
+/// render/baked_table.h).
+BakedTable albedo_table(bool recompute);
 
 /// Kulla and Conty's (2017) multiple-scattering lobe with a perfect Fresnel term, times pi:
 /// (1 - E(mu_o)) (1 - E(mu_i)) / (1 - E_avg). Divided by pi it is a BRDF that is symmetric in

@@ -49,38 +49,47 @@ constexpr int table_size = 32;
 /// reflect more than comes in.
 struct SheenAlbedoTable {
     LookupTable2D<table_size> e;
+};
 
-    SheenAlbedoTable() {
-        constexpr int steps_mu = 96, steps_phi = 48;  // phi over [0, pi]: wo is in the xz plane.
-        // The wi grid, and Lambda along it once per roughness: the integrand then costs one
-        // pow (the distribution's), which keeps the first sheen render from waiting on exp.
-        std::array<glm::vec3, steps_mu * steps_phi> wi;
+SheenAlbedoTable compute_albedo_table() {
+    SheenAlbedoTable t;
+    auto& e = t.e;
+    constexpr int steps_mu = 96, steps_phi = 48;  // phi over [0, pi]: wo is in the xz plane.
+    // The wi grid, and Lambda along it once per roughness: the integrand then costs one pow
+    // (the distribution's).
+    std::array<glm::vec3, steps_mu * steps_phi> wi;
+    for (int a = 0; a < steps_mu; ++a)
+        for (int b = 0; b < steps_phi; ++b) {
+            const float cos_i = (float(a) + 0.5f) / steps_mu;
+            const float phi = pi * (float(b) + 0.5f) / steps_phi;
+            const float sin_i = std::sqrt(1.0f - cos_i * cos_i);
+            wi[std::size_t(a * steps_phi + b)] = {sin_i * std::cos(phi), sin_i * std::sin(phi),
+                                                  cos_i};
+        }
+    std::array<float, steps_mu> lambda_i;
+    for (int j = 0; j < table_size; ++j) {
+        const float roughness = e.coordinate(j);
         for (int a = 0; a < steps_mu; ++a)
-            for (int b = 0; b < steps_phi; ++b) {
-                const float cos_i = (float(a) + 0.5f) / steps_mu;
-                const float phi = pi * (float(b) + 0.5f) / steps_phi;
-                const float sin_i = std::sqrt(1.0f - cos_i * cos_i);
-                wi[std::size_t(a * steps_phi + b)] = {sin_i * std::cos(phi), sin_i * std::sin(phi),
-                                                      cos_i};
-            }
-        std::array<float, steps_mu> lambda_i;
-        for (int j = 0; j < table_size; ++j) {
-            const float roughness = e.coordinate(j);
+            lambda_i[std::size_t(a)] = lambda(wi[std::size_t(a * steps_phi)].z, roughness);
+        for (int i = 0; i < table_size; ++i) {
+            const float mu = std::max(1e-4f, e.coordinate(i) * e.coordinate(i));
+            const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+            const float lambda_o = lambda(mu, roughness);
+            double sum = 0.0;
             for (int a = 0; a < steps_mu; ++a)
-                lambda_i[std::size_t(a)] = lambda(wi[std::size_t(a * steps_phi)].z, roughness);
-            for (int i = 0; i < table_size; ++i) {
-                const float mu = std::max(1e-4f, e.coordinate(i) * e.coordinate(i));
-                const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
-                const float lambda_o = lambda(mu, roughness);
-                double sum = 0.0;
-                for (int a = 0; a < steps_mu; ++a)
-                    for (int b = 0; b < steps_phi; ++b)
-                        sum += reflectance(wo, lambda_o, wi[std::size_t(a * steps_phi + b)],
-                                           lambda_i[std::size_t(a)], roughness);
-                e(i, j) = float(sum * 2.0 * double(pi) / (double(steps_mu) * steps_phi));
-            }
+                for (int b = 0; b < steps_phi; ++b)
+                    sum += reflectance(wo, lambda_o, wi[std::size_t(a * steps_phi + b)],
+                                       lambda_i[std::size_t(a)], roughness);
+            e(i, j) = float(sum * 2.0 * double(pi) / (double(steps_mu) * steps_phi));
         }
     }
+    return t;
+}
+
+/// compute_albedo_table() as glint-bake-tables wrote it: computing it cost a render with sheen
+/// about 150 ms, on one thread, at its first sheen lookup.
+constexpr SheenAlbedoTable baked_albedo_table = {
+#include "render/baked/sheen_albedo.inc"
 };
 
 }  // namespace
@@ -110,8 +119,14 @@ float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness) {
 }
 
 float directional_albedo(float mu, float roughness) {
-    static const SheenAlbedoTable table;  // Immutable once built; first use is thread-safe.
-    return table.e.lookup(std::sqrt(std::max(0.0f, mu)), roughness);
+    return baked_albedo_table.e.lookup(std::sqrt(std::max(0.0f, mu)), roughness);
+}
+
+BakedTable albedo_table(bool recompute) {
+    const SheenAlbedoTable t = recompute ? compute_albedo_table() : baked_albedo_table;
+    return {"sheen_albedo.inc",
+            {t.e.values.begin(), t.e.values.end()},
+            {std::size_t(table_size) * table_size}};
 }
 
 }  // namespace glint::sheen

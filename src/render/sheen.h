@@ -2,6 +2,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "render/baked_table.h"
+
 namespace glint {
 
 /// The sheen of KHR_materials_sheen: Estevez and Kulla's (2017) "Charlie" microfibre
@@ -26,10 +28,13 @@ float reflectance(const glm::vec3& wo, const glm::vec3& wi, float roughness);
 /// The same with Lambda(wo.z) given, for a caller that evaluates many wi from one wo.
 float reflectance(const glm::vec3& wo, float lambda_o, const glm::vec3& wi, float roughness);
 
-/// E(mu): the directional albedo of reflectance() seen at cos(theta_o) = mu, from a table
-/// integrated once on first use. A base under a sheen of colour c is scaled by
+/// E(mu): the directional albedo of reflectance() seen at cos(theta_o) = mu, from a
+/// precomputed table. A base under a sheen of colour c is scaled by
 /// min(1 - max(c) E(mu_o), 1 - max(c) E(mu_i)), which keeps the pair reciprocal and below 1.
 float directional_albedo(float mu, float roughness);
+
+/// directional_albedo()'s table, shipped in render/baked/ (see render/baked_table.h).
+BakedTable albedo_table(bool recompute);
 
 }  // namespace sheen
 }  // namespace glint
