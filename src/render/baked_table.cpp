@@ -2,13 +2,15 @@
 
 #include <cstdio>
 
+#include "render/dielectric.h"
 #include "render/microfacet.h"
 #include "render/sheen.h"
 
 namespace glint {
 
 std::vector<BakedTable> baked_tables(bool recompute) {
-    return {ggx::albedo_table(recompute), sheen::albedo_table(recompute)};
+    return {ggx::albedo_table(recompute), sheen::albedo_table(recompute),
+            dielectric_albedo_table(recompute)};
 }
 
 std::string baked_table_source(const BakedTable& table) {

@@ -16,8 +16,8 @@ struct BakedTable {
     std::vector<std::size_t> parts;  ///< The lengths of its initializer's members, in order.
 };
 
-/// Every baked table (recompute = false: as shipped; true: computed now, which takes about a
-/// quarter of a second).
+/// Every baked table (recompute = false: as shipped; true: computed now, which takes about
+/// 0.3 s).
 std::vector<BakedTable> baked_tables(bool recompute);
 
 /// The text of a table's file: its members' values as exact hexadecimal float literals, each

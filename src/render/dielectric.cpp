@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <vector>
 
 #include "render/fresnel.h"
 #include "render/lookup_table.h"
@@ -43,11 +44,13 @@ struct DielectricAlbedoTables {
 
     static float eta_at(int k) { return 1.0f + (max_eta - 1.0f) * float(k) / (table_size - 1); }
 
-    DielectricAlbedoTables() {
+    static DielectricAlbedoTables compute() {
+        DielectricAlbedoTables t;
         for (int k = 0; k < table_size; ++k) {
-            fill(entering[std::size_t(k)], eta_at(k));
-            fill(leaving[std::size_t(k)], 1.0f / eta_at(k));
+            fill(t.entering[std::size_t(k)], eta_at(k));
+            fill(t.leaving[std::size_t(k)], 1.0f / eta_at(k));
         }
+        return t;
     }
 
     static void fill(LookupTable2D<table_size>& table, float eta) {
@@ -87,13 +90,36 @@ struct DielectricAlbedoTables {
         return (1.0f - fx) * side[std::size_t(k)].lookup(mu, alpha) +
                fx * side[std::size_t(k + 1)].lookup(mu, alpha);
     }
+
+    /// Both sides' tables flat, entering then leaving.
+    std::vector<float> flat() const {
+        std::vector<float> out;
+        for (const auto* side : {&entering, &leaving})
+            for (const LookupTable2D<table_size>& t : *side)
+                out.insert(out.end(), t.values.begin(), t.values.end());
+        return out;
+    }
+};
+
+/// DielectricAlbedoTables::compute() as glint-bake-tables wrote it: computing it cost a render
+/// with a rough dielectric about 0.14 s, on one thread, at its first lookup.
+constexpr DielectricAlbedoTables baked_dielectric_tables = {
+#include "render/baked/dielectric_albedo.inc"
 };
 
 }  // namespace
 
 float dielectric_albedo(float mu, float alpha, float eta) {
-    static const DielectricAlbedoTables tables;  // Immutable once built; thread-safe first use.
-    return tables.lookup(mu, alpha, eta);
+    return baked_dielectric_tables.lookup(mu, alpha, eta);
+}
+
+BakedTable dielectric_albedo_table(bool recompute) {
+    const std::size_t side = std::size_t(DielectricAlbedoTables::table_size) *
+                             DielectricAlbedoTables::table_size *
+                             DielectricAlbedoTables::table_size;
+    return {"dielectric_albedo.inc",
+            recompute ? DielectricAlbedoTables::compute().flat() : baked_dielectric_tables.flat(),
+            {side, side}};
 }
 
 std::optional<glm::vec3> refract(const glm::vec3& w, const glm::vec3& h, float eta) {

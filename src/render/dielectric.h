@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 #include <optional>
 
+#include "render/baked_table.h"
 #include "render/bsdf_sample.h"
 
 namespace glint {
@@ -67,8 +68,11 @@ class DielectricInterface {
 /// E(mu, alpha, eta): the fraction of light arriving at cos(theta) = mu that a white rough
 /// dielectric interface of GGX width alpha and relative index eta reflects or transmits by
 /// single scattering (transmitted light counted without the 1 / eta^2 of radiance), from a table
-/// over mu, alpha and eta in [1/3, 3] integrated once on first use.
+/// over mu, alpha and eta in [1/3, 3], precomputed.
 float dielectric_albedo(float mu, float alpha, float eta);
+
+/// dielectric_albedo()'s tables, shipped in render/baked/ (see render/baked_table.h).
+BakedTable dielectric_albedo_table(bool recompute);
 
 /// The direction refracted from w (unit, pointing away from the surface on h's side, w.h > 0)
 /// through a surface with normal h, with eta the index across over the index on w's side; none
