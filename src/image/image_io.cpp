@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <system_error>
 
@@ -181,6 +182,15 @@ ImageBuf read_opened(OIIO::ImageInput& input) {
     return buf;
 }
 
+/// Held while an image file is opened (its header read). OpenImageIO 2.4.7, Debian 12's, opens
+/// JPEGs racily: two threads reading ICC profiles at once crash in decode_icc_profile (its
+/// issue #3756), and the loader decodes a scene's images on several threads. Opening is a small
+/// part of decoding; the pixels are still read in parallel.
+std::mutex& open_lock() {
+    static std::mutex lock;
+    return lock;
+}
+
 /// Formats OpenImageIO reads from memory: PNG, JPEG, EXR, HDR, BMP.
 ImageBuf decode_from_memory(std::span<const unsigned char> bytes, const std::string& format) {
     OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(bytes.data()), bytes.size());
@@ -192,8 +202,12 @@ ImageBuf decode_from_memory(std::span<const unsigned char> bytes, const std::str
     config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
     // glTF alpha is straight (unassociated); OIIO would otherwise premultiply PNG colour by it.
     config.attribute("oiio:UnassociatedAlpha", 1);
-    if (!input || !input->open("memory." + format, opened, config))
-        throw decode_error(input ? input->geterror() : OIIO::geterror(), format);
+    bool ok = false;
+    if (input) {
+        const std::lock_guard<std::mutex> hold(open_lock());
+        ok = input->open("memory." + format, opened, config);
+    }
+    if (!ok) throw decode_error(input ? input->geterror() : OIIO::geterror(), format);
     return read_opened(*input);
 }
 
@@ -206,7 +220,12 @@ ImageBuf decode_from_temp_file(std::span<const unsigned char> bytes) {
     auto input = OIIO::ImageInput::create("heif");
     ImageSpec config, opened;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    if (!input || !input->open(file.path().string(), opened, config)) {
+    bool ok = false;
+    if (input) {
+        const std::lock_guard<std::mutex> hold(open_lock());
+        ok = input->open(file.path().string(), opened, config);
+    }
+    if (!ok) {
         // libheif's messages are about the data; the temporary name would only confuse.
         std::string msg = input ? input->geterror() : OIIO::geterror();
         if (const auto at = msg.find(file.path().string()); at != std::string::npos)
@@ -261,7 +280,10 @@ RgbaImage decode_image(std::span<const unsigned char> bytes, bool srgb) {
 }
 
 RgbaImage read_image(const fs::path& path) {
-    auto input = OIIO::ImageInput::open(path.string());
+    auto input = [&] {
+        const std::lock_guard<std::mutex> hold(open_lock());
+        return OIIO::ImageInput::open(path.string());
+    }();
     if (!input) {
         std::string msg = OIIO::geterror();
         throw Error(path.string() + ": cannot read image: " + msg.substr(0, msg.find('\n')));

@@ -8,6 +8,7 @@
 #include <OpenImageIO/imageio.h>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -154,6 +155,77 @@ TEST(ImageIo, TextureAlphaStaysStraight) {
     const RgbaImage img = decode_image(bytes, true);
     EXPECT_NEAR(img.pixels[0].r, 1.0f, 1e-6f);
     EXPECT_NEAR(img.pixels[0].a, 128 / 255.0f, 1e-6f);
+}
+
+/// A small ICC profile of our own: the 128-byte header (an RGB display profile, version 4.3)
+/// and `tags` tags with made-up signatures unique to `seed`, all pointing at one white point.
+/// OpenImageIO 2.4.7 looked each signature up in a static map that a lookup of an unknown one
+/// inserted into, so two threads decoding new signatures at once corrupted it.
+std::vector<unsigned char> icc_profile(int seed, int tags) {
+    const std::size_t data = 128 + 4 + 12 * std::size_t(tags);
+    std::vector<unsigned char> p(data + 20, 0);
+    auto put32 = [&](std::size_t at, uint32_t v) {
+        for (int i = 0; i < 4; ++i) p[at + i] = static_cast<unsigned char>(v >> (24 - 8 * i));
+    };
+    auto put4 = [&](std::size_t at, const char* tag) { std::memcpy(&p[at], tag, 4); };
+    put32(0, uint32_t(p.size()));
+    put4(4, "none");
+    put32(8, 0x04300000);
+    put4(12, "mntr");
+    put4(16, "RGB ");
+    put4(20, "XYZ ");
+    put4(36, "acsp");
+    put32(68, 0xF6D6), put32(72, 0x10000), put32(76, 0xD32D);  // D50, s15Fixed16.
+    put32(128, uint32_t(tags));
+    for (int t = 0; t < tags; ++t) {
+        const std::size_t entry = 132 + 12 * std::size_t(t);
+        const int id = seed * tags + t;
+        const char signature[4] = {'g', char('a' + id / 676 % 26), char('a' + id / 26 % 26),
+                                   char('a' + id % 26)};
+        std::memcpy(&p[entry], signature, 4);
+        put32(entry + 4, uint32_t(data)), put32(entry + 8, 20);
+    }
+    put4(data, "XYZ ");
+    put32(data + 8, 0xF6D6), put32(data + 12, 0x10000), put32(data + 16, 0xD32D);
+    return p;
+}
+
+/// An 8x8 grey JPEG carrying `icc`.
+std::vector<unsigned char> jpeg_with_profile(const std::vector<unsigned char>& icc,
+                                             const fs::path& path) {
+    auto out = OIIO::ImageOutput::create(path.string());
+    OIIO::ImageSpec spec(8, 8, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("ICCProfile", OIIO::TypeDesc(OIIO::TypeDesc::UINT8, int(icc.size())),
+                   icc.data());
+    const std::vector<unsigned char> px(8 * 8 * 3, 90);
+    if (!out || !out->open(path.string(), spec) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
+        return {};
+    std::ifstream f(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(f), {}};
+}
+
+TEST(ImageIo, JpegsWithIccProfilesDecodeOnManyThreadsAtOnce) {
+    // OpenImageIO 2.4.7 crashes when two threads open JPEGs with ICC profiles at once, and the
+    // loader's threads decode a scene's images so (TransmissionTest crashed 2 renders of 30).
+    constexpr int threads = 4, files = 48;
+    std::vector<std::vector<unsigned char>> jpegs;
+    for (int i = 0; i < files; ++i) {
+        jpegs.push_back(jpeg_with_profile(icc_profile(i, 24), temp_dir() / "icc.jpg"));
+        ASSERT_FALSE(jpegs.back().empty());
+    }
+    const std::vector<glm::vec4> expected = decode_image(jpegs[0], true).pixels;
+    ASSERT_EQ(expected.size(), 64u);
+    std::vector<int> wrong(threads, 0);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int i = 0; i < files; ++i)
+                if (decode_image(jpegs[std::size_t((i + t * 7) % files)], true).pixels != expected)
+                    ++wrong[std::size_t(t)];
+        });
+    for (std::thread& t : pool) t.join();
+    for (int t = 0; t < threads; ++t) EXPECT_EQ(wrong[std::size_t(t)], 0) << "thread " << t;
 }
 
 TEST(ImageIo, TransparentPngHasStraightAlpha) {
