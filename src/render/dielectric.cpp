@@ -9,6 +9,7 @@
 #include "render/fresnel.h"
 #include "render/lookup_table.h"
 #include "render/microfacet.h"
+#include "render/thin_film.h"
 
 namespace glint {
 namespace {
@@ -133,7 +134,7 @@ std::optional<glm::vec3> refract(const glm::vec3& w, const glm::vec3& h, float e
 DielectricInterface::DielectricInterface(const glm::vec3& wo, float eta, glm::vec2 alpha,
                                          bool smooth, float specular,
                                          const glm::vec3& specular_color,
-                                         const glm::vec3& base_color)
+                                         const glm::vec3& base_color, const IridescentFilm& film)
     : wo_(wo),
       eta_(eta),
       alpha_(alpha),
@@ -141,7 +142,8 @@ DielectricInterface::DielectricInterface(const glm::vec3& wo, float eta, glm::ve
       smooth_(smooth || std::abs(eta - 1.0f) < 1e-3f),
       specular_(std::clamp(specular, 0.0f, 1.0f)),
       specular_color_(glm::clamp(specular_color, 0.0f, 1.0f)),
-      base_color_(glm::clamp(base_color, 0.0f, 1.0f)) {
+      base_color_(glm::clamp(base_color, 0.0f, 1.0f)),
+      film_{std::clamp(film.weight, 0.0f, 1.0f), film.ior, film.thickness_nm} {
     const Split s = split(wo_.z);
     albedo_estimate_ = average(s.reflected) + average(s.transmitted);
     if (!smooth_) {
@@ -150,12 +152,28 @@ DielectricInterface::DielectricInterface(const glm::vec3& wo, float eta, glm::ve
     }
 }
 
+glm::vec3 DielectricInterface::film_fresnel(float cos_oh, float f) const {
+    // The film sits on the rarer side's face of the interface; its F0 is the bare interface's.
+    const float n = eta_ >= 1.0f ? eta_ : 1.0f / eta_;
+    const float f0 = (n - 1.0f) * (n - 1.0f) / ((n + 1.0f) * (n + 1.0f));
+    float cos_rare = cos_oh;
+    if (eta_ < 1.0f) {
+        const float sin2 = (1.0f - cos_oh * cos_oh) / (eta_ * eta_);
+        cos_rare = std::sqrt(std::max(0.0f, 1.0f - sin2));
+    }
+    return iridescence_fresnel_mix(
+        glm::vec3(f), thin_film_fresnel(cos_rare, film_.ior, film_.thickness_nm, glm::vec3(f0)),
+        film_.weight);
+}
+
 DielectricInterface::Split DielectricInterface::split(float cos_oh) const {
     const float f = fresnel_dielectric(cos_oh, eta_);
-    Split s;
-    s.reflected = specular_ * f * specular_color_;
     // F = 1 exactly only where no refracted direction exists (or at grazing incidence).
-    s.transmitted = f < 1.0f ? (1.0f - specular_ * f) * base_color_ : glm::vec3(0.0f);
+    const bool refracts = f < 1.0f;
+    const glm::vec3 fr = film_.weight > 0.0f && refracts ? film_fresnel(cos_oh, f) : glm::vec3(f);
+    Split s;
+    s.reflected = specular_ * fr * specular_color_;
+    s.transmitted = refracts ? (1.0f - specular_ * fr) * base_color_ : glm::vec3(0.0f);
     const float r = average(s.reflected), t = average(s.transmitted);
     s.p_reflect = r + t > 0.0f ? r / (r + t) : 1.0f;
     return s;

@@ -9,6 +9,13 @@
 
 namespace glint {
 
+/// KHR_materials_iridescence's film on a dielectric interface; a weight of 0 is no film.
+struct IridescentFilm {
+    float weight = 0.0f;
+    float ior = 1.3f;
+    float thickness_nm = 0.0f;
+};
+
 /// The interface between two dielectrics, rough or smooth: the glass lobe of a glTF material
 /// that is a volume (KHR_materials_transmission with KHR_materials_volume). Light is reflected
 /// with the exact Fresnel reflectance F of the relative index `eta` and refracted with the rest,
@@ -21,6 +28,10 @@ namespace glint {
 /// scattering loses between microfacets (a third at roughness 1) is given back by scaling both
 /// rough lobes by 1 / E(mu_o), E the interface's own directional albedo (Turquin 2019): white
 /// rough glass then neither loses nor gains energy, at the price of exact reciprocity.
+/// With KHR_materials_iridescence F becomes mix(F, thin-film F, iridescence) per channel, on
+/// both sides of the surface: from the denser side the film is evaluated at the angle the light
+/// has on the other side (a lossless stack reflects the same from both sides at angles related
+/// by Snell's law), and total internal reflection stays total.
 /// Everything is in the local shading frame: +Z is the normal on wo's side, and eta is the index
 /// of refraction across the surface (below it) over the index on wo's side (above it).
 class DielectricInterface {
@@ -30,7 +41,7 @@ class DielectricInterface {
     /// lobes deltas. The tints are clamped to [0, 1].
     DielectricInterface(const glm::vec3& wo, float eta, glm::vec2 alpha, bool smooth,
                         float specular, const glm::vec3& specular_color,
-                        const glm::vec3& base_color);
+                        const glm::vec3& base_color, const IridescentFilm& film = {});
 
     /// f(wo, wi) |cos theta_i| for a local wi above (reflection) or below (transmission).
     glm::vec3 eval(const glm::vec3& wi) const;
@@ -54,6 +65,9 @@ class DielectricInterface {
         float p_reflect;
     };
     Split split(float cos_oh) const;
+    /// The film's reflectance at a facet of cos(theta) = cos_oh on wo's side (not totally
+    /// reflecting), and the Fresnel term `f` of the bare interface it is mixed with.
+    glm::vec3 film_fresnel(float cos_oh, float f) const;
 
     glm::vec3 wo_{0.0f, 0.0f, 1.0f};
     float eta_ = 1.0f;
@@ -61,6 +75,7 @@ class DielectricInterface {
     bool smooth_ = false;
     float specular_ = 1.0f;
     glm::vec3 specular_color_{1.0f}, base_color_{1.0f};
+    IridescentFilm film_;
     float compensation_ = 1.0f;  ///< 1 / E(mu_o) of the rough interface.
     float albedo_estimate_ = 0.0f;
 };

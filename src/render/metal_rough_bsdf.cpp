@@ -80,7 +80,7 @@ MetalRoughBsdf::MetalRoughBsdf(const ShadingParams& p, const glm::vec3& normal, 
     if (!(wo_.z > 0.0f)) return;  // Seen from below the shading hemisphere: black.
     if (volume)
         glass_.emplace(wo_, p.relative_ior, alpha_, delta_, specular_weight_, p.specular_color,
-                       base_color_);
+                       base_color_, IridescentFilm{iridescence_, film_ior_, film_thickness_});
 
     const float c = wo_.z;
     float single = 1.0f;  // E(mu_o): the albedo of the GGX lobes with F = 1.

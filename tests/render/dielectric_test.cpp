@@ -10,6 +10,7 @@
 #include "bsdf_test_helpers.h"
 #include "render/fresnel.h"
 #include "render/media.h"
+#include "render/thin_film.h"
 
 namespace glint {
 namespace {
@@ -99,6 +100,67 @@ TEST(DielectricInterface, TintsReflectionBySpecularAndTransmissionByBaseColour) 
     }
 }
 
+/// The smooth lobes' reflected and transmitted weights (per channel, radiance's eta^2 taken
+/// out) from sample(): reflection at u_lobe 0, transmission at u_lobe just below 1.
+struct SmoothSplit {
+    glm::vec3 reflected{0.0f}, transmitted{0.0f};
+};
+SmoothSplit smooth_split(const DielectricInterface& glass) {
+    SmoothSplit out;
+    if (const auto r = glass.sample(0.0f, {0.5f, 0.5f}); r && r->wi.z > 0.0f)
+        out.reflected = r->weight * r->pdf;
+    if (const auto t = glass.sample(0x1.fffffep-1f, {0.5f, 0.5f}); t && t->wi.z < 0.0f)
+        out.transmitted = t->weight * t->pdf * glass.eta() * glass.eta();
+    return out;
+}
+
+TEST(DielectricInterface, AnIridescentFilmSetsWhatGlassReflectsAndTransmits) {
+    // KHR_materials_iridescence on a volume: F is the film's, from outside and from inside at
+    // the angle Snell's law relates it to, and what is not reflected is transmitted.
+    const IridescentFilm film{1.0f, 1.3f, 520.0f};
+    const float f0 = 0.04f;  // ((1.5 - 1) / (1.5 + 1))^2
+    const float c_out = 0.7f;
+    const float c_in = std::sqrt(1.0f - (1.0f - c_out * c_out) / (1.5f * 1.5f));
+    const glm::vec3 expected = thin_film_fresnel(c_out, 1.3f, 520.0f, glm::vec3(f0));
+    ASSERT_GT(glm::length(expected - glm::vec3(fresnel_dielectric(c_out, 1.5f))), 0.01f)
+        << "the film must make a difference for this test to mean anything";
+    for (const auto& [c, eta] : {std::pair{c_out, 1.5f}, std::pair{c_in, 1.0f / 1.5f}}) {
+        SCOPED_TRACE(testing::Message() << "eta " << eta);
+        const DielectricInterface glass(direction(c), eta, glm::vec2(0.0f), true, 1.0f,
+                                        glm::vec3(1.0f), glm::vec3(1.0f), film);
+        const SmoothSplit s = smooth_split(glass);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(s.reflected[k], expected[k], 1e-5f);
+            EXPECT_NEAR(s.transmitted[k], 1.0f - expected[k], 1e-5f);
+        }
+    }
+    // Beyond the critical angle the film changes nothing: everything is reflected.
+    const DielectricInterface inside(direction(0.3f), 1.0f / 1.5f, glm::vec2(0.0f), true, 1.0f,
+                                     glm::vec3(1.0f), glm::vec3(1.0f), film);
+    const SmoothSplit tir = smooth_split(inside);
+    EXPECT_EQ(tir.reflected, glm::vec3(1.0f));
+    EXPECT_EQ(tir.transmitted, glm::vec3(0.0f));
+}
+
+TEST(DielectricInterface, AFilmOfWeightZeroIsNoFilm) {
+    for (float eta : {1.5f, 1.0f / 1.5f})
+        for (float alpha : {0.0f, 0.3f}) {
+            const glm::vec3 wo = direction(0.8f);
+            const DielectricInterface bare(wo, eta, glm::vec2(alpha), alpha == 0.0f, 1.0f,
+                                           glm::vec3(1.0f), glm::vec3(0.9f));
+            const DielectricInterface zero(wo, eta, glm::vec2(alpha), alpha == 0.0f, 1.0f,
+                                           glm::vec3(1.0f), glm::vec3(0.9f), {0.0f, 1.3f, 400.0f});
+            for (float u : {0.01f, 0.5f, 0.99f}) {
+                const auto a = bare.sample(u, {0.3f, 0.6f}), b = zero.sample(u, {0.3f, 0.6f});
+                ASSERT_EQ(bool(a), bool(b));
+                if (!a) continue;
+                EXPECT_EQ(a->wi, b->wi);
+                EXPECT_EQ(a->weight, b->weight);
+                EXPECT_EQ(a->pdf, b->pdf);
+            }
+        }
+}
+
 ShadingParams glass_params(float roughness, float relative_ior) {
     ShadingParams p;
     p.metallic = 0.0f;
@@ -142,7 +204,12 @@ TEST(DielectricInterface, RoughGlassSamplesWhatItEvaluates) {
             for (float c : {0.9f, 0.2f}) {
                 SCOPED_TRACE(testing::Message()
                              << "eta " << eta << " roughness " << roughness << " cos " << c);
-                const Bsdf bsdf(glass_params(roughness, eta), n, direction(c));
+                ShadingParams p = glass_params(roughness, eta);
+                if (roughness == 0.3f) {  // An iridescent film changes F facet by facet.
+                    p.iridescence = 1.0f;
+                    p.iridescence_thickness = 450.0f;
+                }
+                const Bsdf bsdf(p, n, direction(c));
                 const GridIntegral g = grid_integral(bsdf);
                 const Albedo a = albedo(bsdf, 100000);
                 EXPECT_NEAR(g.pdf, a.accepted, 0.01);
