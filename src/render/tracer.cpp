@@ -21,9 +21,13 @@ Tracer::Tracer(const Scene& scene, const Accelerator& accel)
 
 namespace {
 
-/// Whether the hit is on the back of a triangle whose material is single-sided.
+/// Whether the hit is on the back of a triangle whose material is single-sided and not blended.
 bool culled_back_face(const Scene& scene, const Ray& ray, const Hit& hit) {
-    if (scene.materials[hit_material(scene, hit)].double_sided) return false;
+    // A blended surface is seen through: behind its front lies its own far side (a blended
+    // glass shell shows both walls, as in Cycles and Mitsuba), which a rasterizer culls only
+    // because it cannot sort blended faces.
+    const Material& m = scene.materials[hit_material(scene, hit)];
+    if (m.double_sided || m.alpha_mode == AlphaMode::blend) return false;
     const Triangle t = hit_triangle(scene, hit);
     return glm::dot(ray.dir, glm::cross(t.p1 - t.p0, t.p2 - t.p0)) > 0.0f;
 }

@@ -18,7 +18,8 @@ class Tracer {
 
     /// The nearest hit that is not cut away by an alpha mask. With cull_back_faces (for camera
     /// rays) the backs of single-sided materials are passed through too, as glTF's doubleSided
-    /// false asks; other rays see both sides, so closed single-sided meshes still cast shadows.
+    /// false asks, except blended ones, whose far side shows through their front; other rays
+    /// see both sides, so closed single-sided meshes still cast shadows.
     /// Without an Rng, blended surfaces are opaque.
     std::optional<Hit> closest(Ray ray, bool cull_back_faces = false, Rng* rng = nullptr) const;
     /// Whether any opaque (not masked-out, not passed-through) surface lies on the segment.

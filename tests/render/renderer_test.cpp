@@ -112,6 +112,18 @@ TEST(Tracer, CameraRaysPassTheBackOfSingleSidedFacesOnly) {
     EXPECT_TRUE(tracer.closest(from_below, true));
 }
 
+TEST(Tracer, CameraRaysSeeTheBackOfBlendedFaces) {
+    // A blended shell shows its far wall through its near one, single-sided or not; the floor's
+    // alpha is 1, so the blend never lets this ray through.
+    Scene scene = small_scene();
+    scene.materials[0].alpha_mode = AlphaMode::blend;
+    ASSERT_FALSE(scene.materials[0].double_sided);
+    const Bvh bvh(geometry_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    Rng rng(1, 0, 0, 0);
+    EXPECT_TRUE(tracer.closest(Ray{{1.5f, -1, 1.5f}, {0, 1, 0}}, true, &rng));
+}
+
 /// An accelerator that reports each hit's t an ulp short, as Embree can (its t is a reciprocal
 /// times a distance), so that a hit at t_min comes back before it. Counts its queries, and
 /// gives up after `limit`.
