@@ -116,6 +116,8 @@ def render_cycles(model, out, attributes, args):
     add_thin_film(model)
     match_anisotropy(model)
     match_absorption()
+    if args.thin_walls:
+        make_thin_walls(model)
     if args.variant:
         set_variant(args.variant)
     place_camera(attributes)
@@ -220,6 +222,17 @@ def gltf_json(model):
     return json.loads(data[20:20 + length])
 
 
+def blender_material(document, index):
+    """The Blender material the importer made of glTF material `index`: named as in the file,
+    or Material_<index>, with Blender's .001, .002 ... on the second and later of one name."""
+    def name_of(k):
+        return document["materials"][k].get("name", f"Material_{k}")
+
+    name = name_of(index)
+    repeats = sum(1 for k in range(index) if name_of(k) == name)
+    return bpy.data.materials.get(name if repeats == 0 else f"{name}.{repeats:03d}")
+
+
 def add_thin_film(model):
     """KHR_materials_iridescence into Cycles' Principled thin film, which Blender's importer
     leaves out: the film's IOR, and its thickness (the thickness texture's G between the
@@ -230,7 +243,7 @@ def add_thin_film(model):
         film = material.get("extensions", {}).get("KHR_materials_iridescence")
         if not film or film.get("iridescenceFactor", 0.0) == 0.0:
             continue
-        blender = bpy.data.materials.get(material.get("name", f"Material_{index}"))
+        blender = blender_material(document, index)
         if blender is None:
             print(f"compare-cycles: {model.name}: no Blender material for material {index}")
             continue
@@ -282,6 +295,111 @@ def match_absorption():
                 node.inputs["Density"].default_value *= k
 
 
+def input_source(links, socket):
+    """What feeds a node input: the output socket linked to it, or its constant value."""
+    return socket.links[0].from_socket if socket.is_linked else socket.default_value
+
+
+def feed(links, source, socket):
+    """Connects `source` (an output socket or a constant, as input_source gives) to `socket`."""
+    if hasattr(source, "node"):
+        links.new(source, socket)
+    else:
+        socket.default_value = source
+
+
+def make_thin_walls(model):
+    """glTF's thin walls (KHR_materials_transmission without a volume) in Cycles, whose Principled
+    transmission always refracts as if the mesh were solid glass. The extension's material is
+    mix(mix(specular over diffuse, specular over straight transmission, T), metal, M); here the
+    Principled BSDF keeps the opaque part, with transmission 0 and metallic M / (1 - (1 - M) T)
+    so that its metal keeps weight M, and is mixed by (1 - M) T with a thin wall made of a
+    Glossy BSDF (weighted by Schlick's Fresnel of the IOR, as glTF's specular layer) over a
+    Transparent BSDF of the base
+    colour. Cycles' Transparent BSDF is smooth, so rough thin walls, which glTF spreads by the
+    GGX lobe mirrored through the surface, pass light unspread here (with a message)."""
+    document = gltf_json(model)
+    for index, material in enumerate(document.get("materials", [])):
+        extensions = material.get("extensions", {})
+        transmission = extensions.get("KHR_materials_transmission")
+        volume = extensions.get("KHR_materials_volume", {})
+        if not transmission or volume.get("thicknessFactor", 0.0) > 0.0:
+            continue
+        blender = blender_material(document, index)
+        if blender is None:
+            print(f"compare-cycles: {model.name}: no Blender material for material {index}")
+            continue
+        nodes, links = blender.node_tree.nodes, blender.node_tree.links
+        principled = next(n for n in nodes if n.type == "BSDF_PRINCIPLED")
+        output = next(n for n in nodes if n.type == "OUTPUT_MATERIAL" and n.is_active_output)
+        pbr = material.get("pbrMetallicRoughness", {})
+        if pbr.get("roughnessFactor", 1.0) > 0.0:  # A roughness texture scales the factor.
+            print(f"compare-cycles: {model.name}: material {index}'s thin wall is rough in "
+                  "glTF, smooth in Cycles")
+        inputs = principled.inputs
+        weight = input_source(links, inputs["Transmission Weight"])
+        metallic = input_source(links, inputs["Metallic"])
+        alpha = input_source(links, inputs["Alpha"])
+        for name in ("Transmission Weight", "Metallic", "Alpha"):
+            for link in list(inputs[name].links):
+                links.remove(link)
+        inputs["Transmission Weight"].default_value = 0.0
+        inputs["Alpha"].default_value = 1.0
+
+        def math(operation, a, b):
+            node = nodes.new("ShaderNodeMath")
+            node.operation = operation
+            feed(links, a, node.inputs[0])
+            feed(links, b, node.inputs[1])
+            return node.outputs[0]
+
+        # b = (1 - M) T, the thin wall's weight; the Principled's metallic M / max(1 - b, tiny).
+        wall_weight = math("MULTIPLY", math("SUBTRACT", 1.0, metallic), weight)
+        feed(links, math("DIVIDE", metallic,
+                         math("MAXIMUM", math("SUBTRACT", 1.0, wall_weight), 1e-6)),
+             inputs["Metallic"])
+
+        # Schlick's Fresnel of the IOR's f0 at |cos| of the view, as glTF's specular layer has it
+        # on both sides of a thin wall (Cycles' Fresnel node uses 1 / IOR on back faces).
+        ior = inputs["IOR"].default_value
+        geometry = nodes.new("ShaderNodeNewGeometry")
+        cosine = nodes.new("ShaderNodeVectorMath")
+        cosine.operation = "DOT_PRODUCT"
+        links.new(geometry.outputs["Incoming"], cosine.inputs[0])
+        normal = inputs["Normal"].links[0].from_socket if inputs["Normal"].is_linked \
+            else geometry.outputs["Normal"]
+        links.new(normal, cosine.inputs[1])
+        f0 = ((ior - 1.0) / (ior + 1.0)) ** 2
+        grazing = math("POWER", math("SUBTRACT", 1.0,
+                                     math("MINIMUM", math("ABSOLUTE", cosine.outputs["Value"], 0.0),
+                                          1.0)), 5.0)
+        fresnel = math("MULTIPLY_ADD", grazing, 1.0 - f0)
+        fresnel.node.inputs[2].default_value = f0
+        glossy = nodes.new("ShaderNodeBsdfAnisotropic")  # Blender's Glossy BSDF.
+        glossy.distribution = "GGX"
+        glossy.inputs["Color"].default_value = (1, 1, 1, 1)
+        feed(links, input_source(links, inputs["Roughness"]), glossy.inputs["Roughness"])
+        through = nodes.new("ShaderNodeBsdfTransparent")
+        feed(links, input_source(links, inputs["Base Color"]), through.inputs["Color"])
+        if inputs["Normal"].is_linked:
+            links.new(inputs["Normal"].links[0].from_socket, glossy.inputs["Normal"])
+        wall = nodes.new("ShaderNodeMixShader")
+        links.new(fresnel, wall.inputs["Fac"])
+        links.new(through.outputs["BSDF"], wall.inputs[1])
+        links.new(glossy.outputs["BSDF"], wall.inputs[2])
+
+        surface = nodes.new("ShaderNodeMixShader")
+        feed(links, wall_weight, surface.inputs["Fac"])
+        links.new(principled.outputs["BSDF"], surface.inputs[1])
+        links.new(wall.outputs["Shader"], surface.inputs[2])
+        # The alpha (blend or mask) the importer gave the Principled covers the whole material.
+        cut = nodes.new("ShaderNodeMixShader")
+        feed(links, alpha, cut.inputs["Fac"])
+        links.new(nodes.new("ShaderNodeBsdfTransparent").outputs["BSDF"], cut.inputs[1])
+        links.new(surface.outputs["Shader"], cut.inputs[2])
+        links.new(cut.outputs["Shader"], output.inputs["Surface"])
+
+
 def match_anisotropy(model):
     """KHR_materials_anisotropy in Cycles' terms. Blender's importer passes anisotropyStrength
     straight to the Principled BSDF's Anisotropic input, but the two stretch the lobe
@@ -296,7 +414,7 @@ def match_anisotropy(model):
         anisotropy = material.get("extensions", {}).get("KHR_materials_anisotropy")
         if not anisotropy:
             continue
-        blender = bpy.data.materials.get(material.get("name", f"Material_{index}"))
+        blender = blender_material(document, index)
         pbr = material.get("pbrMetallicRoughness", {})
         if blender is None or "anisotropyTexture" in anisotropy or \
                 "metallicRoughnessTexture" in pbr:
@@ -356,6 +474,9 @@ def main():
     parser.add_argument("--anim-time", type=float,
                         help="seconds into the file's first animation, for both renderers "
                              "(default: no animation, the nodes' own transforms)")
+    parser.add_argument("--solid-transmission", dest="thin_walls", action="store_false",
+                        help="leave glTF's thin walls as Blender imports them (solid glass in "
+                             "Cycles) instead of building thin walls")
     parser.add_argument("--glint", default=str(Path(__file__).parent.parent / "build" / "glint"))
     parser.add_argument("--out", type=Path, default=Path("build/compare-cycles"))
     args = parser.parse_args()
