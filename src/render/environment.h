@@ -52,6 +52,9 @@ class Environment {
     float pdf(const glm::vec3& dir) const;
     /// True when no direction has any radiance: sampling it is pointless.
     bool is_black() const { return !map_ && radiance_ == glm::vec3(0.0f); }
+    /// True for a constant that is not black: the same radiance from every direction, which
+    /// sample() can only draw uniformly, knowing nothing a BSDF does not.
+    bool is_uniform() const { return !map_ && !is_black(); }
     /// The radiance integrated over the whole sphere (W/m^2 per channel for radiance in W/m^2/sr);
     /// exact for the nearest-texel lookup. Total power reaching a scene of bounding radius r is
     /// pi r^2 times this (pbrt's Phi for infinite lights), a weight for choosing among lights.

@@ -18,7 +18,15 @@
 namespace glint {
 namespace {
 
+/// Russian roulette starts after this many bounces that scattered (were not deltas): a path
+/// through glass or off mirrors carries all its light across them and is not judged there,
+/// since ending it would only add noise (the view through a glass ball, and the floor lit
+/// through it, had most of their noise from roulette at its surfaces).
 constexpr int rr_depth = 3;
+/// ... or after this many bounces of any kind, so that a path between perfect mirrors ends too.
+constexpr int rr_depth_through_deltas = 16;
+/// The deepest vertex that may still draw stratified numbers (see `deep` in trace()).
+constexpr int max_stratified_depth = 9;
 /// How far a ray cone opens after a glossy or diffuse bounce, in radians: indirect rays see
 /// textures through a wide footprint, which removes their aliasing noise at no visible cost.
 constexpr float scattered_cone_spread = 0.2f;
@@ -164,9 +172,24 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
     bool delta_bounce = true;  // The last bounce could not have been light-sampled (or none yet).
     float env_scale = 1.0f;    // The direct integrator's ambient occlusion, once known.
     glm::vec3 last_position(0.0f);  // Of the vertex the last BSDF sample left from.
+    int scattered = 0;              // Bounces that were not deltas (for Russian roulette).
     for (int depth = 0;; ++depth) {
         // Each bounce's decisions have dimensions of their own, whichever of them a path uses.
         const uint32_t dim = uint32_t(depth) * dimensions_per_bounce;
+        // Past the sampler's stratified bounces, a path that has scattered fewer than rr_depth
+        // times (the rest of its bounces were deltas: glass, mirrors) keeps stratified numbers,
+        // from dimensions after the pixel's: the view through a glass shell reaches the floor
+        // behind it five vertices deep. Paths of opaque scenes never get here.
+        const bool deep = dim >= Sampler::stratified_dimensions && scattered < rr_depth &&
+                          depth < max_stratified_depth;
+        const uint32_t deep_dim =
+            Sampler::pixel_dimension + 1 + dim - Sampler::stratified_dimensions;
+        auto u1 = [&](uint32_t k) {
+            return deep ? sampler.stratified_1d(deep_dim + k) : sampler.get_1d(dim + k);
+        };
+        auto u2 = [&](uint32_t k) {
+            return deep ? sampler.stratified_2d(deep_dim + k) : sampler.get_2d(dim + k);
+        };
         ++out.rays;
         const std::optional<Hit> hit = tracer_.closest(ray, depth == 0, &rng);
         if (!media.empty()) {
@@ -179,8 +202,10 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
         }
         if (!hit) {
             if (!environment_.is_black()) {
-                const float weight =
-                    delta_bounce ? 1.0f : power_heuristic(pdf_bsdf, environment_.pdf(ray.dir));
+                // A uniform environment is found by BSDF sampling alone (see below).
+                const float weight = delta_bounce || environment_.is_uniform()
+                                         ? 1.0f
+                                         : power_heuristic(pdf_bsdf, environment_.pdf(ray.dir));
                 out.radiance += beta * environment_.eval(ray.dir) * (weight * env_scale);
             }
             if (depth == 0) out.depth = std::numeric_limits<float>::infinity();
@@ -197,7 +222,7 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
             wavelength == 0.0f) {
             // The first dispersive glass: from here on the path follows one wavelength, drawn
             // from the (stratified) Russian roulette dimension of the bounces roulette skips.
-            const float u = depth + 1 < rr_depth ? sampler.get_1d(dim + 2) : rng.next_float();
+            const float u = depth + 1 < rr_depth ? u1(2) : rng.next_float();
             wavelength = shortest_wavelength + (longest_wavelength - shortest_wavelength) * u;
             beta *= wavelength_weight(wavelength);
         }
@@ -252,19 +277,22 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
         if (!bsdf.only_delta_lobes()) {
             glm::vec3 direct = sample_punctual_lights(shadow_rays_, v, rng, out.rays);
             if (!area_lights_.empty())
-                direct += sample_area_light(shadow_rays_, area_lights_, v, sampler.get_1d(dim),
-                                            sampler.get_2d(dim), rng, out.rays);
-            if (!environment_.is_black())
-                direct += sample_environment(shadow_rays_, environment_, v, sampler.get_2d(dim + 1),
-                                             rng, out.rays) *
+                direct +=
+                    sample_area_light(shadow_rays_, area_lights_, v, u1(0), u2(0), rng, out.rays);
+            // A uniform environment is not sampled as a light: drawn uniformly over the sphere,
+            // half its directions lie below the surface and none follows the BSDF, so its MIS
+            // share only adds variance to what BSDF sampling finds alone (with no variance at
+            // all for an unoccluded Lambertian point), and costs a shadow ray. Cycles does the
+            // same with a constant world.
+            if (!environment_.is_black() && !environment_.is_uniform())
+                direct += sample_environment(shadow_rays_, environment_, v, u2(1), rng, out.rays) *
                           env_scale;
             out.radiance += beta * direct;
         }
 
         // Continue, after the last vertex too: its BSDF sample carries the other half of the
         // MIS estimate of direct light, collected as emission one vertex later.
-        const std::optional<BsdfSample> bs =
-            bsdf.sample(sampler.get_1d(dim + 1), sampler.get_2d(dim + 2));
+        const std::optional<BsdfSample> bs = bsdf.sample(u1(1), u2(2));
         if (!bs || !v.consistent(bs->wi)) break;
         beta *= bs->weight;
         if (volume && glm::dot(ng, bs->wi) < 0.0f) {
@@ -281,10 +309,11 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
         }
         cone.width = cone.width_at(hit->t);  // The footprint here, before the cone widens.
         if (!delta_bounce) cone.spread = std::max(cone.spread, scattered_cone_spread);
-        if (depth + 1 >= rr_depth) {
+        if (!bs->delta) ++scattered;
+        if (scattered >= rr_depth || depth + 1 >= rr_depth_through_deltas) {
             const glm::vec3 judged = beta * eta_scale;
             const float survive = std::min(0.95f, std::max(judged.r, std::max(judged.g, judged.b)));
-            if (!(sampler.get_1d(dim + 2) < survive)) break;
+            if (!(u1(2) < survive)) break;
             beta /= survive;
         }
         ray = Ray{v.origin_towards(bs->wi), bs->wi};

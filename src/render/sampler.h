@@ -29,7 +29,9 @@ namespace glint {
 /// draw from the sample's PCG stream. A scrambled point costs about 60 cycles, a PCG number a
 /// few, and bounces past the third gain little from stratification: on the Cornell box at 64
 /// spp, stratifying every bounce instead of three took the error from 1.74e-4 to 1.73e-4 and
-/// the render 1 % longer.
+/// the render 1 % longer. Paths through glass are the exception: the path integrator keeps
+/// stratified numbers past the third bounce while a path has only crossed deltas, through
+/// stratified_1d() and stratified_2d() of dimensions after the pixel's.
 class Sampler {
   public:
     /// Three bounces of the path integrator (PathIntegrator's dimensions_per_bounce).

@@ -54,11 +54,21 @@ Scene sphere(const Material& material) {
 
 /// Renders the unit sphere filling a square orthographic view, every pixel on it (through any
 /// larger shells).
-Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0) {
+/// A white sky that is a map, not a constant: the path tracer samples it as a light (a
+/// constant it finds by BSDF sampling alone).
+Environment white_map() {
+    RgbaImage image;
+    image.width = 8;
+    image.height = 4;
+    image.pixels.assign(32, glm::vec4(1.0f));
+    return Environment::equirect(image);
+}
+
+Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0,
+             const Environment& sky = Environment{glm::vec3(1.0f)}) {
     const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
-    const PathIntegrator integrator(tracer, Environment{glm::vec3(1.0f)},
-                                    PathOptions{64, false, {}});
+    const PathIntegrator integrator(tracer, sky, PathOptions{64, false, {}});
     CameraSpec spec;
     spec.projection = Projection::orthographic;
     spec.xmag = spec.ymag = 0.65f;  // Inside the silhouette: every ray hits.
@@ -70,8 +80,9 @@ Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0) {
     return render(Camera(spec, size, size), integrator, options);
 }
 
-Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0) {
-    return furnace(sphere(material), spp, size, seed);
+Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0,
+             const Environment& sky = Environment{glm::vec3(1.0f)}) {
+    return furnace(sphere(material), spp, size, seed, sky);
 }
 
 struct Stats {
@@ -147,13 +158,24 @@ TEST(Furnace, RoughWhiteMetalIsNotNoisy) {
 }
 
 TEST(Furnace, ErrorFallsAtLeastAsOneOverTheSquareRootOfTheSampleCount) {
-    // Quadrupling the samples must at least halve the RMS error of a pixel, as an unbiased
-    // Monte Carlo estimator's does (a biased one stops improving); the stratified first bounces
-    // (render/sampler.h) let it fall faster.
+    // Quadrupling the samples must at least halve (within 10 %) a pixel's RMS distance from the
+    // converged image, the same renderer's at 2048 spp with another seed, as a Monte Carlo
+    // estimator's error does (one that stops improving is not converging); the stratified first
+    // bounces (render/sampler.h) let it fall faster. The distance from the exact 1 would stop
+    // at the albedo tables' bias of about 0.3 %, which the tests above bound.
     const Material m = white(0.0f, 0.5f, 1.0f);
+    const int size = 32;
+    const Film converged = furnace(m, 2048, size, 77);
     double last = 0;
     for (int spp : {4, 16, 64}) {
-        const double e = stats(furnace(m, spp, 12, 5)).rms_error;
+        const Film film = furnace(m, spp, size, 5);
+        double sum = 0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const double d = film.at(x, y).rgb.g - converged.at(x, y).rgb.g;
+                sum += d * d;
+            }
+        const double e = std::sqrt(sum / (size * size));
         std::printf("%d spp: RMS error %.5f\n", spp, e);
         if (last > 0) {
             EXPECT_GT(last / e, 1.8) << spp << " spp";
@@ -182,6 +204,15 @@ TEST(Furnace, SmoothGlassSphereIsAsBrightAsTheSky) {
     EXPECT_NEAR(s.mean, 1.0, 0.01);
     EXPECT_GT(s.min, 0.8);
     EXPECT_LT(s.max, 1.2);
+}
+
+TEST(Furnace, RussianRouletteLeavesPathsThroughGlassAlone) {
+    // Across lossless smooth glass a path keeps all its light (the eta^2 of entering and of
+    // leaving cancel), however often it reflects inside: roulette there could only add noise,
+    // so it waits for bounces that scatter. Every pixel is then 1 at a single sample.
+    const Stats s = stats(furnace(glass(0.0f, 1.5f), 1, 24));
+    EXPECT_NEAR(s.min, 1.0, 1e-4);
+    EXPECT_NEAR(s.max, 1.0, 1e-4);
 }
 
 TEST(Furnace, DispersiveGlassSphereHasNoColourCast) {
@@ -224,11 +255,26 @@ TEST(Furnace, ThinGlassShellLetsLightSamplingThroughWithoutCountingItTwice) {
     shell.roughness_factor = 0.0f;
     shell.transmission_factor = 1.0f;
     shell.double_sided = true;
-    const Stats s = stats(furnace(spheres({{1.0f, white(0.0f, 1.0f, 0.0f)}, {1.4f, shell}}), 64));
+    // The sky is a map, so that it is light-sampled (a constant one is not).
+    const Stats s = stats(
+        furnace(spheres({{1.0f, white(0.0f, 1.0f, 0.0f)}, {1.4f, shell}}), 64, 16, 0, white_map()));
     std::printf("Lambertian sphere in a thin glass shell: mean %.4f, min %.4f, stddev %.4f\n",
                 s.mean, s.min, s.stddev);
     EXPECT_NEAR(s.mean, 1.0, 0.01);
     EXPECT_GT(s.min, 0.85);  // Lit by shadow rays through the shell, not by rare BSDF samples.
+}
+
+TEST(Furnace, UniformSkyIsFoundByBsdfSamplingAlone) {
+    // A constant sky is not sampled as a light: a white Lambertian sphere's every cosine-sampled
+    // direction escapes with weight exactly its albedo, so each pixel is 1 at one sample. Under
+    // the same sky as a light-sampled map, MIS between the two spreads the pixels.
+    const Material m = white(0.0f, 1.0f, 0.0f);
+    const Stats uniform = stats(furnace(m, 1));
+    EXPECT_NEAR(uniform.min, 1.0, 1e-5);
+    EXPECT_NEAR(uniform.max, 1.0, 1e-5);
+    const Stats map = stats(furnace(m, 1, 16, 0, white_map()));
+    EXPECT_NEAR(map.mean, 1.0, 0.1);
+    EXPECT_GT(map.stddev, 0.01);
 }
 
 TEST(Furnace, TranslucentWhiteSphereIsAsBrightAsTheSky) {
