@@ -17,6 +17,10 @@ them). For each model the script prints each channel's mean in both images, thei
 difference (over the whole image, and over the pixels where glint's camera rays hit the model,
 which the white background does not dilute) and the mean LDR FLIP error of the display images (sRGB of the linear values clipped
 to [0, 1]), and writes OUT/NAME.png: glint | Cycles | FLIP map.
+
+Where Blender's import differs from glTF, the script puts it right in Blender: iridescence,
+anisotropy, absorption, and glTF's thin walls (transmission without a volume), which Cycles'
+Principled BSDF would refract as solid glass (`--solid-transmission` keeps the import).
 """
 
 import argparse
