@@ -41,7 +41,8 @@ glint_test(render_test render/camera_test.cpp render/renderer_test.cpp render/pa
            render/anisotropic_ggx_test.cpp render/anisotropy_test.cpp
            render/specular_glossiness_test.cpp render/thin_film_test.cpp render/dielectric_test.cpp
            render/diffuse_transmission_test.cpp render/dispersion_test.cpp
-           render/shadow_rays_test.cpp render/instancing_test.cpp render/baked_table_test.cpp)
+           render/shadow_rays_test.cpp render/instancing_test.cpp render/baked_table_test.cpp
+           render/scene_bvh_test.cpp)
 target_link_libraries(render_test PRIVATE glint_render)
 glint_test(image_test image/image_io_test.cpp image/tonemap_test.cpp image/exr_parts_test.cpp)
 target_link_libraries(image_test PRIVATE glint_image)

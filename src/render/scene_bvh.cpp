@@ -1,21 +1,62 @@
 #include "render/scene_bvh.h"
 
+#include <algorithm>
+#include <numeric>
+
 namespace glint {
 
+std::vector<uint32_t> volumes_last(const Geometry& geometry,
+                                   const std::vector<Material>& materials) {
+    const std::size_t n = geometry.triangles.size();
+    if (geometry.triangle_materials.size() != n) return {};
+    auto volume = [&](uint32_t i) {
+        const Material& m = materials[geometry.triangle_materials[i]];
+        return !m.thin_walled() &&
+               (m.transmission_factor > 0.0f || m.diffuse_transmission_factor > 0.0f);
+    };
+    std::vector<uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_partition(order.begin(), order.end(), [&](uint32_t i) { return !volume(i); });
+    if (std::is_sorted(order.begin(), order.end())) return {};
+    return order;
+}
+
+const Accelerator& SceneBvh::update(Part& part, const Geometry& geometry,
+                                    const std::vector<Material>& materials) {
+    std::vector<uint32_t> order = volumes_last(geometry, materials);
+    if (order != part.order) {
+        // A refit keeps the triangles' order: a new order (a material animated into or out of
+        // being a volume) needs a new tree.
+        part.retired_builds += part.bvh.builds();
+        part.retired_refits += part.bvh.refits();
+        part.bvh = SequenceBvh(options_, mode_);
+        part.order = std::move(order);
+    }
+    std::vector<Triangle> triangles = geometry_triangles(geometry);
+    part.view.reset();
+    if (part.order.empty()) return part.bvh.update(triangles);
+    std::vector<Triangle> ordered(triangles.size());
+    for (std::size_t k = 0; k < part.order.size(); ++k) ordered[k] = triangles[part.order[k]];
+    return part.view.emplace(part.bvh.update(ordered), part.order);
+}
+
 const Accelerator& SceneBvh::update(const Scene& scene) {
-    const WideBvh& world = world_.update(geometry_triangles(scene));
+    const Accelerator& world = update(world_, scene, scene.materials);
     if (scene.instances.empty()) return world;
     instanced_.reset();
-    if (meshes_.size() != scene.instanced_meshes.size())
-        meshes_.assign(scene.instanced_meshes.size(), SequenceBvh(options_, mode_));
+    if (meshes_.size() != scene.instanced_meshes.size()) {
+        meshes_.clear();
+        for (std::size_t m = 0; m < scene.instanced_meshes.size(); ++m)
+            meshes_.push_back(Part{SequenceBvh(options_, mode_), {}, {}});
+    }
     std::vector<const Accelerator*> meshes;
     std::vector<Aabb> bounds;
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
-        const std::vector<Triangle> triangles = geometry_triangles(scene.instanced_meshes[m]);
-        meshes.push_back(&meshes_[m].update(triangles));
+        const Geometry& mesh = scene.instanced_meshes[m];
+        meshes.push_back(&update(meshes_[m], mesh, scene.materials));
         Aabb box;
-        for (const Triangle& t : triangles)
-            if (is_finite(t)) box.extend(bounds_of(t));
+        for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+            if (const Triangle t = mesh.triangle(i); is_finite(t)) box.extend(bounds_of(t));
         bounds.push_back(box);
     }
     instanced_.emplace(scene.triangles.empty() ? nullptr : &world, std::move(meshes), bounds,
@@ -24,14 +65,14 @@ const Accelerator& SceneBvh::update(const Scene& scene) {
 }
 
 int SceneBvh::builds() const {
-    int n = world_.builds();
-    for (const SequenceBvh& m : meshes_) n += m.builds();
+    int n = world_.bvh.builds() + world_.retired_builds;
+    for (const Part& m : meshes_) n += m.bvh.builds() + m.retired_builds;
     return n;
 }
 
 int SceneBvh::refits() const {
-    int n = world_.refits();
-    for (const SequenceBvh& m : meshes_) n += m.refits();
+    int n = world_.bvh.refits() + world_.retired_refits;
+    for (const Part& m : meshes_) n += m.bvh.refits() + m.retired_refits;
     return n;
 }
 
