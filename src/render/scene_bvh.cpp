@@ -32,11 +32,10 @@ const Accelerator& SceneBvh::update(Part& part, const Geometry& geometry,
         part.bvh = SequenceBvh(options_, mode_);
         part.order = std::move(order);
     }
-    std::vector<Triangle> triangles = geometry_triangles(geometry);
     part.view.reset();
-    if (part.order.empty()) return part.bvh.update(triangles);
-    std::vector<Triangle> ordered(triangles.size());
-    for (std::size_t k = 0; k < part.order.size(); ++k) ordered[k] = triangles[part.order[k]];
+    if (part.order.empty()) return part.bvh.update(geometry_triangles(geometry));
+    std::vector<Triangle> ordered(part.order.size());
+    for (std::size_t k = 0; k < ordered.size(); ++k) ordered[k] = geometry.triangle(part.order[k]);
     return part.view.emplace(part.bvh.update(ordered), part.order);
 }
 
