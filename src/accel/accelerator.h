@@ -18,6 +18,21 @@ struct Hit {
     uint32_t instance = no_instance;
 };
 
+/// `ray` as a ray that leaves the surface of `hit`: it skips that triangle.
+inline Ray leaving(Ray ray, const Hit& hit) {
+    ray.skip_prim = hit.prim;
+    ray.skip_instance = hit.instance;
+    return ray;
+}
+
+/// `ray` as the ray of one triangle array that `instance` places (no_instance: the scene's
+/// own): the triangle it skips is kept only when it is of that array.
+inline Ray within(Ray ray, uint32_t instance) {
+    if (ray.skip_instance != instance) ray.skip_prim = no_prim;
+    ray.skip_instance = no_instance;
+    return ray;
+}
+
 /// Whether a hit at distance t on triangle prim replaces `best`: nearer, or as near and of a
 /// lower index. Ties (a ray through the edge two triangles share) then go the same way whatever
 /// the traversal order, so every kernel and every tree shape returns the same triangle.
@@ -46,9 +61,11 @@ inline constexpr bool fused_slab_tests = false;
 class Accelerator {
   public:
     virtual ~Accelerator() = default;
-    /// The nearest hit with t in [ray.t_min, ray.t_max], if any.
+    /// The nearest hit with t in [ray.t_min, ray.t_max], if any, on any triangle but
+    /// ray.skip_prim.
     virtual std::optional<Hit> intersect(const Ray& ray) const = 0;
-    /// Whether anything is hit with t in [ray.t_min, ray.t_max]; stops at the first hit found.
+    /// Whether anything but ray.skip_prim is hit with t in [ray.t_min, ray.t_max]; stops at the
+    /// first hit found.
     virtual bool occluded(const Ray& ray) const = 0;
     /// Bytes of memory held by the structure (nodes and triangle data).
     virtual std::size_t memory_bytes() const = 0;

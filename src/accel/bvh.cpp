@@ -395,6 +395,7 @@ std::optional<Hit> Bvh::traverse(const Ray& ray_in) const {
     };
     walk_binary_bvh(nodes_, ray.t_max, entry, [&](const Node& node) {
         for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+            if (prim_ids_[i] == ray.skip_prim) continue;
             const auto h = glint::intersect(triangles_[i], frame, ray.t_min, ray.t_max);
             if (h && replaces(best, h->t, prim_ids_[i])) {
                 best = Hit{h->t, h->u, h->v, prim_ids_[i]};

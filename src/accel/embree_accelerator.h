@@ -12,7 +12,10 @@ namespace glint {
 /// Intel Embree 3 behind the Accelerator interface: the yardstick for glint's own BVH in
 /// `glint bench`. Built only when Embree is installed (GLINT_HAS_EMBREE). Embree is used as its
 /// documentation recommends for a static scene: default device, default build quality; only its
-/// build threads are set, to match glint's (0 = Embree's default, all cores).
+/// build threads are set, to match glint's (0 = Embree's default, all cores). It ignores
+/// Ray::skip_prim: rtcIntersect1 has no such argument (a filter callback could do it, at a cost
+/// to every hit), and on rays offset off the surface they leave, as glint's are, the hits are
+/// the same; `glint bench` checks that.
 class EmbreeAccelerator final : public Accelerator {
   public:
     explicit EmbreeAccelerator(std::span<const Triangle> triangles, int threads = 0);

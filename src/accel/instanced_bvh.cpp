@@ -39,9 +39,10 @@ std::optional<Hit> InstancedBvh::traverse(const Ray& ray_in) const {
     Ray ray = ray_in;
     std::optional<Hit> best;
     if constexpr (any_hit) {
-        if (world_ && world_->occluded(ray)) return Hit{ray.t_max, 0.0f, 0.0f, 0, no_instance};
+        if (world_ && world_->occluded(within(ray, no_instance)))
+            return Hit{ray.t_max, 0.0f, 0.0f, 0, no_instance};
     } else if (world_) {
-        best = world_->intersect(ray);
+        best = world_->intersect(within(ray, no_instance));
     }
     const glm::vec3 sum = ray.origin + ray.dir;  // NaN or inf in any component shows up here.
     if (nodes_.empty() || !std::isfinite(sum.x + sum.y + sum.z) || !(ray.t_min <= ray.t_max))
@@ -54,8 +55,9 @@ std::optional<Hit> InstancedBvh::traverse(const Ray& ray_in) const {
     walk_binary_bvh(nodes_, ray.t_max, entry, [&](const BvhNode& node) {
         const uint32_t k = node.first;  // One instance per leaf.
         const glm::mat4& m = from_world_[k];
-        const Ray local{glm::vec3(m * glm::vec4(ray.origin, 1.0f)), glm::mat3(m) * ray.dir,
-                        ray.t_min, ray.t_max};
+        Ray local = within(ray, instance_ids_[k]);
+        local.origin = glm::vec3(m * glm::vec4(ray.origin, 1.0f));
+        local.dir = glm::mat3(m) * ray.dir;
         const Accelerator& mesh = *meshes_[mesh_of_[k]];
         if constexpr (any_hit) {
             if (!mesh.occluded(local)) return false;

@@ -27,6 +27,7 @@ struct TriangleRay {
     float origin_x, origin_y, origin_z;  ///< origin[kx], origin[ky], origin[kz].
     float shear_x, shear_y, shear_z;
     int kx, ky, kz;
+    uint32_t skip_prim;  ///< Ray::skip_prim.
 };
 
 /// Per-ray constants of the node and triangle tests.
@@ -50,6 +51,7 @@ inline SimdRay make_simd_ray(const Ray& ray) {
     TriangleRay& t = r.tri;
     const RayFrame frame = make_ray_frame(ray);
     t.kx = frame.kx, t.ky = frame.ky, t.kz = frame.kz;
+    t.skip_prim = ray.skip_prim;
     t.shear_x = frame.shear_x, t.shear_y = frame.shear_y, t.shear_z = frame.shear_z;
     t.origin_x = ray.origin[t.kx];
     t.origin_y = ray.origin[t.ky];
@@ -226,6 +228,17 @@ inline void normal_lanes(const WideBvh::Packet* pk, F8 n[3]) {
 }
 #endif
 
+/// The lanes of one packet (F4) or two (F8) that hold triangle `prim`.
+inline int prim_lanes(const WideBvh::Packet* pk, uint32_t prim, F4) {
+    const __m128i ids = _mm_load_si128(reinterpret_cast<const __m128i*>(pk->prim));
+    return _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(ids, _mm_set1_epi32(int(prim)))));
+}
+#ifdef __AVX__
+inline int prim_lanes(const WideBvh::Packet* pk, uint32_t prim, F8) {
+    return prim_lanes(pk, prim, F4{}) | prim_lanes(pk + 1, prim, F4{}) << 4;
+}
+#endif
+
 /// past_start() of geometry/triangle.h, lane by lane.
 template <class V>
 inline V past_start(V t, V t_min) {
@@ -234,8 +247,9 @@ inline V past_start(V t, V t_min) {
 
 /// intersect() of geometry/triangle.cpp on the triangles of one packet (V = F4) or of two
 /// consecutive packets (V = F8), those of `lanes` only: the same operations in the same order,
-/// so each lane's result equals the scalar one bit for bit. Returns the lanes that hit, with
-/// their t, u, v.
+/// so each lane's result equals the scalar one bit for bit. The ray's skip_prim is no hit: it is
+/// masked off once the edges are tested, where few lanes are left. Returns the lanes that hit,
+/// with their t, u, v.
 template <class V>
 [[gnu::always_inline]] inline int intersect_lanes(const WideBvh::Packet* pk, const TriangleRay& r,
                                                   int lanes, float t_min, float t_max, V& t_out,
@@ -261,7 +275,9 @@ template <class V>
     // scalar code rejects it.
     const V zero = V::all(0.0f);
     const V e_min = min(min(e0, e1), e2), e_max = max(max(e0, e1), e2);
-    const int inside = lanes & bits((e_min >= zero) | (e_max <= zero));
+    int inside = lanes & bits((e_min >= zero) | (e_max <= zero));
+    if (inside == 0) return 0;
+    inside &= ~prim_lanes(pk, r.skip_prim, V{});
     if (inside == 0) return 0;
     // Choice 4's lanes, left to hit_from_exact_edges(): an e of 0 in a lane inside is its
     // minimum or its maximum; a sum below the smallest normal float, or NaN, goes there too.

@@ -62,8 +62,8 @@ RaySets make_ray_sets(const Scene& scene, const Accelerator& accel, const Camera
         bounce.origin = offset_ray_origin(s.position, s.position_error, ng, ng);
         bounce.dir =
             Frame(ng).to_world(sample_cosine_hemisphere({rng.next_float(), rng.next_float()}));
-        sets.diffuse.push_back(bounce);
-        sets.shadow.push_back(shadow_ray(scene, s, ng, i));
+        sets.diffuse.push_back(leaving(bounce, *hit));
+        sets.shadow.push_back(leaving(shadow_ray(scene, s, ng, i), *hit));
     }
     return sets;
 }

@@ -58,8 +58,9 @@ SampleResult DebugIntegrator::li(const Ray& ray, Sampler& sampler) const {
             const glm::vec3 origin =
                 offset_ray_origin(s.shading_position, s.position_error, ng, wi);
             ++out.rays;
-            if (!tracer_.occluded(Ray{origin, wi, 0.0f, ao_radius_fraction * scene_size_}, &rng))
-                out.radiance = glm::vec3(params.occlusion);
+            const Ray ao_ray =
+                leaving(Ray{origin, wi, 0.0f, ao_radius_fraction * scene_size_}, *hit);
+            if (!tracer_.occluded(ao_ray, &rng)) out.radiance = glm::vec3(params.occlusion);
             break;
         }
     }

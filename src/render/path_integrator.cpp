@@ -43,8 +43,9 @@ float power_heuristic(float pdf_a, float pdf_b) {
 struct Vertex {
     const Scene& scene;
     const SurfacePoint& s;
-    glm::vec3 ng;  ///< Geometric normal on the side the ray arrived from.
-    glm::vec3 ns;  ///< Shading normal on the same side.
+    const Hit& hit;  ///< The triangle s lies on, which rays leaving s skip.
+    glm::vec3 ng;    ///< Geometric normal on the side the ray arrived from.
+    glm::vec3 ns;    ///< Shading normal on the same side.
     const Bsdf& bsdf;
     /// The absorption of the media on the ray's side of the surface and across it.
     const glm::vec3& absorption_above;
@@ -102,7 +103,8 @@ glm::vec3 sample_area_light(const ShadowRays& shadows, const AreaLights& lights,
     const glm::vec3 target = offset_ray_origin(ls.position, ls.position_error, ls.normal, -wi);
     ++rays;
     glm::vec3 through = le;  // What arrives: the emission, times what walls and media pass.
-    if (!shadows.visible(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, &rng, through))
+    if (!shadows.visible(leaving(Ray{origin, target - origin, 0.0f, 1.0f - 1e-4f}, v.hit), &rng,
+                         through))
         return glm::vec3(0.0f);
     if (v.absorbing) through *= v.transmittance(wi, d);
     const float pdf_light = ls.pdf_area * d2 / cos_light;
@@ -120,9 +122,8 @@ glm::vec3 sample_punctual_lights(const ShadowRays& shadows, const Vertex& v, Rng
         if (f == glm::vec3(0.0f)) continue;
         ++rays;
         glm::vec3 through = ls->irradiance;
-        if (!shadows.visible(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, &rng,
-                             through))
-            continue;
+        const Ray ray = leaving(Ray{v.origin_towards(ls->wi), ls->wi, 0.0f, ls->distance}, v.hit);
+        if (!shadows.visible(ray, &rng, through)) continue;
         if (v.absorbing) through *= v.transmittance(ls->wi, ls->distance);
         sum += f * through;
     }
@@ -143,7 +144,7 @@ glm::vec3 sample_environment(const ShadowRays& shadows, const Environment& env, 
         through *= v.transmittance(es.wi, std::numeric_limits<float>::infinity());
         if (through == glm::vec3(0.0f)) return glm::vec3(0.0f);
     }
-    if (!shadows.visible(Ray{v.origin_towards(es.wi), es.wi}, &rng, through))
+    if (!shadows.visible(leaving(Ray{v.origin_towards(es.wi), es.wi}, v.hit), &rng, through))
         return glm::vec3(0.0f);
     return f * through * (power_heuristic(es.pdf, v.bsdf.pdf(es.wi)) / es.pdf);
 }
@@ -273,7 +274,7 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
         if (bsdf.is_black()) break;
         const glm::vec3& below = across ? across->absorption() : media.absorption();
         const bool absorbing = !media.empty() || (across && !across->empty());
-        const Vertex v{scene, s, ng, ns, bsdf, media.absorption(), below, absorbing};
+        const Vertex v{scene, s, *hit, ng, ns, bsdf, media.absorption(), below, absorbing};
         if (!bsdf.only_delta_lobes()) {
             glm::vec3 direct = sample_punctual_lights(shadow_rays_, v, rng, out.rays);
             if (!area_lights_.empty())
@@ -316,7 +317,7 @@ SampleResult PathIntegrator::trace(const Ray& camera_ray, Sampler& sampler,
             if (!(u1(2) < survive)) break;
             beta /= survive;
         }
-        ray = Ray{v.origin_towards(bs->wi), bs->wi};
+        ray = leaving(Ray{v.origin_towards(bs->wi), bs->wi}, *hit);
     }
     return out;
 }

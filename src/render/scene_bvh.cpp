@@ -31,12 +31,15 @@ const Accelerator& SceneBvh::update(Part& part, const Geometry& geometry,
         part.retired_refits += part.bvh.refits();
         part.bvh = SequenceBvh(options_, mode_);
         part.order = std::move(order);
+        part.positions.assign(part.order.size(), 0);
+        for (std::size_t k = 0; k < part.order.size(); ++k)
+            part.positions[part.order[k]] = uint32_t(k);
     }
     part.view.reset();
     if (part.order.empty()) return part.bvh.update(geometry_triangles(geometry));
     std::vector<Triangle> ordered(part.order.size());
     for (std::size_t k = 0; k < ordered.size(); ++k) ordered[k] = geometry.triangle(part.order[k]);
-    return part.view.emplace(part.bvh.update(ordered), part.order);
+    return part.view.emplace(part.bvh.update(ordered), part.order, part.positions);
 }
 
 const Accelerator& SceneBvh::update(const Scene& scene) {
@@ -46,7 +49,7 @@ const Accelerator& SceneBvh::update(const Scene& scene) {
     if (meshes_.size() != scene.instanced_meshes.size()) {
         meshes_.clear();
         for (std::size_t m = 0; m < scene.instanced_meshes.size(); ++m)
-            meshes_.push_back(Part{SequenceBvh(options_, mode_), {}, {}});
+            meshes_.push_back(Part{SequenceBvh(options_, mode_), {}, {}, {}});
     }
     std::vector<const Accelerator*> meshes;
     std::vector<Aabb> bounds;

@@ -30,11 +30,11 @@ class SceneBvh {
     int refits() const;
 
   private:
-    /// One geometry's BVH, the order it is built in (empty: the geometry's own), and the view
-    /// of it that reports the geometry's own triangle numbers.
+    /// One geometry's BVH, the order it is built in (empty: the geometry's own) and its
+    /// inverse, and the view of it that reports the geometry's own triangle numbers.
     struct Part {
         SequenceBvh bvh;
-        std::vector<uint32_t> order;
+        std::vector<uint32_t> order, positions;
         std::optional<RenumberedAccelerator> view;
         int retired_builds = 0, retired_refits = 0;  ///< Of trees given up when the order changed.
     };
@@ -43,7 +43,7 @@ class SceneBvh {
 
     BvhOptions options_;
     BvhUpdate mode_;
-    Part world_{SequenceBvh(options_, mode_), {}, {}};
+    Part world_{SequenceBvh(options_, mode_), {}, {}, {}};
     std::vector<Part> meshes_;
     std::optional<InstancedBvh> instanced_;
 };

@@ -42,6 +42,7 @@ glm::vec3 ShadowRays::through_walls(Ray ray, Rng* rng) const {
         ray.t_max -= hit->t;
         ray.origin = origin;
         ray.t_min = 0.0f;
+        ray = leaving(ray, *hit);
     }
     return glm::vec3(0.0f);
 }

@@ -65,7 +65,7 @@ TEST(InstancedBvh, FindsWhatTheFlattenedTrianglesGive) {
     const InstancedBvh instanced(&world, {&mesh}, bounds, soup.instances);
     std::mt19937 gen(11);
     const int rays = 20000;
-    int hits = 0, instance_hits = 0, differ = 0;
+    int hits = 0, instance_hits = 0, differ = 0, skips = 0;
     for (int i = 0; i < rays; ++i) {
         Ray ray = random_ray(gen);
         if (i % 3 == 0) ray.t_max = 4.0f;
@@ -87,6 +87,20 @@ TEST(InstancedBvh, FindsWhatTheFlattenedTrianglesGive) {
             continue;
         }
         EXPECT_NEAR(a->t, b->t, 1e-5f * (1.0f + a->t)) << "ray " << i;
+        // Skipping the triangle hit skips it in its instance (or among the world's own) alone:
+        // as skipping it among the flattened triangles does.
+        Ray flat_skip = ray;
+        flat_skip.skip_prim = flat_prim;
+        const std::optional<Hit> next_a = flat.intersect(flat_skip),
+                                 next_b = instanced.intersect(leaving(ray, *b));
+        if (next_a.has_value() != next_b.has_value()) {
+            ++differ;
+        } else if (next_a) {
+            const uint32_t next_flat = next_b->instance == no_instance
+                                           ? next_b->prim
+                                           : w + next_b->instance * n + next_b->prim;
+            ++(next_a->prim == next_flat ? skips : differ);
+        }
         if (b->instance == no_instance) continue;
         ++instance_hits;
         // A mirrored copy is written out with corners 1 and 2 swapped.
@@ -97,6 +111,7 @@ TEST(InstancedBvh, FindsWhatTheFlattenedTrianglesGive) {
     EXPECT_GT(instance_hits, rays / 10);
     EXPECT_GT(hits - instance_hits, rays / 100);  // The world triangles are hit too.
     EXPECT_LT(differ, rays / 1000);
+    EXPECT_GT(skips, hits / 3);
 }
 
 TEST(InstancedBvh, CopiesInOnePlaceGoToTheLowestInstanceWhateverTheOrder) {
@@ -125,6 +140,12 @@ TEST(InstancedBvh, CopiesInOnePlaceGoToTheLowestInstanceWhateverTheOrder) {
         if (!h) continue;
         ASSERT_TRUE(h->instance == 0 || h->instance == 1) << "ray " << i << ": " << h->instance;
         (h->instance == 1 ? hits_a : hits_b)++;
+        // Skipping that triangle of that instance leaves the same triangle of its copy.
+        const std::optional<Hit> copy = instanced.intersect(leaving(ray, *h));
+        ASSERT_TRUE(copy) << "ray " << i;
+        EXPECT_EQ(copy->instance, h->instance + 2) << "ray " << i;
+        EXPECT_EQ(copy->prim, h->prim) << "ray " << i;
+        EXPECT_EQ(copy->t, h->t) << "ray " << i;
     }
     EXPECT_GT(hits_a, 500);
     EXPECT_GT(hits_b, 500);

@@ -18,7 +18,7 @@ void expect_same_hits_as_scalar(const std::vector<Triangle>& tris, const WideBvh
     const Bvh scalar(tris);
     std::mt19937 gen(seed);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    int hits = 0;
+    int hits = 0, next_hits = 0;
     for (int i = 0; i < rays; ++i) {
         Ray ray{{2 * u(gen), 2 * u(gen), 2 * u(gen)},
                 glm::normalize(glm::vec3{u(gen), u(gen), u(gen)})};
@@ -36,8 +36,21 @@ void expect_same_hits_as_scalar(const std::vector<Triangle>& tris, const WideBvh
         ASSERT_EQ(a->prim, b->prim) << "ray " << i;  // Ties go to the lower index in both.
         ASSERT_EQ(a->u, b->u) << "ray " << i;
         ASSERT_EQ(a->v, b->v) << "ray " << i;
+        // Skipping the triangle hit: both find the same next one, or both none.
+        const Ray skipping = leaving(ray, *a);
+        const auto next_a = scalar.intersect(skipping), next_b = wide.intersect(skipping);
+        ASSERT_EQ(next_a.has_value(), next_b.has_value()) << "ray " << i;
+        ASSERT_EQ(scalar.occluded(skipping), wide.occluded(skipping)) << "ray " << i;
+        if (!next_a) continue;
+        ++next_hits;
+        ASSERT_NE(next_b->prim, a->prim) << "ray " << i;
+        ASSERT_EQ(next_a->prim, next_b->prim) << "ray " << i;
+        ASSERT_EQ(next_a->t, next_b->t) << "ray " << i;
     }
     EXPECT_GT(hits, min_hits);  // The rays really exercise hits.
+    if (tris.size() > 1000) {
+        EXPECT_GT(next_hits, min_hits / 4);  // Skips exercised too.
+    }
 }
 
 void expect_same_as_scalar(const std::vector<Triangle>& tris, unsigned seed, int rays, int min_hits,
@@ -55,6 +68,43 @@ TEST(WideBvh, MatchesTheScalarBvhExactly) {
 // Pre-splitting changes only which boxes hold a triangle, never the triangle tested, so the
 // hits are still exactly the scalar BVH's; a piece's box that missed part of its triangle would
 // lose hits there.
+// A ray leaving a triangle skips it, in the wide and the scalar BVH, for nearest hits and for
+// shadow queries, and only it: the next triangle is still found.
+TEST(WideBvh, ARaySkipsTheTriangleItLeaves) {
+    for (const int n : {3, 8}) {
+        // n parallel triangles stacked along z, 0.1 apart, the lowest first.
+        std::vector<Triangle> stack;
+        for (int k = 0; k < n; ++k) {
+            const float z = 0.1f * float(k);
+            stack.push_back({{-1, -1, z}, {1, -1, z}, {0, 1, z}});
+        }
+        const WideBvh wide(stack);
+        const Bvh scalar(stack);
+        for (const Accelerator* accel :
+             {static_cast<const Accelerator*>(&wide), static_cast<const Accelerator*>(&scalar)}) {
+            // From just below triangle k (an origin that rounding left on the wrong side of the
+            // triangle it leaves): without the skip it is met at once.
+            for (int k = 0; k < n; ++k) {
+                Ray up{{0.0f, 0.0f, 0.1f * float(k) - 1e-3f}, {0, 0, 1}};
+                const std::optional<Hit> on = accel->intersect(up);
+                ASSERT_TRUE(on);
+                EXPECT_EQ(on->prim, uint32_t(k));
+                up.skip_prim = uint32_t(k);
+                const std::optional<Hit> next = accel->intersect(up);
+                ASSERT_EQ(next.has_value(), k + 1 < n) << "n " << n << ", k " << k;
+                if (next) {
+                    EXPECT_EQ(next->prim, uint32_t(k + 1));
+                }
+                // A shadow ray that ends before the next triangle is not blocked by its own.
+                up.t_max = 0.05f;
+                EXPECT_FALSE(accel->occluded(up)) << "n " << n << ", k " << k;
+                up.skip_prim = no_prim;
+                EXPECT_TRUE(accel->occluded(up)) << "n " << n << ", k " << k;
+            }
+        }
+    }
+}
+
 TEST(WideBvh, PreSplitTreesReturnTheSameHits) {
     const BvhOptions split{.split_budget = 3.0f};
     EXPECT_GT(WideBvh(sliver_soup(3000, 11), split).packet_count(),

@@ -3,6 +3,7 @@
 // loses or invents shows up as a deviation from 1.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <utility>
@@ -11,6 +12,7 @@
 #include "accel/bvh.h"
 #include "render/path_integrator.h"
 #include "render/renderer.h"
+#include "render/tracer.h"
 #include "scene_test_helpers.h"
 
 namespace glint {
@@ -275,6 +277,59 @@ TEST(Furnace, UniformSkyIsFoundByBsdfSamplingAlone) {
     const Stats map = stats(furnace(m, 1, 16, 0, white_map()));
     EXPECT_NEAR(map.mean, 1.0, 0.1);
     EXPECT_GT(map.stddev, 0.01);
+}
+
+/// Counts the rays an integrator traces by whether they skip the triangle they leave.
+class CountingAccelerator final : public Accelerator {
+  public:
+    explicit CountingAccelerator(const Accelerator& inner, uint32_t triangles)
+        : inner_(inner), triangles_(triangles) {}
+    std::optional<Hit> intersect(const Ray& ray) const override {
+        count(ray);
+        return inner_.intersect(ray);
+    }
+    bool occluded(const Ray& ray) const override {
+        count(ray);
+        return inner_.occluded(ray);
+    }
+    std::size_t memory_bytes() const override { return inner_.memory_bytes(); }
+
+    mutable std::atomic<int> from_nowhere{0}, leaving{0}, bad{0};
+
+  private:
+    void count(const Ray& ray) const {
+        if (ray.skip_prim == no_prim) {
+            ++from_nowhere;
+        } else {
+            ++leaving;
+            if (ray.skip_prim >= triangles_ || ray.skip_instance != no_instance) ++bad;
+        }
+    }
+    const Accelerator& inner_;
+    uint32_t triangles_;
+};
+
+TEST(Furnace, EveryRayButTheCameraRaysSkipsTheTriangleItLeaves) {
+    // Through glass and off a diffuse core, under a light-sampled sky: bounce rays, shadow rays
+    // and rays on through the glass all start on a surface.
+    const Scene scene = spheres({{1.0f, glass(0.0f, 1.5f)}, {0.5f, white(0.0f, 1.0f, 0.0f)}});
+    const Bvh bvh(geometry_triangles(scene));
+    const CountingAccelerator counting(bvh, uint32_t(scene.triangles.size()));
+    const Tracer tracer(scene, counting);
+    const Environment sky = white_map();
+    const PathIntegrator integrator(tracer, sky, PathOptions{8, false, {}});
+    CameraSpec spec;
+    spec.projection = Projection::orthographic;
+    spec.xmag = spec.ymag = 0.65f;
+    spec.to_world[3] = glm::vec4(0, 0, 5, 1);
+    RenderOptions options;
+    options.width = options.height = 8;
+    options.spp = 2;
+    render(Camera(spec, 8, 8), integrator, options);
+    // The camera's: one per sample, and one per pixel through its centre for the AOVs.
+    EXPECT_EQ(counting.from_nowhere.load(), 8 * 8 * (2 + 1));
+    EXPECT_GT(counting.leaving.load(), 8 * 8 * 2 * 3);
+    EXPECT_EQ(counting.bad.load(), 0);
 }
 
 TEST(Furnace, TranslucentWhiteSphereIsAsBrightAsTheSky) {

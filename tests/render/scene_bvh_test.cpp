@@ -56,6 +56,28 @@ TEST(SceneBvh, ARayFromInsideAVolumeMeetsTheFloorItRestsOn) {
     EXPECT_EQ(far->prim, 2u);
 }
 
+TEST(SceneBvh, ARaySkipsTheTriangleItLeavesByTheScenesNumbers) {
+    // The tree is built in another order (floor 1, floor 2, glass 0): the skipped triangle is
+    // named by the scene's number all the same.
+    const Scene s = glass_on_a_floor();
+    SceneBvh bvh({}, BvhUpdate::automatic);
+    const Accelerator& accel = bvh.update(s);
+    Ray down{{0.1f, 0.5f, 0.0f}, {0, -1, 0}};
+    down.skip_prim = 1;  // The floor: the glass's base, at the same t, is next.
+    std::optional<Hit> hit = accel.intersect(down);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->prim, 0u);
+    EXPECT_TRUE(accel.occluded(down));
+    down.skip_prim = 0;  // The glass: the floor is met as without a skip.
+    hit = accel.intersect(down);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->prim, 1u);
+    down.skip_prim = 2;  // The other floor triangle, not on this ray.
+    hit = accel.intersect(down);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->prim, 1u);
+}
+
 TEST(SceneBvh, ANewOrderBuildsANewTree) {
     // A material that stops being a volume (an animation) changes the order; a refit, which
     // keeps the order, would then report the wrong triangles.
