@@ -30,6 +30,13 @@ void clear_slot(WideBvh::Node& node, int k) {
     node.used &= ~(1u << k);
 }
 
+/// Puts a triangle's corners in lane `lane` of a packet.
+void set_slot(WideBvh::Packet& packet, int lane, const Triangle& t) {
+    const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
+    for (int c = 0; c < 3; ++c)
+        for (int a = 0; a < 3; ++a) packet.p[c][a][lane] = corners[c][a];
+}
+
 /// Child slot k's box.
 Aabb slot_box(const WideBvh::Node& node, int k) {
     return {{node.lo[0][k], node.lo[1][k], node.lo[2][k]},
@@ -48,17 +55,96 @@ uint32_t make_ref(uint32_t index, uint32_t count) {
     return index << 4 | count;
 }
 
-/// Collapses the binary tree: repeatedly replace the inner child of largest surface area by its
-/// two children, until a node has eight children or only leaves (the usual greedy SAH
-/// collapse). Leaves are packed into the packet array as they are met, depth first. Run once
-/// without arrays to count the nodes and packets, then with arrays of those sizes: building
-/// into grown arrays and shrinking them after copied 100 MB on a 2M-triangle scene.
+/// Which binary nodes become wide nodes: the collapse of least SAH cost (Ylitie, Karras and
+/// Laine 2017, "Efficient incoherent ray traversal on GPUs through compressed wide BVHs",
+/// without their leaf merging, since the binary build never splits a node that fits one leaf).
+/// The leaves are the binary tree's whatever the collapse, so the cost to minimise is the
+/// summed surface area of the wide nodes: how many of them a random ray is expected to test.
+/// cost(n, j) is the least such area below binary node n when its subtree fills at most j slots
+/// of a wide node, a slot holding a leaf or a wide node of its own. The greedy collapse that
+/// fills a node by opening its largest child left half the nodes with two children at the
+/// bottom; this one makes 35-45% fewer nodes on the sample models.
+class CollapsePlan {
+  public:
+    static constexpr int width = WideBvh::width;
+
+    explicit CollapsePlan(const std::vector<BvhNode>& bin)
+        : bin_(bin), cost_(bin.size()), split_(bin.size()) {
+        if (!bin.empty()) solve(0);
+    }
+
+    /// How many of the eight slots of inner node n's wide node its left child fills.
+    int wide_split(uint32_t n) const { return split_[n][0]; }
+
+    /// Appends the slots that binary node n's subtree fills when given at most j of them.
+    void gather(uint32_t n, int j, std::array<uint32_t, width>& kids, int& count) const {
+        const BvhNode& b = bin_[n];
+        if (!b.is_leaf())
+            while (j > 1 && split_[n][std::size_t(j - 1)] == 0) --j;
+        if (j == 1 || b.is_leaf()) {
+            kids[std::size_t(count++)] = n;
+            return;
+        }
+        const int k = split_[n][std::size_t(j - 1)];
+        gather(b.first, k, kids, count);
+        gather(b.first + 1, j - k, kids, count);
+    }
+
+  private:
+    using Costs = std::array<float, width>;  ///< [j - 1]: at most j slots.
+
+    void solve(uint32_t n) {
+        const BvhNode& b = bin_[n];
+        if (b.is_leaf()) {
+            cost_[n].fill(0.0f);
+            split_[n].fill(0);
+            return;
+        }
+        solve(b.first);
+        solve(b.first + 1);
+        const Costs& left = cost_[b.first];
+        const Costs& right = cost_[b.first + 1];
+        // The two children over at most j slots, the left one given k: the best k per j.
+        Costs spread;
+        std::array<uint8_t, width> spread_k{};
+        for (int j = 2; j <= width; ++j) {
+            float best = std::numeric_limits<float>::infinity();
+            for (int k = 1; k < j; ++k) {
+                const float c = left[std::size_t(k - 1)] + right[std::size_t(j - k - 1)];
+                if (c < best) best = c, spread_k[std::size_t(j - 1)] = uint8_t(k);
+            }
+            spread[std::size_t(j - 1)] = best;
+        }
+        Costs& cost = cost_[n];
+        std::array<uint8_t, width>& split = split_[n];
+        // One slot: n is a wide node, its subtree over its own eight slots.
+        cost[0] = b.bounds.half_area() + spread[width - 1];
+        split[0] = spread_k[width - 1];
+        for (std::size_t j = 1; j < width; ++j) {
+            const bool spreads = spread[j] < cost[j - 1];  // Else fewer slots do as well.
+            cost[j] = spreads ? spread[j] : cost[j - 1];
+            split[j] = spreads ? spread_k[j] : 0;
+        }
+    }
+
+    const std::vector<BvhNode>& bin_;
+    std::vector<Costs> cost_;
+    /// split_[n][0]: wide_split(n); split_[n][j - 1] for j >= 2: how many of j slots the left
+    /// child fills, or 0 when fewer than j do as well.
+    std::vector<std::array<uint8_t, width>> split_;
+};
+
+/// Collapses the binary tree as its CollapsePlan says, numbering wide nodes depth first with
+/// children after their parent. Leaves are packed into the packet array as they are met, depth
+/// first. Run once without arrays to count the nodes and packets, then with arrays of those sizes:
+/// building into grown arrays and shrinking them after copied 100 MB on a 2M-triangle scene.
 class Collapser {
   public:
-    Collapser(const BvhTree& tree, std::span<const Triangle> triangles,
+    Collapser(const BvhTree& tree, const CollapsePlan& plan, std::span<const Triangle> triangles,
               WideBvh::Array<WideBvh::Node>* nodes = nullptr,
               WideBvh::Array<WideBvh::Packet>* packets = nullptr)
         : bin_(tree.nodes),
+          plan_(plan),
           ids_(tree.prim_ids),
           triangles_(triangles),
           nodes_(nodes),
@@ -80,23 +166,14 @@ class Collapser {
 
   private:
     void build(uint32_t bin_index, uint32_t wide_index) {
-        std::array<uint32_t, WideBvh::width> kids{bin_[bin_index].first, bin_[bin_index].first + 1};
-        int n = 2;
-        while (n < WideBvh::width) {
-            int best = -1;
-            float best_area = -1.0f;
-            for (int k = 0; k < n; ++k)
-                if (!bin_[kids[k]].is_leaf() && bin_[kids[k]].bounds.half_area() > best_area) {
-                    best_area = bin_[kids[k]].bounds.half_area();
-                    best = k;
-                }
-            if (best < 0) break;
-            const uint32_t split = kids[best];
-            kids[best] = bin_[split].first;
-            kids[n++] = bin_[split].first + 1;
-        }
+        std::array<uint32_t, WideBvh::width> kids;
+        int n = 0;
+        const BvhNode& b = bin_[bin_index];
+        const int k = plan_.wide_split(bin_index);
+        plan_.gather(b.first, k, kids, n);
+        plan_.gather(b.first + 1, WideBvh::width - k, kids, n);
         clear_node(wide_index);
-        for (int k = 0; k < n; ++k) set_child(wide_index, k, kids[k]);
+        for (int i = 0; i < n; ++i) set_child(wide_index, i, kids[i]);
     }
 
     void clear_node(uint32_t wide_index) {
@@ -136,10 +213,7 @@ class Collapser {
         for (uint32_t i = 0; i < unique && packets_; ++i) {
             const uint32_t slot = start + i;
             WideBvh::Packet& packet = (*packets_)[slot / 4];
-            const Triangle& t = triangles_[prims[i]];
-            const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
-            for (int c = 0; c < 3; ++c)
-                for (int a = 0; a < 3; ++a) packet.p[c][a][slot % 4] = corners[c][a];
+            set_slot(packet, slot % 4, triangles_[prims[i]]);
             packet.prim[slot % 4] = prims[i];
         }
         next_slot_ += unique;
@@ -147,6 +221,7 @@ class Collapser {
     }
 
     const std::vector<BvhNode>& bin_;
+    const CollapsePlan& plan_;
     const std::vector<uint32_t>& ids_;
     std::span<const Triangle> triangles_;
     WideBvh::Array<WideBvh::Node>* nodes_;  ///< Null: count only.
@@ -175,11 +250,12 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
     binary.packet_size = 8;
     binary.max_leaf_size = 8;
     const BvhTree tree = build_bvh_tree(triangles, binary);
-    Collapser count(tree, triangles);
+    const CollapsePlan plan(tree.nodes);
+    Collapser count(tree, plan, triangles);
     count.run();
     nodes_.resize(count.node_count());
     packets_.resize(count.packet_count());
-    Collapser(tree, triangles, &nodes_, &packets_).run();
+    Collapser(tree, plan, triangles, &nodes_, &packets_).run();
 }
 
 std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {
@@ -200,11 +276,8 @@ void WideBvh::refit(std::span<const Triangle> triangles, int threads) {
                 for (uint32_t slot = ref >> 4; slot < (ref >> 4) + count; ++slot) {
                     Packet& packet = packets_[slot / 4];
                     const Triangle& t = triangles[packet.prim[slot % 4]];
-                    const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
-                    for (int c = 0; c < 3; ++c) {
-                        for (int a = 0; a < 3; ++a) packet.p[c][a][slot % 4] = corners[c][a];
-                        box.extend(corners[c]);
-                    }
+                    set_slot(packet, slot % 4, t);
+                    for (const glm::vec3& corner : {t.p0, t.p1, t.p2}) box.extend(corner);
                 }
             } else {
                 const Node& child = nodes_[ref >> 4];

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <map>
 #include <random>
 
 #include "random_soup.h"
@@ -222,6 +224,91 @@ TEST(WideBvh, SseAndAvx2NodeTestsGiveTheSameHits) {
         ASSERT_TRUE(a->t == b->t && a->u == b->u && a->v == b->v && a->prim == b->prim) << i;
     }
     EXPECT_GT(hits, 5000);
+}
+
+/// The least summed surface area of the wide nodes below the root that any collapse of `tree`
+/// into nodes of eight children can have, by trying every one: a wide node's children are a cut
+/// of its binary subtree (nodes whose subtrees hold each of its leaves once) of at most eight
+/// nodes, each a leaf or a wide node of its own. Exhaustive, for trees of a few dozen leaves.
+double least_wide_node_area(const BvhTree& tree) {
+    using Cut = std::vector<uint32_t>;
+    const auto& nodes = tree.nodes;
+    std::map<uint32_t, std::vector<Cut>> cuts_of;
+    std::function<const std::vector<Cut>&(uint32_t)> cuts = [&](uint32_t n) -> const auto& {
+        if (auto it = cuts_of.find(n); it != cuts_of.end()) return it->second;
+        std::vector<Cut> all = {{n}};
+        if (!nodes[n].is_leaf())
+            for (const Cut& a : cuts(nodes[n].first))
+                for (const Cut& b : cuts(nodes[n].first + 1))
+                    if (a.size() + b.size() <= 8) {
+                        Cut both = a;
+                        both.insert(both.end(), b.begin(), b.end());
+                        all.push_back(both);
+                    }
+        return cuts_of[n] = all;
+    };
+    std::map<uint32_t, double> below_of;  // Least area of the wide nodes under wide node n.
+    std::function<double(uint32_t)> below = [&](uint32_t n) {
+        if (auto it = below_of.find(n); it != below_of.end()) return it->second;
+        double best = std::numeric_limits<double>::infinity();
+        for (const Cut& a : cuts(nodes[n].first))
+            for (const Cut& b : cuts(nodes[n].first + 1)) {
+                if (a.size() + b.size() > 8) continue;
+                double area = 0.0;
+                for (const Cut* cut : {&a, &b})
+                    for (const uint32_t c : *cut)
+                        if (!nodes[c].is_leaf()) area += nodes[c].bounds.half_area() + below(c);
+                best = std::min(best, area);
+            }
+        return below_of[n] = best;
+    };
+    return below(0);
+}
+
+// The collapse into wide nodes is the one of least SAH cost: the summed area of the wide nodes
+// (the leaves are the binary tree's whatever the collapse) equals the least that trying every
+// collapse finds.
+TEST(WideBvh, TheCollapseHasTheLeastSurfaceAreaOfAnyCollapse) {
+    for (const unsigned seed : {1u, 2u, 3u, 4u}) {
+        const auto tris = random_soup(100 + 20 * int(seed), seed);
+        const WideBvh wide(tris);
+        // The binary tree WideBvh collapses: leaves of up to 8, priced as one test.
+        BvhOptions options;
+        options.packet_size = 8;
+        options.max_leaf_size = 8;
+        const BvhTree tree = build_bvh_tree(tris, options);
+        ASSERT_FALSE(tree.nodes[0].is_leaf());
+        // surface_cost() is the summed area of every child box of every node, each leaf's
+        // weighted by its packets, over the root's: take the leaves out.
+        const double root = tree.nodes[0].bounds.half_area();
+        double leaves = 0.0;
+        std::size_t leaf_count = 0;
+        for (const BvhNode& b : tree.nodes)
+            if (b.is_leaf()) {
+                leaves += double(b.bounds.half_area()) * double((b.count + 3) / 4);
+                ++leaf_count;
+            }
+        const double wide_area = wide.surface_cost() * root - leaves;
+        const double least = least_wide_node_area(tree);
+        EXPECT_GT(leaf_count, 12u) << seed;  // A tree to collapse, not a single node.
+        EXPECT_NEAR(wide_area, least, 1e-5 * (least + root)) << "seed " << seed;
+    }
+}
+
+// Sixteen leaves, one per cluster of 8 triangles along a line. Filling the root by opening its
+// largest inner child makes eight nodes of two leaves under it (9 in all); the least-area
+// collapse needs three: a node of eight leaves, one of two, and the root holding them with six
+// more leaves.
+TEST(WideBvh, FewNodesHoldManyLeaves) {
+    std::vector<Triangle> tris;
+    for (int cluster = 0; cluster < 16; ++cluster)
+        for (const Triangle& t : random_soup(8, unsigned(cluster), 0.5f))
+            tris.push_back({t.p0 + glm::vec3(10.0f * float(cluster), 0, 0),
+                            t.p1 + glm::vec3(10.0f * float(cluster), 0, 0),
+                            t.p2 + glm::vec3(10.0f * float(cluster), 0, 0)});
+    const WideBvh wide(tris);
+    EXPECT_EQ(wide.node_count(), 3u);
+    expect_same_hits_as_scalar(tris, wide, 5, 2000, 0);
 }
 
 TEST(WideBvh, LeavesShareFewPacketsAndMemoryStaysUnder64BytesPerTriangle) {
