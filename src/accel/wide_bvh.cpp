@@ -30,11 +30,14 @@ void clear_slot(WideBvh::Node& node, int k) {
     node.used &= ~(1u << k);
 }
 
-/// Puts a triangle's corners in lane `lane` of a packet.
+/// Puts a triangle's corners and prepare()'s normal in lane `lane` of a packet.
 void set_slot(WideBvh::Packet& packet, int lane, const Triangle& t) {
-    const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
-    for (int c = 0; c < 3; ++c)
-        for (int a = 0; a < 3; ++a) packet.p[c][a][lane] = corners[c][a];
+    const PreparedTriangle prepared = prepare(t);
+    const glm::vec3 corners[3] = {prepared.p0, prepared.p1, prepared.p2};
+    for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) packet.p[c][a][lane] = corners[c][a];
+        packet.n[a][lane] = prepared.n[a];
+    }
 }
 
 /// Child slot k's box.

@@ -163,58 +163,14 @@ inline int slab8_avx2(const WideBvh::Node& node, const SimdRay& r, float t_min, 
 }
 #endif
 
-/// prepare()'s normal (p1 - p0) x (p2 - p0) for four lanes: the same double-precision
-/// operations (all four lanes in one AVX register, or two per SSE register), rounded once to
-/// float.
-inline void normal4(const WideBvh::Packet& pk, __m128 n[3]) {
-#ifdef __AVX__
-    __m256d p[3][3];  // [corner][axis].
-    for (int c = 0; c < 3; ++c)
-        for (int a = 0; a < 3; ++a) p[c][a] = _mm256_cvtps_pd(_mm_load_ps(pk.p[c][a]));
-    __m256d x[3], y[3];
-    for (int a = 0; a < 3; ++a) {
-        x[a] = _mm256_sub_pd(p[1][a], p[0][a]);
-        y[a] = _mm256_sub_pd(p[2][a], p[0][a]);
-    }
-    // glm::cross: (x.y y.z - y.y x.z, x.z y.x - y.z x.x, x.x y.y - y.x x.y).
-    n[0] = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_mul_pd(x[1], y[2]), _mm256_mul_pd(y[1], x[2])));
-    n[1] = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_mul_pd(x[2], y[0]), _mm256_mul_pd(y[2], x[0])));
-    n[2] = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_mul_pd(x[0], y[1]), _mm256_mul_pd(y[0], x[1])));
-#else
-    __m128d lo[3][3], hi[3][3];  // [corner][axis], lanes 0-1 and 2-3.
-    for (int c = 0; c < 3; ++c)
-        for (int a = 0; a < 3; ++a) {
-            const __m128 v = _mm_load_ps(pk.p[c][a]);
-            lo[c][a] = _mm_cvtps_pd(v);
-            hi[c][a] = _mm_cvtps_pd(_mm_movehl_ps(v, v));
-        }
-    auto cross = [](__m128d(*p)[3], __m128d out[3]) {
-        __m128d x[3], y[3];
-        for (int a = 0; a < 3; ++a) {
-            x[a] = _mm_sub_pd(p[1][a], p[0][a]);
-            y[a] = _mm_sub_pd(p[2][a], p[0][a]);
-        }
-        out[0] = _mm_sub_pd(_mm_mul_pd(x[1], y[2]), _mm_mul_pd(y[1], x[2]));
-        out[1] = _mm_sub_pd(_mm_mul_pd(x[2], y[0]), _mm_mul_pd(y[2], x[0]));
-        out[2] = _mm_sub_pd(_mm_mul_pd(x[0], y[1]), _mm_mul_pd(y[0], x[1]));
-    };
-    __m128d nl[3], nh[3];
-    cross(lo, nl);
-    cross(hi, nh);
-    for (int a = 0; a < 3; ++a) n[a] = _mm_movelh_ps(_mm_cvtpd_ps(nl[a]), _mm_cvtpd_ps(nh[a]));
-#endif
-}
-
 /// Corner c's coordinate a in the lanes of V: one packet's four, or two consecutive packets'
 /// eight.
 inline F4 corner_lanes(const WideBvh::Packet* pk, int c, int a, F4) {
     return {_mm_load_ps(pk->p[c][a])};
 }
-/// The lanes' normals, rounded from double as prepare() rounds them.
+/// The lanes' normals, prepare()'s.
 inline void normal_lanes(const WideBvh::Packet* pk, F4 n[3]) {
-    __m128 m[3];
-    normal4(*pk, m);
-    for (int a = 0; a < 3; ++a) n[a] = {m[a]};
+    for (int a = 0; a < 3; ++a) n[a] = {_mm_load_ps(pk->n[a])};
 }
 #ifdef __AVX__
 inline F8 corner_lanes(const WideBvh::Packet* pk, int c, int a, F8) {
