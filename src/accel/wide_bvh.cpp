@@ -70,6 +70,8 @@ uint32_t make_ref(uint32_t index, uint32_t count) {
 class CollapsePlan {
   public:
     static constexpr int width = WideBvh::width;
+    /// What the plan keeps per binary node (a tree over n triangles has fewer than 2n).
+    static constexpr std::size_t bytes_per_node = width * (sizeof(float) + sizeof(uint8_t));
 
     explicit CollapsePlan(const std::vector<BvhNode>& bin)
         : bin_(bin), cost_(bin.size()), split_(bin.size()) {
@@ -263,7 +265,8 @@ WideBvh::WideBvh(std::span<const Triangle> triangles, const BvhOptions& options,
 
 std::size_t WideBvh::estimated_build_bytes(std::size_t n, float split_budget) {
     return Bvh::estimated_build_bytes(n, split_budget) +
-           max_pieces(n, split_budget) * (sizeof(Packet) / 2 + sizeof(Node) / 4);
+           max_pieces(n, split_budget) *
+               (sizeof(Packet) / 2 + sizeof(Node) / 4 + 2 * CollapsePlan::bytes_per_node);
 }
 
 void WideBvh::refit(std::span<const Triangle> triangles, int threads) {
