@@ -113,8 +113,11 @@ class CollapsePlan {
         Costs spread;
         std::array<uint8_t, width> spread_k{};
         for (int j = 2; j <= width; ++j) {
-            float best = std::numeric_limits<float>::infinity();
-            for (int k = 1; k < j; ++k) {
+            // From k = 1, not from an infinite best: areas overflow to infinity (or NaN) in
+            // scenes of huge coordinates, and every split must still name a valid k.
+            float best = left[0] + right[std::size_t(j - 2)];
+            spread_k[std::size_t(j - 1)] = 1;
+            for (int k = 2; k < j; ++k) {
                 const float c = left[std::size_t(k - 1)] + right[std::size_t(j - k - 1)];
                 if (c < best) best = c, spread_k[std::size_t(j - 1)] = uint8_t(k);
             }

@@ -311,6 +311,29 @@ TEST(WideBvh, FewNodesHoldManyLeaves) {
     expect_same_hits_as_scalar(tris, wide, 5, 2000, 0);
 }
 
+// Triangles spread over 1e20 make the upper boxes' surface areas overflow to infinity, so the
+// collapses there cost the same: the plan must still make a valid tree (the fuzzer found it
+// indexing a slot count of 0) that holds every triangle.
+TEST(WideBvh, BoxesOfInfiniteAreaStillMakeAValidTree) {
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::vector<Triangle> tris;
+    for (int i = 0; i < 300; ++i) {
+        const glm::vec3 c = 1e20f * glm::vec3{u(gen), u(gen), u(gen)};
+        tris.push_back({c + glm::vec3{-1e14f, -1e14f, 0}, c + glm::vec3{1e14f, -1e14f, 0},
+                        c + glm::vec3{0, 1e14f, 0}});
+    }
+    ASSERT_TRUE(std::isinf(Bvh(tris).nodes()[0].bounds.half_area()));
+    const WideBvh wide(tris);
+    ASSERT_GT(wide.node_count(), 1u);
+    for (uint32_t i = 0; i < tris.size(); ++i) {
+        const glm::vec3 centroid = (tris[i].p0 + tris[i].p1 + tris[i].p2) / 3.0f;
+        const auto hit = wide.intersect(Ray{centroid + glm::vec3(0, 0, 1e15f), {0, 0, -1}});
+        ASSERT_TRUE(hit) << i;
+        EXPECT_EQ(hit->prim, i);
+    }
+}
+
 TEST(WideBvh, LeavesShareFewPacketsAndMemoryStaysUnder64BytesPerTriangle) {
     const auto tris = random_soup(100000, 13, 0.01f);
     const WideBvh wide(tris);
