@@ -30,16 +30,6 @@ void clear_slot(WideBvh::Node& node, int k) {
     node.used &= ~(1u << k);
 }
 
-/// Puts a triangle's corners and prepare()'s normal in lane `lane` of a packet.
-void set_slot(WideBvh::Packet& packet, int lane, const Triangle& t) {
-    const PreparedTriangle prepared = prepare(t);
-    const glm::vec3 corners[3] = {prepared.p0, prepared.p1, prepared.p2};
-    for (int a = 0; a < 3; ++a) {
-        for (int c = 0; c < 3; ++c) packet.p[c][a][lane] = corners[c][a];
-        packet.n[a][lane] = prepared.n[a];
-    }
-}
-
 /// Child slot k's box.
 Aabb slot_box(const WideBvh::Node& node, int k) {
     return {{node.lo[0][k], node.lo[1][k], node.lo[2][k]},
@@ -221,7 +211,7 @@ class Collapser {
         for (uint32_t i = 0; i < unique && packets_; ++i) {
             const uint32_t slot = start + i;
             WideBvh::Packet& packet = (*packets_)[slot / 4];
-            set_slot(packet, slot % 4, triangles_[prims[i]]);
+            packet.set_lane(int(slot % 4), triangles_[prims[i]]);
             packet.prim[slot % 4] = prims[i];
         }
         next_slot_ += unique;
@@ -239,6 +229,15 @@ class Collapser {
 };
 
 }  // namespace
+
+void WideBvh::Packet::set_lane(int lane, const Triangle& t) {
+    const PreparedTriangle prepared = prepare(t);
+    const glm::vec3 corners[3] = {prepared.p0, prepared.p1, prepared.p2};
+    for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) p[c][a][lane] = corners[c][a];
+        n[a][lane] = prepared.n[a];
+    }
+}
 
 NodeIsa best_node_isa() {
 #ifdef __AVX2__
@@ -285,7 +284,7 @@ void WideBvh::refit(std::span<const Triangle> triangles, int threads) {
                 for (uint32_t slot = ref >> 4; slot < (ref >> 4) + count; ++slot) {
                     Packet& packet = packets_[slot / 4];
                     const Triangle& t = triangles[packet.prim[slot % 4]];
-                    set_slot(packet, slot % 4, t);
+                    packet.set_lane(int(slot % 4), t);
                     for (const glm::vec3& corner : {t.p0, t.p1, t.p2}) box.extend(corner);
                 }
             } else {

@@ -21,14 +21,13 @@ NodeIsa best_node_isa();
 
 /// An 8-wide BVH for fast traversal: the binned-SAH binary tree collapsed, by least surface
 /// area, into nodes of up to eight children, whose boxes are tested together, visited nearest
-/// first. Leaf
-/// triangles sit in one SoA array of four-lane packets, packed so that a leaf of n triangles
-/// spans ceil(n / 4) packets (lanes of other leaves are masked off); a packet's four lanes, or
-/// with AVX2 a two-packet leaf's eight, are tested at once by the same per-edge Cramer
-/// arithmetic as intersect() in geometry/triangle.h, operation for operation, so that hits (t
-/// and barycentrics) are bit-identical to the scalar one's. Each lane also holds prepare()'s
-/// normal, which only candidate hits read: computing it in double there instead cost 2-8% of
-/// the ray rate, and the smaller tree of the least-area collapse left room for it within 64
+/// first. Leaf triangles sit in one SoA array of four-lane packets, packed so that a leaf of n
+/// triangles spans ceil(n / 4) packets (lanes of other leaves are masked off); a packet's four
+/// lanes, or with AVX2 a two-packet leaf's eight, are tested at once by the same per-edge
+/// Cramer arithmetic as intersect() in geometry/triangle.h, operation for operation, so that
+/// hits (t and barycentrics) are bit-identical to the scalar one's. Each lane also holds
+/// prepare()'s normal, which only candidate hits read: computing it in double there instead cost
+/// 2-8% of the ray rate, and the smaller tree of the least-area collapse left room for it within 64
 /// bytes per triangle.
 class WideBvh final : public Accelerator {
   public:
@@ -49,6 +48,8 @@ class WideBvh final : public Accelerator {
         float p[3][3][4];
         float n[3][4];
         uint32_t prim[4];
+        /// Puts a triangle's corners and prepare()'s normal in lane `lane`.
+        void set_lane(int lane, const Triangle& t);
     };
     /// Eight child boxes, SoA, and what each child is.
     struct alignas(64) Node {

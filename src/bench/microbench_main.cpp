@@ -75,14 +75,7 @@ BENCHMARK(triangle_scalar);
 void triangle_packet4(benchmark::State& state) {
     const Cases c = make_cases();
     std::vector<WideBvh::Packet> packets(cases / 4);
-    for (int i = 0; i < cases; ++i) {
-        const PreparedTriangle t = prepare(c.triangles[i]);
-        const glm::vec3 corners[3] = {t.p0, t.p1, t.p2};
-        for (int a = 0; a < 3; ++a) {
-            for (int k = 0; k < 3; ++k) packets[i / 4].p[k][a][i % 4] = corners[k][a];
-            packets[i / 4].n[a][i % 4] = t.n[a];
-        }
-    }
+    for (int i = 0; i < cases; ++i) packets[i / 4].set_lane(i % 4, c.triangles[i]);
     std::vector<wide::SimdRay> rays;
     for (const Ray& r : c.rays) rays.push_back(simd_ray(r));
     const float t_min = 0.0f, t_max = INFINITY;
