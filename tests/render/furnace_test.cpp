@@ -217,6 +217,30 @@ TEST(Furnace, RussianRouletteLeavesPathsThroughGlassAlone) {
     EXPECT_NEAR(s.max, 1.0, 1e-4);
 }
 
+// Inside a closed grey sphere that glows, radiance is the same everywhere and in every
+// direction: L = Le + albedo L, so Le / (1 - albedo). At albedo 0.5 an eighth of it comes after
+// the third bounce, where Russian roulette ends most paths: dividing a survivor's throughput by
+// anything but its survival probability, or judging with another number than the one it divides
+// by, moves the mean off 1 by several percent.
+TEST(Furnace, InsideAGlowingGreySphereRadianceIsEmissionOverOneMinusAlbedo) {
+    Material grey = white(0.0f, 1.0f, 0.0f);
+    grey.base_color_factor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    grey.emissive_factor = glm::vec3(0.5f);
+    grey.double_sided = true;  // Seen from inside: its back faces.
+    const Scene scene = sphere(grey);
+    const Bvh bvh(geometry_triangles(scene));
+    const Tracer tracer(scene, bvh);
+    const PathIntegrator integrator(tracer, Environment{}, PathOptions{1024, false, {}});
+    CameraSpec spec;  // At the centre, looking down -z.
+    RenderOptions options;
+    options.width = options.height = 16;
+    options.spp = 64;
+    const Stats s = stats(render(Camera(spec, 16, 16), integrator, options));
+    std::printf("inside a glowing grey sphere: mean %.4f, per-pixel stddev %.4f\n", s.mean,
+                s.stddev);
+    EXPECT_NEAR(s.mean, 1.0, 0.01);
+}
+
 TEST(Furnace, DispersiveGlassSphereHasNoColourCast) {
     // Each path through the glass follows one wavelength and carries its colour; in the white
     // furnace their mean is white in every channel. Dispersion 0 is no dispersion, bit for bit.
