@@ -66,20 +66,26 @@ Environment white_map() {
     return Environment::equirect(image);
 }
 
-Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0,
-             const Environment& sky = Environment{glm::vec3(1.0f)}) {
+/// Path traces `scene` under `sky`, seen by `camera` on size x size pixels.
+Film path_trace(const Scene& scene, const CameraSpec& camera, int spp, int size, uint64_t seed,
+                const Environment& sky) {
     const Bvh bvh(geometry_triangles(scene));
     const Tracer tracer(scene, bvh);
     const PathIntegrator integrator(tracer, sky, PathOptions{64, false, {}});
-    CameraSpec spec;
-    spec.projection = Projection::orthographic;
-    spec.xmag = spec.ymag = 0.65f;  // Inside the silhouette: every ray hits.
-    spec.to_world[3] = glm::vec4(0, 0, 5, 1);
     RenderOptions options;
     options.width = options.height = size;
     options.spp = spp;
     options.seed = seed;
-    return render(Camera(spec, size, size), integrator, options);
+    return render(Camera(camera, size, size), integrator, options);
+}
+
+Film furnace(const Scene& scene, int spp, int size = 16, uint64_t seed = 0,
+             const Environment& sky = Environment{glm::vec3(1.0f)}) {
+    CameraSpec spec;
+    spec.projection = Projection::orthographic;
+    spec.xmag = spec.ymag = 0.65f;  // Inside the silhouette: every ray hits.
+    spec.to_world[3] = glm::vec4(0, 0, 5, 1);
+    return path_trace(scene, spec, spp, size, seed, sky);
 }
 
 Film furnace(const Material& material, int spp, int size = 16, uint64_t seed = 0,
@@ -227,15 +233,8 @@ TEST(Furnace, InsideAGlowingGreySphereRadianceIsEmissionOverOneMinusAlbedo) {
     grey.base_color_factor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
     grey.emissive_factor = glm::vec3(0.5f);
     grey.double_sided = true;  // Seen from inside: its back faces.
-    const Scene scene = sphere(grey);
-    const Bvh bvh(geometry_triangles(scene));
-    const Tracer tracer(scene, bvh);
-    const PathIntegrator integrator(tracer, Environment{}, PathOptions{1024, false, {}});
-    CameraSpec spec;  // At the centre, looking down -z.
-    RenderOptions options;
-    options.width = options.height = 16;
-    options.spp = 64;
-    const Stats s = stats(render(Camera(spec, 16, 16), integrator, options));
+    const CameraSpec centre;   // Looking down -z.
+    const Stats s = stats(path_trace(sphere(grey), centre, 64, 16, 0, Environment{}));
     std::printf("inside a glowing grey sphere: mean %.4f, per-pixel stddev %.4f\n", s.mean,
                 s.stddev);
     EXPECT_NEAR(s.mean, 1.0, 0.01);
