@@ -23,6 +23,10 @@ target_link_libraries(base_test PRIVATE glint_base)
 glint_test(accel_test accel/bvh_test.cpp accel/presplit_test.cpp accel/wide_bvh_test.cpp
            accel/wide_bvh_kernels_test.cpp accel/watertight_test.cpp accel/instanced_bvh_test.cpp)
 target_link_libraries(accel_test PRIVATE glint_accel)
+if(GLINT_HAS_EMBREE)
+  glint_test(embree_test accel/embree_accelerator_test.cpp)
+  target_link_libraries(embree_test PRIVATE glint_accel)
+endif()
 # GCC silently drops a prefetch-only helper that it deems free of effects (it did, for a whole
 # session of measurements): check that the traversal's prefetches reach the machine code.
 find_program(OBJDUMP_EXECUTABLE objdump)

@@ -44,13 +44,16 @@ std::optional<Hit> trace(RTCScene scene, const Ray& ray, RTCIntersectContextFlag
 
 }  // namespace
 
-EmbreeAccelerator::EmbreeAccelerator(std::span<const Triangle> triangles, int threads)
+EmbreeAccelerator::EmbreeAccelerator(std::span<const Triangle> triangles,
+                                     const EmbreeOptions& options)
     : impl_(std::make_unique<Impl>()) {
-    const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+    const std::string config =
+        options.threads > 0 ? "threads=" + std::to_string(options.threads) : "";
     impl_->device = rtcNewDevice(config.c_str());
     if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
     rtcSetDeviceMemoryMonitorFunction(impl_->device, count_bytes, &impl_->bytes);
     impl_->scene = rtcNewScene(impl_->device);
+    if (options.robust) rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "app/cli_checks.h"
 #include "app/commands.h"
@@ -34,6 +35,12 @@ nlohmann::json ratios(const KernelFigures& g, const KernelFigures& e) {
             {"render", r(g.render_msamples, e.render_msamples)}};
 }
 
+/// Whether two kernels' figures report the same hits.
+bool same_hits(const KernelFigures& a, const KernelFigures& b) {
+    return a.primary_hits == b.primary_hits && a.diffuse_hits == b.diffuse_hits &&
+           a.shadow_hits == b.shadow_hits;
+}
+
 void print_table(const BenchReport& r) {
     std::printf("%s: %zu triangles, %dx%d, %d threads, median of %d", r.scene.c_str(), r.triangles,
                 r.width, r.height, r.threads, r.repeat);
@@ -41,30 +48,48 @@ void print_table(const BenchReport& r) {
     std::printf("\n");
     std::printf("rays: %zu primary, %zu diffuse, %zu shadow\n", r.primary_rays, r.diffuse_rays,
                 r.shadow_rays);
-    const KernelFigures* e = r.embree ? &*r.embree : nullptr;
-    std::printf("%-20s %12s %12s %14s\n", "", "glint", e ? "embree" : "(no embree)",
-                e ? "ahead by" : "");
-    auto row = [&](const char* name, double g, double em, bool lower_is_better) {
-        if (!e) return (void)std::printf("%-20s %12.2f\n", name, g);
-        const double ratio = lower_is_better ? (g > 0 ? em / g : 0) : (em > 0 ? g / em : 0);
-        std::printf("%-20s %12.2f %12.2f %13.2fx\n", name, g, em, ratio);
+    // glint, then each Embree measured, then how far glint is ahead of each.
+    struct Column {
+        const char* name;
+        const char* ratio_name;  ///< Where glint's lead over it is printed, when not alone.
+        const KernelFigures* figures;
     };
-    const KernelFigures& g = r.glint;
-    const KernelFigures none;
-    const KernelFigures& em = e ? *e : none;
-    row("build ms", g.build_ms, em.build_ms, true);
-    row("bytes / triangle", g.bytes_per_triangle, em.bytes_per_triangle, true);
-    row("primary Mrays/s", g.primary_mrays, em.primary_mrays, false);
-    row("diffuse Mrays/s", g.diffuse_mrays, em.diffuse_mrays, false);
-    row("shadow Mrays/s", g.shadow_mrays, em.shadow_mrays, false);
-    row("path Msamples/s", g.render_msamples, em.render_msamples, false);
-    row("path Mrays/s", g.render_mrays, em.render_mrays, false);
-    if (e && (g.primary_hits != e->primary_hits || g.diffuse_hits != e->diffuse_hits ||
-              g.shadow_hits != e->shadow_hits))
-        std::printf("note: hit counts differ (glint %llu/%llu/%llu, embree %llu/%llu/%llu)\n",
+    std::vector<Column> others;
+    if (r.embree) others.push_back({"embree", "vs embree", &*r.embree});
+    if (r.embree_robust) others.push_back({"embree robust", "vs robust", &*r.embree_robust});
+    std::printf("%-20s %12s", "", "glint");
+    for (const Column& c : others) std::printf(" %14s", c.name);
+    if (others.empty()) std::printf(" %14s", "(no embree)");
+    for (const Column& c : others)
+        std::printf(" %14s", others.size() > 1 ? c.ratio_name : "ahead by");
+    std::printf("\n");
+    auto row = [&](const char* name, double KernelFigures::*field, bool lower_is_better) {
+        const double g = r.glint.*field;
+        std::printf("%-20s %12.2f", name, g);
+        for (const Column& c : others) std::printf(" %14.2f", c.figures->*field);
+        for (const Column& c : others) {
+            const double e = c.figures->*field;
+            const double ratio = lower_is_better ? (g > 0 ? e / g : 0) : (e > 0 ? g / e : 0);
+            std::printf(" %13.2fx", ratio);
+        }
+        std::printf("\n");
+    };
+    row("build ms", &KernelFigures::build_ms, true);
+    row("bytes / triangle", &KernelFigures::bytes_per_triangle, true);
+    row("primary Mrays/s", &KernelFigures::primary_mrays, false);
+    row("diffuse Mrays/s", &KernelFigures::diffuse_mrays, false);
+    row("shadow Mrays/s", &KernelFigures::shadow_mrays, false);
+    row("path Msamples/s", &KernelFigures::render_msamples, false);
+    row("path Mrays/s", &KernelFigures::render_mrays, false);
+    for (const Column& c : others) {
+        const KernelFigures& g = r.glint;
+        const KernelFigures& e = *c.figures;
+        if (same_hits(g, e)) continue;
+        std::printf("note: hit counts differ (glint %llu/%llu/%llu, %s %llu/%llu/%llu)\n",
                     (unsigned long long)g.primary_hits, (unsigned long long)g.diffuse_hits,
-                    (unsigned long long)g.shadow_hits, (unsigned long long)e->primary_hits,
-                    (unsigned long long)e->diffuse_hits, (unsigned long long)e->shadow_hits);
+                    (unsigned long long)g.shadow_hits, c.name, (unsigned long long)e.primary_hits,
+                    (unsigned long long)e.diffuse_hits, (unsigned long long)e.shadow_hits);
+    }
 }
 
 }  // namespace
@@ -86,9 +111,15 @@ void add_bench_options(CLI::App& bench, BenchArgs& b) {
         .add_option("--split-budget", b.split_budget,
                     "Extra pieces per triangle for glint's BVH pre-splitting (0-16, default 0)")
         ->check(CLI::Range(0.0f, 16.0f));
+    bench.add_flag("--embree-robust", b.embree_robust,
+                   "Also race Embree in its robust (watertight) mode, as Cycles uses it");
 }
 
 int run_bench(const BenchArgs& args) {
+    if (args.embree_robust && !bench_has_embree())
+        throw UsageError(
+            "--embree-robust needs Embree 3, and this build has none (install "
+            "libembree-dev and configure again)");
     // The kernels race over one triangle array, so instances are written out as triangles.
     LoadOptions load;
     load.threads = args.threads;
@@ -100,6 +131,7 @@ int run_bench(const BenchArgs& args) {
     settings.threads = args.threads;
     settings.repeat = args.repeat;
     settings.split_budget = args.split_budget;
+    settings.embree_robust = args.embree_robust;
     const float aspect = float(args.width) / float(args.height);
     const CameraSpec camera =
         scene.cameras.empty() ? framing_camera(scene, {aspect}) : select_camera(scene, args.camera);
@@ -117,10 +149,16 @@ int run_bench(const BenchArgs& args) {
                         {"rays", {report.primary_rays, report.diffuse_rays, report.shadow_rays}},
                         {"glint", to_json(report.glint)},
                         {"embree", nullptr},
-                        {"ratio", nullptr}};
+                        {"ratio", nullptr},
+                        {"embree_robust", nullptr},
+                        {"ratio_robust", nullptr}};
     if (report.embree) {
         j["embree"] = to_json(*report.embree);
         j["ratio"] = ratios(report.glint, *report.embree);
+    }
+    if (report.embree_robust) {
+        j["embree_robust"] = to_json(*report.embree_robust);
+        j["ratio_robust"] = ratios(report.glint, *report.embree_robust);
     }
     std::printf("%s\n", j.dump().c_str());
     return 0;

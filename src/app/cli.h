@@ -97,7 +97,8 @@ struct BenchArgs {
     std::string camera = "0";
     int repeat = 5;
     bool json = false;
-    float split_budget = 0.0f;  ///< --split-budget: glint's BVH pre-splitting; 0 = off.
+    float split_budget = 0.0f;   ///< --split-budget: glint's BVH pre-splitting; 0 = off.
+    bool embree_robust = false;  ///< --embree-robust: also race Embree's robust mode.
 };
 
 /// `glint merge` arguments.

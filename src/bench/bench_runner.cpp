@@ -4,7 +4,6 @@
 #include <atomic>
 #include <functional>
 #include <memory>
-#include <type_traits>
 #include <vector>
 
 #include "accel/bvh.h"
@@ -33,15 +32,6 @@ uint64_t trace_all(const std::vector<Ray>& rays, int threads, Query&& query) {
     return hits;
 }
 
-/// A kernel's build settings: `threads` build threads, and for glint the split budget.
-template <typename Accel>
-auto build_settings(int threads, float split_budget) {
-    if constexpr (std::is_same_v<Accel, WideBvh>)
-        return BvhOptions{.threads = threads, .split_budget = split_budget};
-    else
-        return threads;
-}
-
 /// One kernel's workloads over the scene, ready to be timed.
 class KernelWorkloads {
   public:
@@ -54,18 +44,20 @@ class KernelWorkloads {
     virtual RenderStats render_frame() const = 0;  ///< The path-traced render at 1 spp.
 };
 
-/// The workloads of one kernel: Accel is the concrete type, so its calls are not virtual.
-template <typename Accel, typename Primary>
+/// The workloads of one kernel: Accel is the concrete type, so its calls are not virtual; Build
+/// is its build options (BvhOptions, EmbreeOptions).
+template <typename Accel, typename Build, typename Primary>
 class KernelWorkloadsFor final : public KernelWorkloads {
   public:
     KernelWorkloadsFor(const Scene& scene, const std::vector<Triangle>& triangles,
                        const RaySets& rays, const CameraSpec& camera_spec,
-                       const BenchSettings& settings, int threads, Primary primary)
+                       const BenchSettings& settings, int threads, const Build& build,
+                       Primary primary)
         : triangles_(triangles),
           rays_(rays),
           threads_(threads),
           primary_(primary),
-          build_(build_settings<Accel>(threads, settings.split_budget)),
+          build_(build),
           accel_(triangles, build_),
           tracer_(scene, accel_),
           environment_(clay_environment(scene)),
@@ -102,7 +94,7 @@ class KernelWorkloadsFor final : public KernelWorkloads {
     const RaySets& rays_;
     int threads_;
     Primary primary_;
-    decltype(build_settings<Accel>(0, 0.0f)) build_;
+    Build build_;
     Accel accel_;
     Tracer tracer_;
     Environment environment_;
@@ -111,14 +103,14 @@ class KernelWorkloadsFor final : public KernelWorkloads {
     RenderOptions options_;
 };
 
-template <typename Accel, typename Primary>
+template <typename Accel, typename Build, typename Primary>
 std::unique_ptr<KernelWorkloads> make_workloads(const Scene& scene,
                                                 const std::vector<Triangle>& triangles,
                                                 const RaySets& rays, const CameraSpec& camera,
                                                 const BenchSettings& settings, int threads,
-                                                Primary primary) {
-    return std::make_unique<KernelWorkloadsFor<Accel, Primary>>(scene, triangles, rays, camera,
-                                                                settings, threads, primary);
+                                                const Build& build, Primary primary) {
+    return std::make_unique<KernelWorkloadsFor<Accel, Build, Primary>>(
+        scene, triangles, rays, camera, settings, threads, build, primary);
 }
 
 /// Measures every kernel, workload after workload, the kernels taking turns within each.
@@ -190,17 +182,24 @@ BenchReport run_bench(const Scene& scene, const CameraSpec& camera_spec,
     std::vector<std::unique_ptr<KernelWorkloads>> kernels;
     kernels.push_back(make_workloads<WideBvh>(
         scene, triangles, rays, camera_spec, settings, report.threads,
+        BvhOptions{.threads = report.threads, .split_budget = settings.split_budget},
         [](const WideBvh& a, const Ray& r) { return a.intersect(r).has_value(); }));
 #ifdef GLINT_HAS_EMBREE
+    auto embree_primary = [](const EmbreeAccelerator& a, const Ray& r) {
+        return a.intersect_coherent(r).has_value();
+    };
     kernels.push_back(make_workloads<EmbreeAccelerator>(
         scene, triangles, rays, camera_spec, settings, report.threads,
-        [](const EmbreeAccelerator& a, const Ray& r) {
-            return a.intersect_coherent(r).has_value();
-        }));
+        EmbreeOptions{.threads = report.threads}, embree_primary));
+    if (settings.embree_robust)
+        kernels.push_back(make_workloads<EmbreeAccelerator>(
+            scene, triangles, rays, camera_spec, settings, report.threads,
+            EmbreeOptions{.threads = report.threads, .robust = true}, embree_primary));
 #endif
     const std::vector<KernelFigures> figures = measure(kernels, rays, settings, triangles.size());
     report.glint = figures[0];
     if (figures.size() > 1) report.embree = figures[1];
+    if (figures.size() > 2) report.embree_robust = figures[2];
     return report;
 }
 

@@ -27,6 +27,8 @@ struct BenchReport {
     std::size_t primary_rays = 0, diffuse_rays = 0, shadow_rays = 0;
     KernelFigures glint;
     std::optional<KernelFigures> embree;  ///< When glint was built with Embree.
+    /// Embree in its robust (watertight) mode, when BenchSettings::embree_robust asked for it.
+    std::optional<KernelFigures> embree_robust;
 };
 
 struct BenchSettings {
@@ -35,6 +37,9 @@ struct BenchSettings {
     int repeat = 5;
     uint64_t seed = 7;
     float split_budget = 0.0f;  ///< glint's BVH pre-splitting (BvhOptions::split_budget).
+    /// Also race Embree in its robust mode (EmbreeOptions::robust), taking turns with the other
+    /// two kernels. Ignored without Embree.
+    bool embree_robust = false;
 };
 
 /// Builds each kernel and traces the same ray sets with it, repeat times after a warm-up.

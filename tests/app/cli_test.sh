@@ -200,4 +200,14 @@ expect 1 "variant_index_missing.gltf: mesh 0 primitive 0: KHR_materials_variants
 "$glint" render "$var" -o v.png --res 8x8 --spp 1 -q --variant blue && [ -s v.png ] && pass ||
   fail "--variant blue did not render"
 
+# bench --embree-robust: a third kernel with its own ratios where the build has Embree, and a
+# usage error naming what is missing where it has none.
+if "$glint" bench "$scene" --res 8x8 --repeat 1 --json 2>/dev/null | grep -q '"embree":null'; then
+  expect 2 '--embree-robust needs Embree 3, and this build has none' -- bench "$scene" --res 8x8 --repeat 1 --embree-robust
+else
+  expect 0 '"ratio_robust":\{"build"' -- bench "$scene" --res 8x8 --repeat 1 --embree-robust --json
+  expect 0 'vs robust' -- bench "$scene" --res 8x8 --repeat 1 --embree-robust
+  has '^shadow Mrays/s( +[0-9.]+){3}( +[0-9.]+x){2}$'
+fi
+
 finish

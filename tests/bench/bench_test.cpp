@@ -37,14 +37,21 @@ TEST(RaySets, SameSeedSameRaysAndOneSecondaryPerPrimaryHit) {
     }
 }
 
-TEST(Bench, ReportsEveryFigureAndKernelsAgreeOnHits) {
+/// The bench on the Cornell box at size x size, one timed repeat.
+BenchReport bench_cornell(int size, bool embree_robust) {
     const Scene scene = cornell();
     BenchSettings settings;
-    settings.width = 32;
-    settings.height = 32;
+    settings.width = size;
+    settings.height = size;
     settings.repeat = 1;
     settings.threads = 2;
-    const BenchReport r = run_bench(scene, scene.cameras[0], settings);
+    settings.embree_robust = embree_robust;
+    return run_bench(scene, scene.cameras[0], settings);
+}
+
+TEST(Bench, ReportsEveryFigureAndKernelsAgreeOnHits) {
+    const Scene scene = cornell();
+    const BenchReport r = bench_cornell(32, false);
     EXPECT_EQ(r.triangles, scene.triangles.size());
     EXPECT_EQ(r.primary_rays, 1024u);
     EXPECT_GT(r.glint.build_ms, 0.0);
@@ -63,6 +70,18 @@ TEST(Bench, ReportsEveryFigureAndKernelsAgreeOnHits) {
         EXPECT_EQ(r.embree->shadow_hits, r.glint.shadow_hits);
         EXPECT_GT(r.embree->primary_mrays, 0.0);
     }
+    EXPECT_FALSE(r.embree_robust.has_value());  // Only when asked for.
+}
+
+TEST(Bench, RacesEmbreesRobustModeWhenAskedAndItAgreesOnHits) {
+    const BenchReport r = bench_cornell(24, true);
+    ASSERT_EQ(r.embree_robust.has_value(), bench_has_embree());
+    if (!r.embree_robust) return;
+    EXPECT_EQ(r.embree_robust->primary_hits, r.glint.primary_hits);
+    EXPECT_EQ(r.embree_robust->diffuse_hits, r.glint.diffuse_hits);
+    EXPECT_EQ(r.embree_robust->shadow_hits, r.glint.shadow_hits);
+    EXPECT_GT(r.embree_robust->primary_mrays, 0.0);
+    EXPECT_GT(r.embree_robust->build_ms, 0.0);
 }
 
 }  // namespace
