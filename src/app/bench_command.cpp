@@ -51,7 +51,7 @@ void print_table(const BenchReport& r) {
     // glint, then each Embree measured, then how far glint is ahead of each.
     struct Column {
         const char* name;
-        const char* ratio_name;  ///< Where glint's lead over it is printed, when not alone.
+        const char* ratio_name;  ///< The heading of glint's lead over it, beside another Embree.
         const KernelFigures* figures;
     };
     std::vector<Column> others;
