@@ -19,7 +19,7 @@ namespace {
 /// disc, so every ray towards its inside must hit it.
 std::vector<Triangle> fan(int n) {
     const glm::vec3 centre{0.1234567f, -0.3456789f, 5.0f};
-    auto on_plane = [&](float x, float y) { return glm::vec3{x, y, 5.0f + 0.37f * x - 0.21f * y}; };
+    auto on_plane = [](float x, float y) { return glm::vec3{x, y, 5.0f + 0.37f * x - 0.21f * y}; };
     std::vector<glm::vec3> rim;
     for (int i = 0; i < n; ++i) {
         const double a = 2 * 3.14159265358979 * i / n;
